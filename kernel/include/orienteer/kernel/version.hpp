@@ -1,0 +1,5 @@
+#pragma once
+namespace orienteer::kernel {
+/// Version of the kernel's serialised set format and library (bumped on incompatible change).
+const char* version();
+} // namespace orienteer::kernel
