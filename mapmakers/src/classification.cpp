@@ -4,9 +4,12 @@ namespace orienteer::mapmakers {
 
 std::string_view toString(Classification c) {
     switch (c) {
-    case Classification::Safe: return "safe";
-    case Classification::Prohibited: return "prohibited";
-    case Classification::Contact: return "contact";
+    case Classification::Safe:
+        return "safe";
+    case Classification::Prohibited:
+        return "prohibited";
+    case Classification::Contact:
+        return "contact";
     }
     return "unknown";
 }

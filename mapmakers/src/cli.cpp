@@ -1,7 +1,8 @@
 #include "orienteer/mapmakers/cli.hpp"
 
+#include "orienteer/mapmakers/cli_commands.hpp"
+
 #include <exception>
-#include <functional>
 #include <map>
 
 namespace orienteer::mapmakers {
@@ -36,13 +37,25 @@ Exit status: 0 success, 2 bad input (the message names the file, key or line), 1
 )";
 }
 
+namespace cli {
+
+int notImplemented(const std::string& command, std::ostream& err) {
+    err << "cspace: the '" << command << "' command is not implemented yet in this build\n";
+    return kExitFailure;
+}
+
+} // namespace cli
+
 namespace {
 
-using Command = std::function<int(const std::vector<std::string>&, std::ostream&, std::ostream&)>;
+using Command = int (*)(const cli::Args&, std::ostream&, std::ostream&);
 
-int notYetImplemented(const std::string& name, std::ostream& err) {
-    err << "cspace: the '" << name << "' command is not implemented yet in this build\n";
-    return kExitFailure;
+const std::map<std::string, Command>& commands() {
+    static const std::map<std::string, Command> table = {
+        {"map", cli::runMap},           {"classify", cli::runClassify}, {"trace", cli::runTrace},
+        {"validate", cli::runValidate}, {"check", cli::runCheck},       {"info", cli::runInfo},
+    };
+    return table;
 }
 
 } // namespace
@@ -57,21 +70,20 @@ int runCspace(const std::vector<std::string>& args, std::ostream& out, std::ostr
         out << cspaceHelp();
         return kExitOk;
     }
-    static const std::map<std::string, Command> commands = {};
-    static const char* const planned[] = {"map", "classify", "trace", "validate", "check", "info"};
+    const auto it = commands().find(command);
+    if (it == commands().end()) {
+        err << "cspace: unknown command '" << command << "' (try cspace --help)\n";
+        return kExitBadInput;
+    }
     try {
-        if (auto it = commands.find(command); it != commands.end()) {
-            return it->second(std::vector<std::string>(args.begin() + 1, args.end()), out, err);
-        }
-        for (const char* name : planned) {
-            if (command == name) return notYetImplemented(command, err);
-        }
+        return it->second(cli::Args(args.begin() + 1, args.end()), out, err);
+    } catch (const cli::CliError& e) {
+        err << "cspace " << command << ": " << e.what() << "\n";
+        return kExitBadInput;
     } catch (const std::exception& e) {
-        err << "cspace: " << e.what() << "\n";
+        err << "cspace " << command << ": " << e.what() << "\n";
         return kExitFailure;
     }
-    err << "cspace: unknown command '" << command << "' (try cspace --help)\n";
-    return kExitBadInput;
 }
 
 } // namespace orienteer::mapmakers

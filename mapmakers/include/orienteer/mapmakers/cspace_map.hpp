@@ -19,7 +19,7 @@ namespace orienteer::mapmakers {
 
 /// First non-safe point of a straight segment a + t (b − a), t ∈ [0, 1] (SPEC §3 `trace`).
 struct TraceResult {
-    double t = 1.0;                                  ///< 1 and Safe when the whole segment is safe
+    double t = 1.0; ///< 1 and Safe when the whole segment is safe
     Classification classification = Classification::Safe;
 };
 
@@ -36,7 +36,7 @@ struct MapStats {
 };
 
 class CSpaceMap {
-public:
+  public:
     virtual ~CSpaceMap() = default;
 
     /// SPEC §2 method name: "analytic", "collDetPoint", "collDetBox", ...

@@ -1,0 +1,30 @@
+#pragma once
+// One function per `cspace` sub-command (SPEC §3), each in its own source file cli_<name>.cpp.
+// `args` excludes the program and command names. Each returns an ExitStatus and may throw
+// CliError (reported by runCspace as a one-line error with exit status 2).
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace orienteer::mapmakers::cli {
+
+using Args = std::vector<std::string>;
+
+/// Bad input on the command line or in a file it names: exit status 2, message printed as is.
+class CliError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+int runMap(const Args& args, std::ostream& out, std::ostream& err);
+int runClassify(const Args& args, std::ostream& out, std::ostream& err);
+int runTrace(const Args& args, std::ostream& out, std::ostream& err);
+int runValidate(const Args& args, std::ostream& out, std::ostream& err);
+int runCheck(const Args& args, std::ostream& out, std::ostream& err);
+int runInfo(const Args& args, std::ostream& out, std::ostream& err);
+
+/// For commands this build does not have yet: says so on err, returns kExitFailure.
+int notImplemented(const std::string& command, std::ostream& err);
+
+} // namespace orienteer::mapmakers::cli
