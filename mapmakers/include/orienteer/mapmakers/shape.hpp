@@ -1,0 +1,74 @@
+#pragma once
+// A body's shape as parsed from a scene file (SPEC §1 "Shapes"): a validated tree, kept in the
+// body's own frame. Points are stored as 3-vectors; in a 2-D scene every z is 0 (and every
+// normal has z = 0), so 2-D and 3-D code share one representation.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace orienteer::mapmakers {
+
+enum class Axis { X, Y, Z };
+
+/// Unit vector of an axis.
+Eigen::Vector3d axisVector(Axis axis);
+/// "x", "y" or "z".
+const char* axisName(Axis axis);
+/// The right-handed rotation by `angle` about `axis` (counter-clockwise seen from +axis).
+Eigen::Matrix3d axisRotation(Axis axis, double angle);
+
+/// One step of a transform's rotation sequence; R = R_1 R_2 ... R_k in listed order.
+struct AxisRotation {
+    Axis axis = Axis::Z;
+    double angle = 0;
+};
+
+struct Shape {
+    enum class Kind {
+        Hull,
+        Box,
+        Polygon,
+        Halfspace,
+        Ball,
+        Union,
+        Intersection,
+        Difference,
+        Transform
+    };
+    Kind kind = Kind::Box;
+
+    /// Hull: the points (≥ dims+1, affinely spanning); Polygon: the vertices in file order
+    /// (simple, ≥ 3, either winding; z = 0).
+    std::vector<Eigen::Vector3d> points;
+    /// Box: lo ≤ hi per axis; in 2-D lo.z() = hi.z() = 0.
+    Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+    /// Halfspace n·p + offset ≤ 0 with n of unit length (the file's normal is normalised and its
+    /// offset scaled with it).
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    double offset = 0;
+    /// Ball: centre and radius > 0.
+    Eigen::Vector3d center = Eigen::Vector3d::Zero();
+    double radius = 0;
+    /// Union / Intersection: ≥ 1 children; Difference: exactly 2 (a minus b); Transform: 1.
+    std::vector<Shape> children;
+    /// Transform: p ↦ translate + R p, R the product of `rotate` in listed order.
+    Eigen::Vector3d translate = Eigen::Vector3d::Zero();
+    std::vector<AxisRotation> rotate;
+
+    /// Transform only: the rigid map of this node.
+    Eigen::Isometry3d transform() const;
+
+    /// True when the shape's solid is bounded (halfspaces only occur bounded by intersections).
+    /// `dims` is 2 or 3; in 2-D only x and y count.
+    bool isBounded(int dims) const;
+    /// True when any ball occurs in the tree (the precise mapmaker maps polytopes only).
+    bool isCurved() const;
+    /// Axis-aligned bounding box in the shape's frame; only meaningful when isBounded().
+    Eigen::AlignedBox3d bounds(int dims) const;
+
+    static const char* kindName(Kind kind);
+};
+
+} // namespace orienteer::mapmakers
