@@ -6,6 +6,7 @@
 // Thread safety: classify() and the other queries are const and touch no shared mutable state
 // (every FCL object is built once in the constructor and only read), so one checker may be used
 // from many threads at once.
+#include "orienteer/mapmakers/classification.hpp"
 #include "orienteer/mapmakers/configuration.hpp"
 #include "orienteer/mapmakers/scene.hpp"
 
@@ -15,9 +16,6 @@
 #include <vector>
 
 namespace orienteer::mapmakers {
-
-enum class Classification { Safe, Prohibited, Contact };
-const char* classificationName(Classification c); ///< "safe", "prohibited", "contact"
 
 /// The scene has geometry the checker cannot represent (e.g. a difference with a curved shape).
 class CheckerError : public std::runtime_error {
