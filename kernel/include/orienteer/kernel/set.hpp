@@ -25,10 +25,18 @@ enum class Op : std::uint8_t {
     Var,      ///< the coordinate of one dimension (a primitive, not a set: non-normalised)
     Flat,     ///< sum(normal_i * p[dim_i]) + offset, normal of unit length
     // unary
-    Neg, Abs, Sin, Cos, Sqrt, Ssqrt,
+    Neg,
+    Abs,
+    Sin,
+    Cos,
+    Sqrt,
+    Ssqrt,
     Pow, ///< child ^ exponent (positive integer)
     // binary arithmetic
-    Add, Sub, Mul, Div,
+    Add,
+    Sub,
+    Mul,
+    Div,
     // booleans (binary; n-ary unions/intersections are balanced binary trees of these)
     Min, ///< union
     Max, ///< intersection
@@ -46,32 +54,33 @@ using NodePtr = std::shared_ptr<const Node>;
 
 /// An immutable DAG node. Construct only through Set's factory functions (hash-consing).
 class Node {
-public:
+  public:
     Op op() const { return op_; }
-    double value() const { return value_; }        ///< Constant: value; Flat: offset
-    unsigned exponent() const { return exponent_; } ///< Pow
-    Dimension var() const { return terms_.front().dim; } ///< Var
+    double value() const { return value_; }                    ///< Constant: value; Flat: offset
+    unsigned exponent() const { return exponent_; }            ///< Pow
+    Dimension var() const { return terms_.front().dim; }       ///< Var
     std::span<const FlatTerm> terms() const { return terms_; } ///< Flat, sorted by dimension
     const NodePtr& a() const { return a_; } ///< first child (unary and binary ops)
     const NodePtr& b() const { return b_; } ///< second child (binary ops)
     std::size_t hash() const { return hash_; }
 
     // Implementation detail of hash-consing; use the Set factories.
-    Node(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, NodePtr a,
-         NodePtr b);
+    Node(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, NodePtr a, NodePtr b);
 
-private:
+  private:
+    friend struct NodeTable;
     Op op_;
     unsigned exponent_;
     double value_;
     std::vector<FlatTerm> terms_;
     NodePtr a_, b_;
     std::size_t hash_;
+    mutable const Node* pendingNext_ = nullptr; // deferred-deletion list (no deep recursion)
 };
 
 /// A handle on a DAG node: a set (when used as one) or a primitive expression. Cheap to copy.
 class Set {
-public:
+  public:
     Set(); ///< the constant 0 (an empty-interior "surface everywhere" set; rarely wanted)
     explicit Set(NodePtr node);
 
@@ -85,11 +94,11 @@ public:
     static Set flat(std::vector<FlatTerm> normal, double offset);
 
     // --- booleans (thesis §3.2.7) ---
-    friend Set operator|(const Set& a, const Set& b); ///< union (min)
-    friend Set operator&(const Set& a, const Set& b); ///< intersection (max)
-    friend Set operator!(const Set& a);                ///< complement (negation)
-    static Set unite(std::span<const Set> sets);       ///< balanced; none() when empty
-    static Set intersect(std::span<const Set> sets);   ///< balanced; all() when empty
+    friend Set operator|(const Set& a, const Set& b);           ///< union (min)
+    friend Set operator&(const Set& a, const Set& b);           ///< intersection (max)
+    friend Set operator!(const Set& a);                         ///< complement (negation)
+    static Set unite(std::span<const Set> sets);                ///< balanced; none() when empty
+    static Set intersect(std::span<const Set> sets);            ///< balanced; all() when empty
     friend Set difference(const Set& a, const Set& b);          ///< a ∩ !b
     friend Set symmetricDifference(const Set& a, const Set& b); ///< (a − b) ∪ (b − a)
 
@@ -119,7 +128,7 @@ public:
     /// Dimensions this set depends on, in index order.
     std::vector<Dimension> dimensions() const;
 
-private:
+  private:
     NodePtr node_;
 };
 

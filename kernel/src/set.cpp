@@ -1,0 +1,423 @@
+#include "orienteer/kernel/set.hpp"
+
+#include "dag.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace orienteer::kernel {
+namespace {
+
+std::size_t mix(std::size_t h, std::size_t v) {
+    // boost::hash_combine with a 64-bit golden ratio
+    return h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2));
+}
+std::size_t bits(double v) {
+    return std::bit_cast<std::uint64_t>(v);
+}
+
+bool sameBits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+} // namespace
+
+Node::Node(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, NodePtr a,
+           NodePtr b)
+    : op_(op), exponent_(exponent), value_(value), terms_(std::move(terms)), a_(std::move(a)),
+      b_(std::move(b)) {
+    std::size_t h = mix(static_cast<std::size_t>(op) + 1, bits(value));
+    h = mix(h, exponent);
+    for (const FlatTerm& t : terms_)
+        h = mix(mix(h, t.dim.index()), bits(t.coefficient));
+    if (a_) h = mix(h, a_->hash());
+    if (b_) h = mix(h, b_->hash());
+    hash_ = h;
+}
+
+// The process-wide hash-consing table. Entries hold a raw pointer (for comparison under the
+// lock) and a weak_ptr (to hand out a new reference). A node's deleter erases its entry under
+// the lock *before* deleting it, so a raw pointer found in the table is alive while locked.
+struct NodeTable {
+    struct Entry {
+        const Node* raw;
+        std::weak_ptr<const Node> weak;
+    };
+    std::mutex mutex;
+    std::unordered_multimap<std::size_t, Entry> entries;
+
+    static NodeTable& instance() {
+        static NodeTable* table = new NodeTable; // never destroyed: static Sets may outlive it
+        return *table;
+    }
+
+    static bool equal(const Node& x, const Node& y) {
+        if (x.op_ != y.op_ || x.exponent_ != y.exponent_ || !sameBits(x.value_, y.value_) ||
+            x.a_ != y.a_ || x.b_ != y.b_ || x.terms_.size() != y.terms_.size())
+            return false;
+        for (std::size_t i = 0; i < x.terms_.size(); ++i)
+            if (x.terms_[i].dim != y.terms_[i].dim ||
+                !sameBits(x.terms_[i].coefficient, y.terms_[i].coefficient))
+                return false;
+        return true;
+    }
+
+    // Deletion is deferred through a per-thread intrusive list so that releasing a long chain
+    // of nodes does not recurse once per level.
+    static inline thread_local const Node* pendingHead = nullptr;
+    static inline thread_local bool draining = false;
+
+    static void release(const Node* node) {
+        {
+            NodeTable& t = instance();
+            std::lock_guard lock(t.mutex);
+            auto [lo, hi] = t.entries.equal_range(node->hash_);
+            for (auto it = lo; it != hi; ++it)
+                if (it->second.raw == node) {
+                    t.entries.erase(it);
+                    break;
+                }
+        }
+        node->pendingNext_ = pendingHead;
+        pendingHead = node;
+        if (draining) return;
+        draining = true;
+        while (pendingHead) {
+            const Node* n = pendingHead;
+            pendingHead = n->pendingNext_;
+            delete n; // may push children onto the list
+        }
+        draining = false;
+    }
+};
+
+namespace detail {
+
+NodePtr intern(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, NodePtr a,
+               NodePtr b) {
+    auto candidate =
+        std::make_unique<Node>(op, value, exponent, std::move(terms), std::move(a), std::move(b));
+    NodeTable& t = NodeTable::instance();
+    NodePtr found;
+    {
+        std::lock_guard lock(t.mutex);
+        auto [lo, hi] = t.entries.equal_range(candidate->hash());
+        for (auto it = lo; it != hi; ++it) {
+            if (it->second.weak.expired() || !NodeTable::equal(*it->second.raw, *candidate))
+                continue;
+            found = it->second.weak.lock();
+            if (found) break;
+        }
+        if (!found) {
+            const Node* raw = candidate.release();
+            found = NodePtr(raw, [](const Node* n) { NodeTable::release(n); });
+            t.entries.emplace(raw->hash(), NodeTable::Entry{raw, found});
+        }
+    }
+    return found; // `candidate`, if unused, is destroyed here, outside the lock
+}
+
+std::vector<const Node*> topologicalOrder(const Node* root) {
+    std::vector<const Node*> order;
+    std::unordered_set<const Node*> seen;
+    std::vector<std::pair<const Node*, bool>> stack{{root, false}};
+    while (!stack.empty()) {
+        auto [n, expanded] = stack.back();
+        stack.pop_back();
+        if (expanded) {
+            order.push_back(n);
+            continue;
+        }
+        if (!seen.insert(n).second) continue;
+        stack.emplace_back(n, true);
+        if (n->b()) stack.emplace_back(n->b().get(), false);
+        if (n->a()) stack.emplace_back(n->a().get(), false);
+    }
+    return order;
+}
+
+const char* opName(Op op) {
+    switch (op) {
+    case Op::Constant:
+        return "constant";
+    case Op::Var:
+        return "var";
+    case Op::Flat:
+        return "flat";
+    case Op::Neg:
+        return "neg";
+    case Op::Abs:
+        return "abs";
+    case Op::Sin:
+        return "sin";
+    case Op::Cos:
+        return "cos";
+    case Op::Sqrt:
+        return "sqrt";
+    case Op::Ssqrt:
+        return "ssqrt";
+    case Op::Pow:
+        return "pow";
+    case Op::Add:
+        return "add";
+    case Op::Sub:
+        return "sub";
+    case Op::Mul:
+        return "mul";
+    case Op::Div:
+        return "div";
+    case Op::Min:
+        return "min";
+    case Op::Max:
+        return "max";
+    }
+    return "?";
+}
+
+} // namespace detail
+
+namespace {
+
+Set unary(Op op, const Set& a, unsigned exponent = 0) {
+    return Set(detail::intern(op, 0.0, exponent, {}, a.node(), nullptr));
+}
+
+// Canonical operand order for commutative operators, so a|b and b|a are one node.
+std::pair<NodePtr, NodePtr> ordered(const Set& a, const Set& b) {
+    const NodePtr &x = a.node(), &y = b.node();
+    if (x->hash() < y->hash() || (x->hash() == y->hash() && x.get() < y.get())) return {x, y};
+    return {y, x};
+}
+
+Set binary(Op op, const Set& a, const Set& b) {
+    bool commutative = op == Op::Add || op == Op::Mul || op == Op::Min || op == Op::Max;
+    auto [x, y] = commutative ? ordered(a, b) : std::pair{a.node(), b.node()};
+    return Set(detail::intern(op, 0.0, 0, {}, std::move(x), std::move(y)));
+}
+
+double constValue(const Set& s) {
+    return s.node()->value();
+}
+
+Set flatWithOffset(const Node& f, double offset) {
+    std::vector<FlatTerm> terms(f.terms().begin(), f.terms().end());
+    return Set(detail::intern(Op::Flat, offset, 0, std::move(terms), nullptr, nullptr));
+}
+
+// Union / intersection with a constant operand, by the identities of thesis §3.2.10: a
+// constant is SOLID (negative) or AIR (positive) everywhere, so anything ∪ SOLID is that SOLID,
+// anything ∪ AIR is itself, anything ∩ AIR is that AIR and anything ∩ SOLID is itself. These
+// preserve membership everywhere, not the potential value (a zero constant is left alone).
+Set boolean(Op op, const Set& a, const Set& b) {
+    if (a == b) return a;
+    if (a.isConstant() && b.isConstant())
+        return Set::constant(op == Op::Min ? std::min(constValue(a), constValue(b))
+                                           : std::max(constValue(a), constValue(b)));
+    for (int i = 0; i < 2; ++i) {
+        const Set& c = i == 0 ? a : b;
+        const Set& other = i == 0 ? b : a;
+        if (!c.isConstant() || constValue(c) == 0 || std::isnan(constValue(c))) continue;
+        bool solid = constValue(c) < 0;
+        if (op == Op::Min) return solid ? c : other;
+        return solid ? other : c;
+    }
+    return binary(op, a, b);
+}
+
+} // namespace
+
+Set::Set() : Set(constant(0.0)) {}
+Set::Set(NodePtr node) : node_(std::move(node)) {
+    if (!node_) throw std::invalid_argument("Set: null node");
+}
+
+Set Set::constant(double value) {
+    return Set(detail::intern(Op::Constant, value, 0, {}, nullptr, nullptr));
+}
+Set Set::all() {
+    return constant(-1.0);
+}
+Set Set::none() {
+    return constant(1.0);
+}
+
+Set Set::var(Dimension d) {
+    return Set(detail::intern(Op::Var, 0.0, 0, {FlatTerm{d, 1.0}}, nullptr, nullptr));
+}
+
+Set Set::flat(std::vector<FlatTerm> normal, double offset) {
+    std::sort(normal.begin(), normal.end(),
+              [](const FlatTerm& x, const FlatTerm& y) { return x.dim < y.dim; });
+    std::vector<FlatTerm> merged;
+    for (const FlatTerm& t : normal) {
+        if (!std::isfinite(t.coefficient))
+            throw std::invalid_argument("Set::flat: non-finite coefficient for dimension " +
+                                        t.dim.name());
+        if (!merged.empty() && merged.back().dim == t.dim)
+            merged.back().coefficient += t.coefficient;
+        else
+            merged.push_back(t);
+    }
+    std::erase_if(merged, [](const FlatTerm& t) { return t.coefficient == 0.0; });
+    if (merged.empty()) throw std::invalid_argument("Set::flat: zero normal");
+    if (!std::isfinite(offset)) throw std::invalid_argument("Set::flat: non-finite offset");
+    double scale = 0;
+    for (const FlatTerm& t : merged)
+        scale = std::max(scale, std::abs(t.coefficient));
+    double sum = 0;
+    for (const FlatTerm& t : merged)
+        sum += (t.coefficient / scale) * (t.coefficient / scale);
+    double norm = scale * std::sqrt(sum);
+    for (FlatTerm& t : merged)
+        t.coefficient /= norm;
+    std::erase_if(merged, [](const FlatTerm& t) { return t.coefficient == 0.0; });
+    return Set(detail::intern(Op::Flat, offset / norm, 0, std::move(merged), nullptr, nullptr));
+}
+
+Set operator|(const Set& a, const Set& b) {
+    return boolean(Op::Min, a, b);
+}
+Set operator&(const Set& a, const Set& b) {
+    return boolean(Op::Max, a, b);
+}
+Set operator!(const Set& a) {
+    return -a;
+}
+
+namespace {
+Set balanced(std::span<const Set> sets, bool isUnion) {
+    if (sets.empty()) return isUnion ? Set::none() : Set::all();
+    if (sets.size() == 1) return sets[0];
+    std::size_t half = sets.size() / 2;
+    Set l = balanced(sets.first(half), isUnion), r = balanced(sets.subspan(half), isUnion);
+    return isUnion ? (l | r) : (l & r);
+}
+} // namespace
+
+Set Set::unite(std::span<const Set> sets) {
+    return balanced(sets, true);
+}
+Set Set::intersect(std::span<const Set> sets) {
+    return balanced(sets, false);
+}
+Set difference(const Set& a, const Set& b) {
+    return a & !b;
+}
+Set symmetricDifference(const Set& a, const Set& b) {
+    return difference(a, b) | difference(b, a);
+}
+
+Set operator+(const Set& a, const Set& b) {
+    if (a.isConstant() && b.isConstant()) return Set::constant(constValue(a) + constValue(b));
+    if (a.isConstant() && constValue(a) == 0) return b;
+    if (b.isConstant() && constValue(b) == 0) return a;
+    // Adding a constant to a halfspace moves its offset (thesis §3.2.4).
+    if (a.op() == Op::Flat && b.isConstant())
+        return flatWithOffset(*a.node(), a.node()->value() + constValue(b));
+    if (b.op() == Op::Flat && a.isConstant())
+        return flatWithOffset(*b.node(), b.node()->value() + constValue(a));
+    return binary(Op::Add, a, b);
+}
+
+Set operator-(const Set& a, const Set& b) {
+    if (a.isConstant() && b.isConstant()) return Set::constant(constValue(a) - constValue(b));
+    if (b.isConstant() && constValue(b) == 0) return a;
+    if (a.isConstant() && constValue(a) == 0) return -b;
+    if (a.op() == Op::Flat && b.isConstant())
+        return flatWithOffset(*a.node(), a.node()->value() - constValue(b));
+    return binary(Op::Sub, a, b);
+}
+
+Set operator*(const Set& a, const Set& b) {
+    if (a.isConstant() && b.isConstant()) return Set::constant(constValue(a) * constValue(b));
+    for (int i = 0; i < 2; ++i) {
+        const Set& c = i == 0 ? a : b;
+        const Set& other = i == 0 ? b : a;
+        if (!c.isConstant()) continue;
+        if (constValue(c) == 1) return other;
+        if (constValue(c) == -1) return -other;
+        // 0 · x = 0 (x is finite wherever a set is meaningfully evaluated)
+        if (constValue(c) == 0) return c;
+    }
+    return binary(Op::Mul, a, b);
+}
+
+Set operator/(const Set& a, const Set& b) {
+    if (a.isConstant() && b.isConstant()) return Set::constant(constValue(a) / constValue(b));
+    if (b.isConstant() && constValue(b) == 1) return a;
+    if (b.isConstant() && constValue(b) == -1) return -a;
+    return binary(Op::Div, a, b);
+}
+
+Set operator-(const Set& a) {
+    if (a.isConstant()) return Set::constant(-constValue(a));
+    if (a.op() == Op::Neg) return Set(a.node()->a());
+    if (a.op() == Op::Flat) {
+        // The complement of a halfspace is the halfspace with negated normal and offset.
+        std::vector<FlatTerm> terms(a.node()->terms().begin(), a.node()->terms().end());
+        for (FlatTerm& t : terms)
+            t.coefficient = -t.coefficient;
+        return Set(
+            detail::intern(Op::Flat, -a.node()->value(), 0, std::move(terms), nullptr, nullptr));
+    }
+    return unary(Op::Neg, a);
+}
+
+Set abs(const Set& a) {
+    if (a.isConstant()) return Set::constant(std::abs(constValue(a)));
+    if (a.op() == Op::Abs) return a;
+    if (a.op() == Op::Neg) return abs(Set(a.node()->a()));
+    return unary(Op::Abs, a);
+}
+
+Set sin(const Set& a) {
+    if (a.isConstant()) return Set::constant(std::sin(constValue(a)));
+    return unary(Op::Sin, a);
+}
+Set cos(const Set& a) {
+    if (a.isConstant()) return Set::constant(std::cos(constValue(a)));
+    return unary(Op::Cos, a);
+}
+Set sqrt(const Set& a) {
+    if (a.isConstant()) return Set::constant(std::sqrt(constValue(a)));
+    return unary(Op::Sqrt, a);
+}
+Set ssqrt(const Set& a) {
+    if (a.isConstant()) return Set::constant(detail::ssqrtValue(constValue(a)));
+    return unary(Op::Ssqrt, a);
+}
+Set pow(const Set& a, unsigned exponent) {
+    if (exponent == 0) return Set::constant(1.0);
+    if (exponent == 1) return a;
+    if (a.isConstant()) return Set::constant(detail::powInt(constValue(a), exponent));
+    return unary(Op::Pow, a, exponent);
+}
+
+std::size_t Set::nodeCount() const {
+    return detail::topologicalOrder(node_.get()).size();
+}
+
+std::size_t Set::flatCount() const {
+    std::size_t n = 0;
+    for (const Node* x : detail::topologicalOrder(node_.get()))
+        n += x->op() == Op::Flat;
+    return n;
+}
+
+std::vector<Dimension> Set::dimensions() const {
+    std::vector<Dimension> dims;
+    for (const Node* x : detail::topologicalOrder(node_.get()))
+        if (x->op() == Op::Flat || x->op() == Op::Var)
+            for (const FlatTerm& t : x->terms())
+                dims.push_back(t.dim);
+    std::sort(dims.begin(), dims.end());
+    dims.erase(std::unique(dims.begin(), dims.end()), dims.end());
+    return dims;
+}
+
+} // namespace orienteer::kernel
