@@ -239,3 +239,41 @@ TEST(Tape, EvaluatorsPerThreadShareOneTape) {
     for (int m : mismatches)
         EXPECT_EQ(m, 0);
 }
+
+TEST(Tape, RepeatedPruningInNestedBoxesKeepsSigns) {
+    forRandomSets(200, 7, [](RandomSets& gen, const Set& s) {
+        Tape t = Tape::compile(s);
+        for (PruneMode mode : {PruneMode::Exact, PruneMode::Membership}) {
+            Box box = gen.box(0.8);
+            Tape p = t;
+            PointEvaluator pe;
+            IntervalEvaluator ie;
+            for (int level = 0; level < 8; ++level) {
+                auto [range, next] = ie.evalAndPrune(p, box, mode);
+                p = next;
+                for (int k = 0; k < 20; ++k) {
+                    Point pt = gen.pointIn(box);
+                    double a = evaluate(s, pt), c = pe.eval(p, pt);
+                    if (std::isnan(a)) continue;
+                    ASSERT_EQ(signOf(a), signOf(c))
+                        << "level " << level << ": " << a << " vs " << c;
+                    if (range.hi() < 0) {
+                        ASSERT_LT(a, 0);
+                    }
+                    if (range.lo() > 0) {
+                        ASSERT_GT(a, 0);
+                    }
+                }
+                // shrink the box around a random point inside it
+                Point c = gen.pointIn(box);
+                Box inner;
+                for (Dimension d : gen.dims()) {
+                    Interval v = box[d];
+                    double h = v.width() / 4;
+                    inner.set(d, Interval(std::max(v.lo(), c[d] - h), std::min(v.hi(), c[d] + h)));
+                }
+                box = inner;
+            }
+        }
+    });
+}
