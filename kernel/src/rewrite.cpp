@@ -125,17 +125,18 @@ class Substituter {
     Substituter(const Set& root, const DimensionMap& map) : context_(root), map_(map) {}
 
     Set run() {
-        for (const NodePtr& node : context_.order())
-            memo_.emplace(node.get(), rewrite(Set(node)));
-        return memo_.at(context_.order().back().get());
+        const auto& order = context_.order();
+        memo_.reserve(order.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+            memo_.push_back(rewrite(i));
+        return memo_.back();
     }
 
   private:
-    Set done(const NodePtr& child) const { return memo_.at(child.get()); }
-
-    Set rewrite(const Set& s) {
+    Set rewrite(std::size_t i) {
+        const Set s(context_.order()[i]);
         const Node& n = *s.node();
-        const bool signOnly = context_.signOnly(&n);
+        const bool signOnly = context_.signOnly(i);
         switch (n.op()) {
         case Op::Constant:
             return s;
@@ -146,8 +147,8 @@ class Substituter {
         default:
             break;
         }
-        Set a = done(n.a());
-        Set b = isBinary(n.op()) ? done(n.b()) : a;
+        const Set& a = memo_[context_.child(i, 0)];
+        const Set& b = isBinary(n.op()) ? memo_[context_.child(i, 1)] : a;
         if (a.node() == n.a() && (!isBinary(n.op()) || b.node() == n.b())) return s;
         return rebuild(n, a, b, signOnly);
     }
@@ -221,7 +222,7 @@ class Substituter {
 
     SignContext context_;
     const DimensionMap& map_;
-    std::unordered_map<const Node*, Set> memo_;
+    std::vector<Set> memo_; // by position in context_.order()
 };
 
 void addTerm(std::vector<std::pair<Dimension, double>>& terms, Dimension d, double c) {
@@ -261,37 +262,33 @@ bool isPureConstant(const LinearDecomposition& d) {
 
 SignContext::SignContext(const Set& root) {
     // Post-order (children first); its reverse visits every parent before its children.
-    std::unordered_map<const Node*, bool> visited;
+    constexpr std::uint32_t kOpen = std::numeric_limits<std::uint32_t>::max();
+    std::unordered_map<const Node*, std::uint32_t> position;
     std::vector<std::pair<NodePtr, bool>> stack{{root.node(), false}};
     while (!stack.empty()) {
-        auto [n, expanded] = stack.back();
+        auto [n, expanded] = std::move(stack.back());
         stack.pop_back();
         if (expanded) {
-            order_.push_back(n);
+            std::array<std::uint32_t, 2> children{0, 0};
+            if (isUnary(n->op()) || isBinary(n->op())) children[0] = position.at(n->a().get());
+            if (isBinary(n->op())) children[1] = position.at(n->b().get());
+            position[n.get()] = static_cast<std::uint32_t>(order_.size());
+            order_.push_back(std::move(n));
+            children_.push_back(children);
             continue;
         }
-        if (visited[n.get()]) continue;
-        visited[n.get()] = true;
+        if (!position.try_emplace(n.get(), kOpen).second) continue;
         stack.emplace_back(n, true);
         if (isBinary(n->op())) stack.emplace_back(n->b(), false);
         if (isUnary(n->op()) || isBinary(n->op())) stack.emplace_back(n->a(), false);
     }
-    signOnly_[root.node().get()] = true;
-    for (auto it = order_.rbegin(); it != order_.rend(); ++it) {
-        const Node* n = it->get();
-        const bool passOn = signOnly_[n] && preservesSignOnly(n->op());
-        auto mark = [&](const Node* child) {
-            auto [entry, inserted] = signOnly_.try_emplace(child, passOn);
-            if (!inserted) entry->second = entry->second && passOn;
-        };
-        if (isUnary(n->op()) || isBinary(n->op())) mark(n->a().get());
-        if (isBinary(n->op())) mark(n->b().get());
+    signOnly_.assign(order_.size(), 1);
+    for (std::size_t i = order_.size(); i-- > 0;) {
+        const Op op = order_[i]->op();
+        const bool passOn = signOnly_[i] && preservesSignOnly(op);
+        if (!passOn && (isUnary(op) || isBinary(op))) signOnly_[children_[i][0]] = 0;
+        if (!passOn && isBinary(op)) signOnly_[children_[i][1]] = 0;
     }
-}
-
-bool SignContext::signOnly(const Node* node) const {
-    auto it = signOnly_.find(node);
-    return it != signOnly_.end() && it->second;
 }
 
 Set add(const Set& a, const Set& b) {

@@ -12,6 +12,8 @@
 // such a path) keeps its potential exactly.
 #include "orienteer/kernel/set.hpp"
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <unordered_map>
 #include <utility>
@@ -22,13 +24,17 @@ namespace orienteer::kernel::detail {
 class SignContext {
   public:
     explicit SignContext(const Set& root);
-    bool signOnly(const Node* node) const;
     /// Every node reachable from the root once, children before parents, root last.
     const std::vector<NodePtr>& order() const { return order_; }
+    /// Whether only the sign of order()[i] matters.
+    bool signOnly(std::size_t i) const { return signOnly_[i] != 0; }
+    /// Position in order() of the first (0) or second (1) child of order()[i].
+    std::uint32_t child(std::size_t i, int which) const { return children_[i][which]; }
 
   private:
     std::vector<NodePtr> order_;
-    std::unordered_map<const Node*, bool> signOnly_;
+    std::vector<std::array<std::uint32_t, 2>> children_;
+    std::vector<std::uint8_t> signOnly_;
 };
 
 // Builders that fold constants and identities (x+0, 1·x, −(−x), ...) exactly; with
