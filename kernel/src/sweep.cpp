@@ -68,6 +68,21 @@ Set sweepTranslate(const Set& body, Dimension spatial, Dimension dof) {
     return detail::substituteAffine(body, map);
 }
 
+Set sweepTranslate(const Set& body,
+                   const std::vector<std::pair<Dimension, Dimension>>& spatialDof) {
+    detail::DimensionMap map;
+    for (const auto& [spatial, dof] : spatialDof) {
+        for (const auto& other : spatialDof)
+            if (other.first == dof)
+                throw std::invalid_argument("sweepTranslate: the degree of freedom '" + dof.name() +
+                                            "' is also a spatial dimension");
+        auto& coefficients = map[spatial].coefficients;
+        if (coefficients.empty()) coefficients.emplace_back(spatial, Set::constant(1.0));
+        coefficients.emplace_back(dof, Set::constant(-1.0));
+    }
+    return detail::substituteAffine(body, map);
+}
+
 Set sweepRotatePlane(const Set& body, Dimension x, Dimension y, Dimension theta) {
     if (x == y || theta == x || theta == y)
         throw std::invalid_argument("sweepRotatePlane: x, y and theta must be three different "
@@ -90,6 +105,16 @@ Set sweepRotateAxes(const Set& body, const std::array<Dimension, 3>& xyz,
         r = product(r, elementary(rotation.axis, rotation.angle));
     }
     return rotateBy<3>(body, xyz, r);
+}
+
+Set sweepPose(const Set& body, const std::array<Dimension, 3>& xyz,
+              const std::vector<AxisTranslation>& translations,
+              const std::vector<AxisRotation>& rotations) {
+    const Set rotated = rotations.empty() ? body : sweepRotateAxes(body, xyz, rotations);
+    std::vector<std::pair<Dimension, Dimension>> spatialDof;
+    for (const AxisTranslation& t : translations)
+        spatialDof.emplace_back(xyz[static_cast<int>(t.axis)], t.offset);
+    return spatialDof.empty() ? rotated : sweepTranslate(rotated, spatialDof);
 }
 
 } // namespace orienteer::kernel

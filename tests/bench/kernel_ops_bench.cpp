@@ -5,7 +5,8 @@
 //                  tree (mostly AIR), and a union of 1,000 convex cells (an obstacle field).
 //   first_hit_cold: the same through firstHit(Set, ...), compiling the tape per query.
 //   sweep_*:       sweeping a 1,000-flat 3-D body: Euler z-y-z rotation + 3 translations (a
-//                  full 6-DOF omnimodel), plane rotation, a single translation.
+//                  full 6-DOF omnimodel) as four sweeps and as one sweepPose; plane rotation;
+//                  a single translation.
 //   slice:         fixing 3 of the 6 dimensions of the 10,000-flat set.
 //   substitute:    θ ↦ θ1 + θ0 on a 1,000-flat body swept by rotation.
 #include "orienteer/kernel/first_hit.hpp"
@@ -137,6 +138,18 @@ void BM_SweepSixDof(benchmark::State& state) {
     state.counters["omni_nodes"] = double(nodes);
 }
 BENCHMARK(BM_SweepSixDof)->Name("sweep_6dof")->Unit(benchmark::kMillisecond);
+
+void BM_SweepPose(benchmark::State& state) {
+    const Dimension x = Dimension::named("x"), y = Dimension::named("y"), z = Dimension::named("z");
+    const Dimension phi = Dimension::named("phi"), th = Dimension::named("theta"),
+                    psi = Dimension::named("psi"), tx = Dimension::named("tx"),
+                    ty = Dimension::named("ty"), tz = Dimension::named("tz");
+    for (auto _ : state)
+        benchmark::DoNotOptimize(sweepPose(body3(), {x, y, z},
+                                           {{Axis::X, tx}, {Axis::Y, ty}, {Axis::Z, tz}},
+                                           {{Axis::Z, phi}, {Axis::Y, th}, {Axis::Z, psi}}));
+}
+BENCHMARK(BM_SweepPose)->Name("sweep_pose")->Unit(benchmark::kMillisecond);
 
 void BM_SweepPlane(benchmark::State& state) {
     const Dimension x = Dimension::named("x"), y = Dimension::named("y"),

@@ -218,6 +218,8 @@ TEST(SweepRotateAxes, PosedBodyPointsAreSolidInTheOmnimodel) {
                                                !Set::flat({{X, 1}, {Y, 1}, {Z, 1}}, -2.5)});
     Set omni = sweepRotateAxes(body, {X, Y, Z}, {{Axis::Z, phi}, {Axis::Y, th}, {Axis::Z, psi}});
     omni = sweepTranslate(sweepTranslate(sweepTranslate(omni, X, tx), Y, ty), Z, tz);
+    const Set pose = sweepPose(body, {X, Y, Z}, {{Axis::X, tx}, {Axis::Y, ty}, {Axis::Z, tz}},
+                               {{Axis::Z, phi}, {Axis::Y, th}, {Axis::Z, psi}});
     RandomSets random(61);
     int checked = 0;
     for (int k = 0; k < 400; ++k) {
@@ -237,6 +239,7 @@ TEST(SweepRotateAxes, PosedBodyPointsAreSolidInTheOmnimodel) {
         if (std::abs(bodyValue) < 1e-9) continue;
         ++checked;
         EXPECT_EQ(sign(evaluate(omni, q)), sign(bodyValue));
+        EXPECT_EQ(sign(evaluate(pose, q)), sign(bodyValue));
     }
     EXPECT_GT(checked, 300);
 }
@@ -295,4 +298,23 @@ TEST(Sweep, RejectsCoincidentDimensions) {
     EXPECT_THROW((void)sweepRotatePlane(Set::flat({{X, 1}}, 0), X, Y, X), std::invalid_argument);
     EXPECT_THROW((void)sweepRotateAxes(Set::flat({{X, 1}}, 0), {X, Y, Z}, {{Axis::Z, Y}}),
                  std::invalid_argument);
+}
+
+TEST(SweepTranslate, SeveralAtOnceEqualsOneAfterAnother) {
+    const Dimension tx = Dimension::named("tx"), ty = Dimension::named("ty"),
+                    tx2 = Dimension::named("tx2");
+    RandomSets random(97);
+    RandomSetOptions options;
+    options.flats = 20;
+    options.arithmetic = true;
+    const Set body = random.set({X, Y, Z}, options);
+    const Set once = sweepTranslate(body, {{X, tx}, {Y, ty}, {X, tx2}});
+    for (int k = 0; k < 300; ++k) {
+        const Point p = random.point({X, Y, Z, tx, ty, tx2});
+        Point inverted = p;
+        inverted.set(X, p[X] - p[tx] - p[tx2]);
+        inverted.set(Y, p[Y] - p[ty]);
+        expectSameSign(evaluate(body, inverted), evaluate(once, p));
+    }
+    EXPECT_THROW((void)sweepTranslate(body, {{X, Y}, {Y, tx}}), std::invalid_argument);
 }

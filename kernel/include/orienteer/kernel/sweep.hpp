@@ -21,6 +21,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace orienteer::kernel {
@@ -36,6 +37,11 @@ struct AxisRotation {
 /// The body moved by q = p[dof] along `spatial`: S(p, q) = B(p − q·e_spatial) (thesis §5.3.1).
 Set sweepTranslate(const Set& body, Dimension spatial, Dimension dof);
 
+/// Several translations in one rewrite: each spatial dimension moved by its DOF,
+/// S(p, q) = B(p − Σ q_i e_spatial(i)). A spatial dimension may appear more than once (its
+/// DOFs add); a DOF must not be a spatial dimension of the list.
+Set sweepTranslate(const Set& body, const std::vector<std::pair<Dimension, Dimension>>& spatialDof);
+
 /// The body rotated counter-clockwise by θ = p[theta] about the origin of the (x, y) plane:
 /// S(p, θ) = B(R(−θ) p). A flat n·p + d becomes (R(θ) n)·p + d, i.e.
 /// (A cos θ − B sin θ) x + (A sin θ + B cos θ) y + D (thesis §5.3.2, Figure 5.2).
@@ -49,5 +55,19 @@ Set sweepRotatePlane(const Set& body, Dimension x, Dimension y, Dimension theta)
 /// dimension is one of xyz.
 Set sweepRotateAxes(const Set& body, const std::array<Dimension, 3>& xyz,
                     const std::vector<AxisRotation>& rotations);
+
+/// One translate DOF of a pose: the coordinate `offset` moves the body along `axis`.
+struct AxisTranslation {
+    Axis axis;
+    Dimension offset;
+};
+
+/// The whole SPEC.md pose of a rigid body in two rewrites (rotation, then all translations):
+/// S(p, q) = B(R(q)ᵀ (p − t(q))), R = R_1 … R_k over `rotations` in order, t = Σ q_i e_axis(i)
+/// over `translations`. The same set as sweepRotateAxes followed by one sweepTranslate per
+/// translation, built with fewer rewrites.
+Set sweepPose(const Set& body, const std::array<Dimension, 3>& xyz,
+              const std::vector<AxisTranslation>& translations,
+              const std::vector<AxisRotation>& rotations);
 
 } // namespace orienteer::kernel
