@@ -1,9 +1,11 @@
 # Scene model, ground-truth interference, every mapmaker and map files. Uses the kernel only;
 # knows nothing of Qt or VTK.
+# qhull (reentrant C library) computes 3-D convex hulls of body pieces (convex_pieces.cpp).
+find_package(Qhull REQUIRED)
 file(GLOB ORIENTEER_MAPMAKERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(orienteer_mapmakers STATIC ${ORIENTEER_MAPMAKERS_SOURCES})
 add_library(orienteer::mapmakers ALIAS orienteer_mapmakers)
 target_include_directories(orienteer_mapmakers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orienteer_mapmakers
   PUBLIC orienteer::kernel nlohmann_json::nlohmann_json
-  PRIVATE fcl TBB::tbb orienteer_warnings)
+  PRIVATE fcl Qhull::qhull_r TBB::tbb orienteer_warnings)

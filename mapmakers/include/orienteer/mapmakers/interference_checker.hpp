@@ -46,8 +46,10 @@ class InterferenceChecker {
     InterferenceChecker(InterferenceChecker&&) noexcept;
     InterferenceChecker& operator=(InterferenceChecker&&) noexcept;
 
-    /// Prohibited: some pair's interiors overlap by more than the tolerance (penetration depth);
-    /// contact: some pair is within the tolerance of touching; safe otherwise. q must have
+    /// Prohibited: the interiors of some pair overlap by more than the tolerance (the overlap
+    /// contains a ball of that diameter; tested by GJK on the pieces eroded by tolerance/2, so
+    /// no EPA); contact: some pair is within the tolerance of touching (GJK distance); safe
+    /// otherwise. q must have
     /// Scene::dimension() values.
     Classification classify(const Configuration& q) const;
     /// classify() plus which pairs and how far.
