@@ -177,3 +177,15 @@ TEST(FirstHit, StartInsideMissAndSurfaceTolerance) {
     bad.surfaceTolerance = -1;
     EXPECT_THROW((void)firstHit(square, a, b, bad), std::invalid_argument);
 }
+
+TEST(FirstHit, ExitIsTheFirstHitOfTheComplement) {
+    const Dimension x = Dimension::named("x"), y = Dimension::named("y");
+    const Set disc = pow(Set::var(x), 2) + pow(Set::var(y), 2) - Set::constant(1.0);
+    const Point a{{x, -2}, {y, 0.6}}, b{{x, 2}, {y, 0.6}};
+    const auto entry = firstHit(disc, a, b, 1e-12);
+    ASSERT_TRUE(entry);
+    EXPECT_NEAR(entry->t, (2 - 0.8) / 4, 1e-11); // x = −0.8
+    const auto exit = firstHit(!disc, entry->point, b, 1e-12);
+    ASSERT_TRUE(exit);
+    EXPECT_NEAR(exit->point[x], 0.8, 1e-10);
+}

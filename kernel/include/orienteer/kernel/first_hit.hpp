@@ -59,6 +59,10 @@ class SegmentTracer {
     PointEvaluator points_;
 };
 
+/// Where the segment leaves an obstacle it is inside (thesis Figure 6.13: entry and exit of a
+/// path through a C-space obstacle) is the first hit of the complement, firstHit(!set, ...):
+/// the complement is non-AIR exactly where the set is not SOLID.
+///
 /// The first non-AIR point of the segment from a to b, or nothing when the whole segment is
 /// proven AIR. Dimensions neither point names are 0 along the segment (Point semantics).
 /// Throws std::invalid_argument for a tolerance that is not positive and finite.

@@ -11,7 +11,8 @@
 // +, −, sin or cos a flat's potential is kept exactly (as a positive multiple of a unit flat).
 // So the result always has the same sign as the original at every point — the same SOLID /
 // AIR / SURFACE membership at tolerance 0 — and its potential equals the original's wherever
-// the flat's value matters arithmetically.
+// the flat's value matters arithmetically. (A boolean that meets a constant operand simplifies
+// by membership, as Set's | and & always do: A ∪ AIR = A, A ∩ AIR = AIR, ...)
 #include "orienteer/kernel/dimension.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/set.hpp"
