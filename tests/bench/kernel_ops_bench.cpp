@@ -2,7 +2,7 @@
 // constraints of hundreds of flats, omnimodels of thousands).
 //   first_hit_*:   one segment query (SegmentTracer: tape compiled once; random segments
 //                  across [-1.5, 1.5]^6; tolerance 1e-9) on 10,000 flats in 6-D: a random CSG
-//                  tree (mostly AIR), and a union of 1,000 convex cells (an obstacle field).
+//                  tree (mostly AIR), and a union of 834 bounded convex cells (an obstacle field).
 //   first_hit_cold: the same through firstHit(Set, ...), compiling the tape per query.
 //   sweep_*:       sweeping a 1,000-flat 3-D body: Euler z-y-z rotation + 3 translations (a
 //                  full 6-DOF omnimodel) as four sweeps and as one sweepPose; plane rotation;
@@ -40,27 +40,29 @@ const Set& bigSet() {
     return s;
 }
 
-/// A C-space-obstacle-like set: the union of 1,000 convex cells of 10 flats each (10,000 flats)
-/// scattered through [-1, 1]^6, each cell bounded by random halfspaces 0.1–0.3 from its centre.
+/// A C-space-obstacle-like set: the union of 834 bounded convex cells (random parallelotopes:
+/// 6 random directions, a pair of faces 0.1–0.3 either side of the cell's centre on each), so
+/// 10,008 flats scattered through [-1, 1]^6.
 const Set& cells() {
     static const Set s = [] {
         RandomSets random(17);
         std::vector<Set> pieces;
-        for (int c = 0; c < 1000; ++c) {
+        for (int c = 0; c < 834; ++c) {
             const Point centre = random.point(dims6());
             std::vector<Set> faces;
-            for (int f = 0; f < 10; ++f) {
+            for (int f = 0; f < 6; ++f) {
                 std::vector<FlatTerm> normal;
-                double along = 0;
+                double along = 0, norm = 0;
                 for (Dimension d : dims6()) {
                     normal.push_back({d, random.uniform(-1, 1)});
                     along += normal.back().coefficient * centre[d];
+                    norm += normal.back().coefficient * normal.back().coefficient;
                 }
-                double norm = 0;
-                for (const FlatTerm& t : normal)
-                    norm += t.coefficient * t.coefficient;
-                faces.push_back(
-                    Set::flat(normal, -along - random.uniform(0.1, 0.3) * std::sqrt(norm)));
+                const double half = random.uniform(0.1, 0.3) * std::sqrt(norm);
+                faces.push_back(Set::flat(normal, -along - half)); // n·p ≤ n·c + h
+                for (FlatTerm& t : normal)
+                    t.coefficient = -t.coefficient;
+                faces.push_back(Set::flat(normal, along - half)); // n·p ≥ n·c − h
             }
             pieces.push_back(Set::intersect(faces));
         }
