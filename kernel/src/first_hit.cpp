@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -63,6 +64,10 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b) 
     // tolerance asks; a positive one compares values, so it needs exact pruning.
     const PruneMode mode = surface == 0.0 ? PruneMode::Membership : PruneMode::Exact;
     const Segment segment{a, b, namedBy(a, b)};
+    for (Dimension d : segment.dims)
+        if (!std::isfinite(a[d]) || !std::isfinite(b[d]))
+            throw std::invalid_argument("firstHit: non-finite coordinate in dimension '" +
+                                        d.name() + "'");
 
     auto hitAt = [&](double tLower, double t) {
         FirstHit hit;
@@ -98,7 +103,7 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b) 
             std::tie(range, tape) = intervals_.evalAndPrune(piece.tape, box, mode);
         else
             range = intervals_.eval(tape, box);
-        if (range.lo() > surface) continue;                    // proven AIR
+        if (range.lo() > surface) continue;                              // proven AIR
         if (range.hi() <= surface) return confirmed(piece.t0, piece.t0); // all SOLID / SURFACE
         if (piece.t1 - piece.t0 <= options_.tolerance) {
             for (double t : {piece.t0, 0.5 * (piece.t0 + piece.t1), piece.t1})

@@ -173,6 +173,10 @@ TEST(FirstHit, StartInsideMissAndSurfaceTolerance) {
     EXPECT_NEAR(graze->t, 1.98 / 6.0, 1e-9); // where the potential falls to 0.02 (x = −1.02)
 
     EXPECT_THROW((void)firstHit(square, a, b, 0.0), std::invalid_argument);
+    EXPECT_THROW((void)firstHit(square, a, Point{{x, NAN}, {y, 0}}), std::invalid_argument);
+    // A zero-length segment is a point test.
+    EXPECT_FALSE(firstHit(square, a, a));
+    ASSERT_TRUE(firstHit(square, Point{{x, 0.5}}, Point{{x, 0.5}}));
     FirstHitOptions bad;
     bad.surfaceTolerance = -1;
     EXPECT_THROW((void)firstHit(square, a, b, bad), std::invalid_argument);

@@ -65,7 +65,8 @@ class SegmentTracer {
 ///
 /// The first non-AIR point of the segment from a to b, or nothing when the whole segment is
 /// proven AIR. Dimensions neither point names are 0 along the segment (Point semantics).
-/// Throws std::invalid_argument for a tolerance that is not positive and finite.
+/// Throws std::invalid_argument for a tolerance that is not positive and finite, or a
+/// non-finite coordinate (naming its dimension).
 std::optional<FirstHit> firstHit(const Set& set, const Point& a, const Point& b,
                                  const FirstHitOptions& options = {});
 /// Shorthand: tolerance in t, surface tolerance 0.
