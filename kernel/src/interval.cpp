@@ -1,5 +1,7 @@
 #include "orienteer/kernel/interval.hpp"
 
+#include "rounding.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -21,20 +23,11 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// One ulp toward -inf / +inf (nextafter without the libm call); NaN widens to the whole line.
 double down(double x) {
-    if (std::isnan(x)) return -kInf;
-    if (x == -kInf) return x;
-    if (x == 0) return -std::numeric_limits<double>::denorm_min();
-    auto u = std::bit_cast<std::uint64_t>(x);
-    return std::bit_cast<double>(x > 0 ? u - 1 : u + 1);
+    return detail::roundDown(x);
 }
 double up(double x) {
-    if (std::isnan(x)) return kInf;
-    if (x == kInf) return x;
-    if (x == 0) return std::numeric_limits<double>::denorm_min();
-    auto u = std::bit_cast<std::uint64_t>(x);
-    return std::bit_cast<double>(x > 0 ? u + 1 : u - 1);
+    return detail::roundUp(x);
 }
 double down(double x, int ulps) {
     for (int i = 0; i < ulps; ++i)

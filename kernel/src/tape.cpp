@@ -1,6 +1,7 @@
 #include "orienteer/kernel/tape.hpp"
 
 #include "dag.hpp"
+#include "rounding.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -504,11 +505,21 @@ std::vector<double> BatchEvaluator::eval(const Tape& t, std::span<const Point> p
 namespace {
 enum Choice : std::uint8_t { Keep, KeepA, KeepB, ConstSolid, ConstAir };
 
+// Σ coefficient·x + offset over a box, bit-identical to acc + Interval(c) * x term by term
+// (operator* with a point factor reduces to these two products), without the general cases.
 Interval flatRange(const Tape::Clause& c, const Tape::Term* terms, const Interval* x) {
-    Interval acc(c.imm);
-    for (std::uint32_t i = c.a, e = c.a + c.b; i < e; ++i)
-        acc = acc + Interval(terms[i].coefficient) * x[terms[i].row];
-    return acc;
+    double lo = c.imm, hi = c.imm;
+    for (std::uint32_t i = c.a, e = c.a + c.b; i < e; ++i) {
+        const double w = terms[i].coefficient;
+        const Interval& v = x[terms[i].row];
+        if (v.isEmpty()) return Interval::empty();
+        double pl = w >= 0 ? w * v.lo() : w * v.hi(), ph = w >= 0 ? w * v.hi() : w * v.lo();
+        if (pl != pl) pl = 0; // 0 · inf, as in operator*
+        if (ph != ph) ph = 0;
+        lo = detail::roundDown(lo + detail::roundDown(pl));
+        hi = detail::roundUp(hi + detail::roundUp(ph));
+    }
+    return Interval(lo, hi);
 }
 bool solid(const Interval& i) {
     return !i.isEmpty() && i.hi() < 0;

@@ -74,7 +74,7 @@ TEST(Model, DiscDivisionClassifiesLeavesCorrectly) {
 
 TEST(Model, PrunedLeavesAreShorterForObstacleSets) {
     RandomSets gen(8, testDimensions(3));
-    Set s = gen.obstacles(60, 6, 0.1);
+    Set s = gen.obstacles(60, 2, 0.1);
     Box root;
     for (Dimension d : gen.dims())
         root.set(d, Interval(-1.2, 1.2));
@@ -108,7 +108,7 @@ TEST(Model, PrunedLeavesAreShorterForObstacleSets) {
 
 TEST(Model, MembershipModePrunesFurtherAndKeepsClassification) {
     RandomSets gen(9, testDimensions(3));
-    Set s = gen.obstacles(60, 6, 0.1);
+    Set s = gen.obstacles(60, 2, 0.1);
     Box root;
     for (Dimension d : gen.dims())
         root.set(d, Interval(-1.2, 1.2));
@@ -186,7 +186,7 @@ TEST(Model, ProgressIsMonotoneAndReachesOne) {
 
 TEST(Model, SubtreesDivideOnOtherThreads) {
     RandomSets gen(10, testDimensions(3));
-    Set s = gen.obstacles(40, 6, 0.15);
+    Set s = gen.obstacles(40, 2, 0.15);
     Box root;
     for (Dimension d : gen.dims())
         root.set(d, Interval(-1.2, 1.2));

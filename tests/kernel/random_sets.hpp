@@ -81,15 +81,30 @@ class RandomSets {
         }
     }
 
-    /// C-space-obstacle-like set: a union of `blobs` small convex cells (intersections of
-    /// `facets` flats around a random centre in [-1,1]^n, inradius `radius`).
-    Set obstacles(int blobs, int facets, double radius) {
+    /// C-space-obstacle-like set: a union of `blobs` small bounded convex cells around random
+    /// centres in [-1,1]^n, each the intersection of 2n axis-aligned faces at distance
+    /// radius·[0.5,1.5] from its centre and `facets` more flats with random normals at the same
+    /// kind of distance (so 2n + facets flats a cell); the centres are appended to `centres`.
+    Set obstacles(int blobs, int facets, double radius, std::vector<Point>* centres = nullptr) {
         std::vector<Set> cells;
         for (int i = 0; i < blobs; ++i) {
             std::vector<double> centre;
             for (std::size_t k = 0; k < dims_.size(); ++k)
                 centre.push_back(uniform(-1, 1));
+            if (centres) {
+                Point c;
+                for (std::size_t k = 0; k < dims_.size(); ++k)
+                    c.set(dims_[k], centre[k]);
+                centres->push_back(c);
+            }
             std::vector<Set> faces;
+            for (std::size_t k = 0; k < dims_.size(); ++k) {
+                // ±(p_k - c_k) - r <= 0: bounded in every dimension
+                faces.push_back(
+                    Set::flat({{dims_[k], 1.0}}, -centre[k] - radius * uniform(0.5, 1.5)));
+                faces.push_back(
+                    Set::flat({{dims_[k], -1.0}}, centre[k] - radius * uniform(0.5, 1.5)));
+            }
             for (int f = 0; f < facets; ++f) {
                 std::vector<kernel::FlatTerm> terms;
                 double norm = 0, dot = 0;

@@ -150,7 +150,7 @@ TEST(Tape, MembershipPruningKeepsSignsInsideTheBox) {
 
 TEST(Tape, PruningShortensObstacleSetsOnSmallBoxes) {
     RandomSets gen(42, testDimensions(4));
-    Set s = gen.obstacles(200, 8, 0.08);
+    Set s = gen.obstacles(200, 4, 0.08);
     Tape t = Tape::compile(s);
     IntervalEvaluator ie;
     PointEvaluator full, pruned;
@@ -210,7 +210,7 @@ TEST(Tape, PrunesToConstantWhenTheBoxIsDecided) {
 
 TEST(Tape, EvaluatorsPerThreadShareOneTape) {
     RandomSets gen(5, testDimensions(3));
-    Set s = gen.obstacles(100, 6, 0.1);
+    Set s = gen.obstacles(100, 2, 0.1);
     Tape t = Tape::compile(s);
     std::vector<Point> pts;
     for (int i = 0; i < 200; ++i)
