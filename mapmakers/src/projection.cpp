@@ -146,6 +146,13 @@ class Engine {
     Verdict test(const Tape& t, const Box& b, Tape* pruned) {
         checkCancel();
         ++counts_.local();
+        // Pruning allocates a tape: only worth it when the box is divided further.
+        if (!pruned) {
+            const Interval range = evals_.local().eval(t, b);
+            return range.hi() < 0   ? Verdict::Solid
+                   : range.lo() > 0 ? Verdict::Air
+                                    : Verdict::Surface;
+        }
         auto [range, p] = evals_.local().evalAndPrune(t, b, PruneMode::Membership);
         if (range.hi() < 0) return Verdict::Solid;
         if (range.lo() > 0) return Verdict::Air;
@@ -197,11 +204,11 @@ class Engine {
     /// `rootPruned` receives the tape pruned to b itself when it is undecided.
     Classification wsClassify(const Tape& t, Box& b, Tape* rootPruned) {
         Tape pt;
-        const Verdict v = test(t, b, &pt);
+        const int k = splitDim(b, ws_, wsRes_);
+        const Verdict v = test(t, b, k >= 0 || rootPruned ? &pt : nullptr);
         if (v == Verdict::Solid) return Classification::Prohibited;
         if (v == Verdict::Air) return Classification::Safe;
         if (rootPruned) *rootPruned = pt;
-        const int k = splitDim(b, ws_, wsRes_);
         if (k < 0) return Classification::Contact;
         return wsChildren(pt, b, k,
                           [&](const Tape& ct, Box& cb) { return wsClassify(ct, cb, nullptr); });
@@ -234,7 +241,7 @@ class Engine {
         Tape pt;
         if (p.state == State::Possible) {
             if (p.tape.size() < t.size()) use = &p.tape;
-            const Verdict v = test(*use, b, &pt);
+            const Verdict v = test(*use, b, p.dim >= 0 || rootPruned ? &pt : nullptr);
             if (v == Verdict::Solid) return Classification::Prohibited;
             if (v == Verdict::Air) return Classification::Safe;
             if (rootPruned) *rootPruned = pt;
@@ -308,9 +315,9 @@ class Engine {
         } else {
             Classification c;
             if (m == ProjectionMethod::LCollDetBSD)
-                c = wsClassifyL(t, b, prediv_.front(), &next);
+                c = wsClassifyL(t, b, prediv_.front(), k >= 0 ? &next : nullptr);
             else
-                c = wsClassify(t, b, &next);
+                c = wsClassify(t, b, k >= 0 ? &next : nullptr);
             if (c != Classification::Contact || k < 0) return emit(kindOf(c), b);
         }
         const Dimension d = c_[static_cast<std::size_t>(k)];
@@ -356,15 +363,15 @@ class Engine {
             report(share(b, true));
             return known;
         }
+        double rw = 0, rc = 0;
+        const int kw = splitDim(b, ws_, wsRes_, &rw);
+        const int kc = splitDim(b, c_, cRes_, &rc);
         Tape pt;
-        const Verdict v = test(t, b, &pt); // step 1c
+        const Verdict v = test(t, b, kw >= 0 || kc >= 0 ? &pt : nullptr); // step 1c
         if (v != Verdict::Surface) {
             report(share(b, true));
             return v == Verdict::Solid ? leaf(Kind::Prohibited) : known;
         }
-        double rw = 0, rc = 0;
-        const int kw = splitDim(b, ws_, wsRes_, &rw);
-        const int kc = splitDim(b, c_, cRes_, &rc);
         if (kw < 0 && kc < 0) { // step 1d: the known map here is safe or contact
             report(share(b, true));
             return leaf(Kind::Contact);
