@@ -74,7 +74,8 @@ TEST(OmnimodelMap, ConservativeMethodsAgreeWithTheInterferenceChecker) {
             const auto map = buildOmnimodelMap(scene, method, o);
             std::mt19937_64 rng(23);
             int wrong = 0, safe = 0, prohibited = 0;
-            const int n = 10000 / 4;
+            // 10^5 ground-truth checks for one curved-body map, 2500 for the others.
+            const int n = &sc == &kCases[0] && method == "L-collDetBSD" ? 100000 : 2500;
             for (int i = 0; i < n; ++i) {
                 Configuration q;
                 for (const Dof& d : scene.dofs)

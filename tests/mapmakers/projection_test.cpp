@@ -142,12 +142,12 @@ TEST(Projection, ConservativeMethodsNeverGiveAWrongSafeOrProhibitedAnswer) {
         for (ProjectionMethod m : conservativeMethods()) {
             const auto map = build(c.om, m, 6, 2);
             EXPECT_TRUE(map->conservative());
-            const Agreement a = compare(*map, c, 10000, 7);
+            const Agreement a = compare(*map, c, 100000, 7);
             EXPECT_EQ(a.wrongSafe, 0) << c.name << " " << methodName(m);
             EXPECT_EQ(a.wrongProhibited, 0) << c.name << " " << methodName(m);
             // A map that says "contact" everywhere would pass the checks above: demand content.
-            EXPECT_GT(a.safe, 1000) << c.name << " " << methodName(m);
-            EXPECT_GT(a.prohibited, 300) << c.name << " " << methodName(m);
+            EXPECT_GT(a.safe, 10000) << c.name << " " << methodName(m);
+            EXPECT_GT(a.prohibited, 3000) << c.name << " " << methodName(m);
         }
     }
 }
