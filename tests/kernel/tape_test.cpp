@@ -99,7 +99,9 @@ TEST(Tape, IntervalContainsEverySampledValue) {
         for (int b = 0; b < 10; ++b) {
             Box box = gen.box(b < 5 ? 0.05 : 1.0);
             Interval range = ie.eval(t, box);
-            EXPECT_EQ(range.isEmpty(), evaluate(s, box).isEmpty());
+            Interval direct = evaluate(s, box);
+            EXPECT_TRUE(range == direct || (range.isEmpty() && direct.isEmpty()))
+                << range << " vs direct " << direct;
             for (int k = 0; k < 40; ++k) {
                 double v = pe.eval(t, gen.pointIn(box));
                 if (std::isnan(v)) continue; // e.g. 0/0: no value to contain
@@ -276,4 +278,30 @@ TEST(Tape, RepeatedPruningInNestedBoxesKeepsSigns) {
             }
         }
     });
+}
+
+TEST(Tape, OneHundredThirtyDimensionsThroughEveryEvaluator) {
+    RandomSets gen(130, testDimensions(130));
+    Set s = gen.obstacles(30, 3, 0.4);
+    EXPECT_EQ(s.dimensions().size(), 130u);
+    Tape t = Tape::compile(s);
+    EXPECT_EQ(t.inputs().size(), 130u);
+    std::vector<Point> pts;
+    for (int i = 0; i < 300; ++i)
+        pts.push_back(gen.point(1.0));
+    std::vector<double> batch = BatchEvaluator().eval(t, pts);
+    PointEvaluator pe(t);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        EXPECT_EQ(batch[i], evaluate(s, pts[i]));
+        EXPECT_EQ(pe.eval(pts[i]), batch[i]);
+    }
+    Box box = gen.box(0.1);
+    auto [range, pruned] = IntervalEvaluator().evalAndPrune(t, box);
+    EXPECT_LT(pruned.size(), t.size());
+    for (int k = 0; k < 50; ++k) {
+        Point p = gen.pointIn(box);
+        double v = pe.eval(p);
+        EXPECT_TRUE(range.contains(v));
+        EXPECT_EQ(PointEvaluator(pruned).eval(p), v);
+    }
 }
