@@ -80,6 +80,10 @@ void flatten(const CellPtr& c, std::vector<CellTree::Node>& out) {
 
 enum class Verdict { Air, Solid, Surface };
 
+/// Tapes shorter than this are evaluated as they are (measured on the Appendix B spheres:
+/// pruning a ~20-clause tape costs more than evaluating it unpruned below).
+constexpr std::size_t kPruneMinClauses = 32;
+
 // ---------------------------------------------------------------------------------------------
 // The predivModel of L-collDetBSD (§5.10.1): the workspace divided once over the whole C-space.
 struct PredivNode {
@@ -146,9 +150,11 @@ class Engine {
     Verdict test(const Tape& t, const Box& b, Tape* pruned) {
         checkCancel();
         ++counts_.local();
-        // Pruning allocates a tape: only worth it when the box is divided further.
-        if (!pruned) {
+        // Pruning builds a new tape: worth it only when the box is divided further and the
+        // tape is long enough for the shorter tape to repay the building.
+        if (!pruned || t.size() < kPruneMinClauses) {
             const Interval range = evals_.local().eval(t, b);
+            if (pruned) *pruned = t;
             return range.hi() < 0   ? Verdict::Solid
                    : range.lo() > 0 ? Verdict::Air
                                     : Verdict::Surface;
@@ -203,7 +209,7 @@ class Engine {
     /// Classifies the C-box of b by dividing b's workspace dimensions (b is restored on exit).
     /// `rootPruned` receives the tape pruned to b itself when it is undecided.
     Classification wsClassify(const Tape& t, Box& b, Tape* rootPruned) {
-        Tape pt;
+        Tape pt = t; // a copy shares the tape; a default Tape would build one
         const int k = splitDim(b, ws_, wsRes_);
         const Verdict v = test(t, b, k >= 0 || rootPruned ? &pt : nullptr);
         if (v == Verdict::Solid) return Classification::Prohibited;
@@ -238,7 +244,7 @@ class Engine {
         using State = PredivNode::State;
         if (p.state == State::Free) return Classification::Safe;
         const Tape* use = &t;
-        Tape pt;
+        Tape pt = t; // a copy shares the tape; a default Tape would build one
         if (p.state == State::Possible) {
             if (p.tape.size() < t.size()) use = &p.tape;
             const Verdict v = test(*use, b, p.dim >= 0 || rootPruned ? &pt : nullptr);
@@ -268,7 +274,7 @@ class Engine {
         using State = PredivNode::State;
         const auto i = static_cast<std::int32_t>(prediv_.size());
         prediv_.emplace_back();
-        Tape pt;
+        Tape pt = t; // a copy shares the tape; a default Tape would build one
         const Verdict v = test(t, b, &pt);
         if (v == Verdict::Air) {
             prediv_[i].state = State::Free;
@@ -366,7 +372,7 @@ class Engine {
         double rw = 0, rc = 0;
         const int kw = splitDim(b, ws_, wsRes_, &rw);
         const int kc = splitDim(b, c_, cRes_, &rc);
-        Tape pt;
+        Tape pt = t; // a copy shares the tape; a default Tape would build one
         const Verdict v = test(t, b, kw >= 0 || kc >= 0 ? &pt : nullptr); // step 1c
         if (v != Verdict::Surface) {
             report(share(b, true));

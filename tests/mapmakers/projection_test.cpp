@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -87,6 +88,31 @@ Case rotatingRect(double hx, double hy, double R, double cy, double L) {
             }};
 }
 
+/// A nomad disc (radius r) translating over [-L, L]² among five obstacle discs: a tape long
+/// enough that the engine prunes it as it divides.
+Case discField(double r, double L) {
+    const Dimension qx = Dimension::named("disc.x"), qy = Dimension::named("disc.y");
+    Set nomad = orienteer::kernel::sweepTranslate(disc(0, 0, r), X, qx);
+    nomad = orienteer::kernel::sweepTranslate(nomad, Y, qy);
+    const std::vector<std::array<double, 3>> obstacles = {
+        {0, 0, 1.5}, {4, 3, 1}, {-4, 2.5, 2}, {3.5, -4, 1.2}, {-3, -4.5, 0.8}};
+    std::vector<Set> parts;
+    for (const auto& o : obstacles)
+        parts.push_back(disc(o[0], o[1], o[2]));
+    Box ws{{X, Interval(-L, L)}, {Y, Interval(-L, L)}};
+    std::vector<OmniDof> dofs = {{"disc.x", qx, DofType::Translate, -L, L},
+                                 {"disc.y", qy, DofType::Translate, -L, L}};
+    Omnimodel om({X, Y}, ws, dofs, nomad & Set::unite(parts));
+    return {"disc field", std::move(om), [=](const std::vector<double>& q) {
+                double d = 1e300;
+                for (const auto& o : obstacles)
+                    d = std::min(d, std::hypot(q[0] - o[0], q[1] - o[1]) - (o[2] + r));
+                return std::abs(d) < 1e-9 ? Classification::Contact
+                       : d < 0            ? Classification::Prohibited
+                                          : Classification::Safe;
+            }};
+}
+
 std::vector<ProjectionMethod> conservativeMethods() {
     return {ProjectionMethod::CollDetBox, ProjectionMethod::CollDetBSD,
             ProjectionMethod::IsotropicBSD, ProjectionMethod::LCollDetBSD};
@@ -132,6 +158,7 @@ std::vector<Case> cases() {
     std::vector<Case> v;
     v.push_back(discs(2.0, 1.5, 0.3, -0.2, 8.0));
     v.push_back(rotatingRect(3.0, 0.5, 1.0, 1.7, 6.0));
+    v.push_back(discField(0.7, 7.0));
     return v;
 }
 
