@@ -35,7 +35,7 @@ double area(const Box& b) {
 TEST(Model, DiscDivisionClassifiesLeavesCorrectly) {
     Set s = disc(0.7);
     Box root{{X(), {-1, 1}}, {Y(), {-1, 1}}};
-    Model m(root, std::span<const Set>(&s, 1));
+    Model m(root, s);
     double solidArea = 0, surfaceArea = 0, fraction = 0;
     std::size_t leaves = 0;
     RandomSets gen(11, {X(), Y()});

@@ -41,10 +41,15 @@ class Model {
     Model(Box box, std::span<const Set> sets, PruneMode mode = PruneMode::Exact);
     /// Prunes each tape to box.
     Model(Box box, std::span<const Tape> tapes, PruneMode mode = PruneMode::Exact);
+    /// One set.
+    Model(Box box, const Set& set, PruneMode mode = PruneMode::Exact)
+        : Model(std::move(box), std::span<const Set>(&set, 1), mode) {}
 
     const Box& box() const { return box_; }
-    std::span<const Tape> tapes() const { return tapes_; }       ///< pruned to box()
-    std::span<const Interval> ranges() const { return ranges_; } ///< each set's range over box()
+    std::span<const Tape> tapes() const { return tapes_; } ///< pruned to box()
+    /// Each set's range over box(). In PruneMode::Membership a range is that of the pruned,
+    /// sign-equivalent tape ([-1,-1] / [1,1] once decided), so only its sign is meaningful.
+    std::span<const Interval> ranges() const { return ranges_; }
     /// SOLID / AIR when the range proves it, else SURFACE (thesis §3.2.9).
     Membership membership(std::size_t set) const;
     /// True when some set's range crosses zero (may contain surface).
