@@ -105,8 +105,9 @@ struct TapeBuilder {
     std::vector<Tape::Clause> clauses;
     std::vector<Tape::Term> terms;
     std::vector<Dimension> inputs;
-    std::unordered_map<std::uint32_t, std::uint32_t> rowOf; // dimension index → row
-    std::unordered_map<std::uint64_t, std::uint32_t> constants;
+    std::unordered_map<std::uint32_t, std::uint32_t> rowOf;         // dimension index → row
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> constants; // value bits → clause
+    std::vector<std::uint32_t> rowFrom; // pruning: old tape's row → row here (kNone: not yet)
 
     std::uint32_t row(Dimension d) {
         auto [it, inserted] = rowOf.emplace(d.index(), static_cast<std::uint32_t>(inputs.size()));
@@ -118,14 +119,24 @@ struct TapeBuilder {
         return static_cast<std::uint32_t>(clauses.size() - 1);
     }
     std::uint32_t constant(double v) {
-        auto [it, inserted] = constants.emplace(std::bit_cast<std::uint64_t>(v), 0);
-        if (inserted) {
-            Tape::Clause c{};
-            c.op = Op::Constant;
-            c.imm = v;
-            it->second = push(c);
+        // Tapes hold few distinct constants: a linear search beats hashing here.
+        const auto bits = std::bit_cast<std::uint64_t>(v);
+        for (const auto& [b, k] : constants)
+            if (b == bits) return k;
+        Tape::Clause c{};
+        c.op = Op::Constant;
+        c.imm = v;
+        std::uint32_t k = push(c);
+        constants.emplace_back(bits, k);
+        return k;
+    }
+    std::uint32_t rowFromOld(std::uint32_t oldRow, std::span<const Dimension> oldInputs) {
+        if (rowFrom.empty()) rowFrom.assign(oldInputs.size(), kNone);
+        if (rowFrom[oldRow] == kNone) {
+            rowFrom[oldRow] = static_cast<std::uint32_t>(inputs.size());
+            inputs.push_back(oldInputs[oldRow]);
         }
-        return it->second;
+        return rowFrom[oldRow];
     }
     bool isConst(std::uint32_t k) const { return clauses[k].op == Op::Constant; }
 
@@ -204,7 +215,10 @@ struct TapeBuilder {
     }
 };
 
-Tape::Tape() : Tape(TapeBuilder{}.finish()) {}
+Tape::Tape() {
+    static const Tape zero = TapeBuilder{}.finish(); // shared: default tapes cost nothing
+    data_ = zero.data_;
+}
 
 Tape Tape::compile(const Set& s) {
     TapeBuilder builder;
@@ -681,13 +695,14 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
             map[k] = builder.constant(c.imm);
             continue;
         case Op::Var:
-            nc.a = builder.row(inputs[c.a]);
+            nc.a = builder.rowFromOld(c.a, inputs);
             break;
         case Op::Flat:
             nc.a = static_cast<std::uint32_t>(builder.terms.size());
             nc.b = c.b;
             for (std::uint32_t i = c.a; i < c.a + c.b; ++i)
-                builder.terms.push_back({builder.row(inputs[terms[i].row]), terms[i].coefficient});
+                builder.terms.push_back(
+                    {builder.rowFromOld(terms[i].row, inputs), terms[i].coefficient});
             break;
         default: {
             nc.a = map[c.a];

@@ -163,6 +163,37 @@ BENCHMARK(BM_EvalAndPrune<PruneMode::Membership>)
     ->Arg(8)
     ->Unit(benchmark::kMicrosecond);
 
+// Pruning overhead on a small tape (one cell: 14 flats, 27 clauses) over boxes crossing it.
+template <bool prune> void BM_SmallTape(benchmark::State& state) {
+    RandomSets gen(7, testDimensions(6));
+    std::vector<Point> centres;
+    Tape tape = Tape::compile(gen.obstacles(1, 2, 0.4, &centres));
+    std::vector<Box> boxes;
+    for (int i = 0; i < 64; ++i) {
+        Box b;
+        for (Dimension d : gen.dims()) {
+            double c = centres[0][d] + gen.uniform(-0.4, 0.4);
+            b.set(d, Interval(c - 0.05, c + 0.05));
+        }
+        boxes.push_back(b);
+    }
+    IntervalEvaluator ie;
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const Box& b = boxes[i++ % boxes.size()];
+        if constexpr (prune) {
+            auto r = ie.evalAndPrune(tape, b);
+            benchmark::DoNotOptimize(r);
+        } else {
+            Interval r = ie.eval(tape, b);
+            benchmark::DoNotOptimize(r);
+        }
+    }
+    state.counters["clauses"] = double(tape.size());
+}
+BENCHMARK(BM_SmallTape<false>);
+BENCHMARK(BM_SmallTape<true>);
+
 void BM_PrunedPointEvaluator(benchmark::State& state) {
     // Point evaluation on the tape pruned to a 1/64 box on the surface, at points inside it.
     Fixture& f = fixture();
