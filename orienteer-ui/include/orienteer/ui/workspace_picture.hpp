@@ -1,0 +1,47 @@
+#pragma once
+// The workspace drawn with VTK: the workspace box, the obstacles (clipped to it, SPEC §1) and
+// every moving body posed at a configuration. Polytopes are exact meshes of their convex pieces
+// (DESIGN.md "Rendering"); balls are fine polygons / spheres. 2-D scenes are seen from +z with a
+// parallel camera and flat colours; 3-D scenes from an oblique perspective, lit.
+#include "orienteer/mapmakers/configuration.hpp"
+#include "orienteer/mapmakers/scene.hpp"
+
+#include <QColor>
+#include <QSize>
+
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+class vtkActor;
+class vtkRenderer;
+
+namespace orienteer::ui {
+
+class WorkspacePicture {
+  public:
+    /// Adds the scene's actors to `renderer` (which must outlive this object) and poses the
+    /// bodies at the scene's initial configuration. Throws mapmakers::PieceError for shapes that
+    /// have no convex pieces.
+    WorkspacePicture(const mapmakers::Scene& scene, vtkRenderer* renderer);
+
+    /// Moves every moving body to its pose at q (q must have Scene::dimension() values).
+    void pose(const mapmakers::Configuration& q);
+
+    /// Points the camera so the whole workspace box fits an image of `size`.
+    void frame(QSize size);
+
+    /// Colours as drawn (2-D scenes show them exactly; 3-D ones shade them).
+    static QColor backgroundColour();
+    static QColor workspaceColour();
+    static QColor obstacleColour();
+    /// The colour of the `owner`-th nomad or manipulator (nomads first, file order).
+    static QColor bodyColour(std::size_t owner);
+
+  private:
+    mapmakers::Scene scene_;
+    vtkRenderer* renderer_;
+    std::vector<vtkSmartPointer<vtkActor>> moving_; ///< parallel to Scene::movingBodies()
+};
+
+} // namespace orienteer::ui
