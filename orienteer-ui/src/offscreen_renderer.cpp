@@ -136,13 +136,19 @@ OffscreenRenderer::OffscreenRenderer(QSize size) : size_(size) {
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
-    {
-        CurrentScope scope(*this);
-        // Frees VTK's GL objects in this renderer's own context.
-        window_->Finalize();
+    auto release = [this] {
         window_->RemoveObserver(observer_);
         renderer_ = nullptr;
         window_ = nullptr;
+    };
+    try {
+        CurrentScope scope(*this);
+        // Frees VTK's GL objects in this renderer's own context, then restores the previous one.
+        window_->Finalize();
+        release();
+    } catch (const RenderError&) {
+        // The context could not be made current: its GL objects die with it below.
+        release();
     }
     OSMesaDestroyContext(context_);
 }
