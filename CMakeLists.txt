@@ -6,6 +6,7 @@ project(Orienteer VERSION 0.1.0 LANGUAGES C CXX
 option(ORIENTEER_BUILD_UI "Build the Qt/VTK application and its library" ON)
 option(ORIENTEER_BUILD_TESTS "Build the test suite" ON)
 option(ORIENTEER_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
+option(ORIENTEER_FUZZ "Build the libFuzzer harnesses in tests/fuzz (needs clang)" OFF)
 option(ORIENTEER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

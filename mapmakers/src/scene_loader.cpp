@@ -25,6 +25,8 @@ std::string describe(const json& j) {
     return s;
 }
 
+constexpr long kMaxShapeDepth = 100;
+
 class Loader {
   public:
     explicit Loader(std::string file) : file_(std::move(file)) {}
@@ -122,11 +124,18 @@ class Loader {
 
     // --- shapes -----------------------------------------------------------------------------
     Shape shape(const json& j, const std::string& path, int dims) const {
+        // Every later stage recurses over the tree; a bound keeps hostile files from exhausting
+        // the stack.
+        if (std::count(path.begin(), path.end(), '.') > kMaxShapeDepth)
+            fail(path,
+                 "shape nested too deeply (at most " + std::to_string(kMaxShapeDepth) + " levels)");
         if (!j.is_object() || j.size() != 1)
             fail(path, "expected a shape: an object with exactly one of hull, box, polygon, "
                        "halfspace, ball, union, intersection, difference, transform; got " +
                            describe(j));
-        const auto& [key, value] = *j.items().begin();
+        // j.begin() (not a structured binding of items().begin(), whose proxy is a temporary).
+        const std::string key = j.begin().key();
+        const json& value = j.begin().value();
         const std::string p = join(path, key);
         Shape s;
         if (key == "hull") {
@@ -275,7 +284,9 @@ class Loader {
         if (!j) return values;
         if (!j->is_object())
             fail(path, "expected an object of DOF name → value, got " + describe(*j));
-        for (const auto& [key, value] : j->items()) {
+        for (const auto& item : j->items()) {
+            const std::string key = item.key();
+            const json& value = item.value();
             const std::string pk = join(path, key);
             auto it =
                 std::find_if(dofs.begin(), dofs.end(), [&](const Dof& d) { return d.name == key; });

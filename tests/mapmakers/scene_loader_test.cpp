@@ -390,3 +390,10 @@ TEST(Configuration, ErrorsNameTheToken) {
               "empty item in configuration 'a.x=0,,b.x=0' (expected NAME=VALUE, ...)");
     EXPECT_EQ(err("a.x=1,b.x=-1,b.y=+0.5"), "(no error)");
 }
+
+TEST(SceneLoader, HostileNestingIsRefusedNotACrash) {
+    std::string deep = R"({"box":[[0,1],[0,1]]})";
+    for (int i = 0; i < 5000; ++i)
+        deep = R"({"union":[)" + deep + "]}";
+    EXPECT_ERROR(withShape(deep), "shape nested too deeply");
+}
