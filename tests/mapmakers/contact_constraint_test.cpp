@@ -4,6 +4,7 @@
 
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/point.hpp"
+#include "orienteer/kernel/tape.hpp"
 
 #include "util/polytope_oracle.hpp"
 
@@ -56,6 +57,7 @@ struct Agreement {
 Agreement compare(const ConvexPiece& obstacle, const ConvexPiece& nomad, const NomadMotion& m,
                   int samples, unsigned seed) {
     const kernel::Set set = convexPairObstacle(obstacle, nomad, m);
+    kernel::PointEvaluator eval(kernel::Tape::compile(set));
     std::mt19937 rng(seed);
     Agreement a;
     for (int s = 0; s < samples; ++s) {
@@ -68,7 +70,7 @@ Agreement compare(const ConvexPiece& obstacle, const ConvexPiece& nomad, const N
         }
         const double truth =
             posedSeparation(obstacle, nomad, poseTranslation(m, q), poseRotation(m, q));
-        const double v = kernel::evaluate(set, p);
+        const double v = eval.eval(p);
         ++a.samples;
         if (truth < 0) ++a.prohibited;
         if ((truth < 0) != (v < 0)) {
