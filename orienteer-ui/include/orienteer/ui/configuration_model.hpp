@@ -1,0 +1,96 @@
+#pragma once
+// The current configuration of the Orienteer window and the two modes of thesis ch. 4:
+// membership test (every configuration is classified) and act solid (a move is carried out only
+// if allowed). Beyond the thesis (§9.6.1) act solid traces the whole straight step from the
+// current to the requested configuration with CSpaceMap::trace, so a thin wall cannot be jumped:
+// the bodies stop at the first contact.
+//
+// Classification source: the loaded map when there is one, otherwise the FCL interference test
+// of the scene (InterferenceChecker). Act solid needs an exact trace, so it needs a map.
+#include "orienteer/mapmakers/classification.hpp"
+#include "orienteer/mapmakers/configuration.hpp"
+#include "orienteer/mapmakers/cspace_map.hpp"
+#include "orienteer/mapmakers/interference_checker.hpp"
+#include "orienteer/mapmakers/scene.hpp"
+
+#include <QObject>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace orienteer::ui {
+
+/// What became of a requested move.
+struct MoveOutcome {
+    enum class Kind {
+        Moved,   ///< the whole step was carried out
+        Stopped, ///< act solid: stopped at the first contact, fraction `t` of the step
+        Refused  ///< act solid: not one bit of the step is allowed
+    } kind = Kind::Moved;
+    double t = 1; ///< fraction of the step carried out
+};
+
+class ConfigurationModel : public QObject {
+    Q_OBJECT
+  public:
+    /// Starts at the scene's initial configuration, act solid off, no map. The checker is built
+    /// here; when the scene has geometry FCL cannot take, classification needs a map
+    /// (checkerError() says why).
+    explicit ConfigurationModel(mapmakers::Scene scene, QObject* parent = nullptr);
+    ~ConfigurationModel() override;
+
+    const mapmakers::Scene& scene() const { return scene_; }
+    const mapmakers::Configuration& configuration() const { return q_; }
+    mapmakers::Classification classification() const { return classification_; }
+    /// The checker's report at the current configuration (which pairs collide); nullopt
+    /// without a checker.
+    const std::optional<mapmakers::CheckReport>& report() const { return report_; }
+    /// "map <method>", or "direct interference test — no map".
+    std::string classificationSource() const;
+    const std::string& checkerError() const { return checkerError_; }
+
+    /// Replaces the map (nullptr: none). Its DOF count must be the scene's
+    /// (std::invalid_argument otherwise). Turns act solid off when the map goes away.
+    void setMap(std::shared_ptr<const mapmakers::CSpaceMap> map);
+    const std::shared_ptr<const mapmakers::CSpaceMap>& map() const { return map_; }
+
+    bool actSolidAvailable() const { return map_ != nullptr; }
+    bool actSolid() const { return actSolid_; }
+    /// Ignored (stays off) without a map.
+    void setActSolid(bool on);
+
+    /// Moves towards `to` (clamped into the DOF ranges). With act solid on, the straight step
+    /// is traced through the map: a safe step is carried out whole; a step that meets an
+    /// obstacle stops at its first contact; a step from a contact configuration that enters an
+    /// obstacle at once is refused. From a prohibited configuration (act solid switched on
+    /// inside an obstacle) only a move whose target is not prohibited is carried out.
+    MoveOutcome requestMove(const mapmakers::Configuration& to);
+    /// requestMove to the scene's initial configuration.
+    MoveOutcome reset();
+
+    /// Classifies q with the current source (map, else checker). Throws std::runtime_error when
+    /// there is neither.
+    mapmakers::Classification classify(const mapmakers::Configuration& q) const;
+
+  signals:
+    void configurationChanged();
+    void mapChanged();
+    void actSolidChanged(bool on);
+
+  private:
+    mapmakers::Configuration clamped(const mapmakers::Configuration& q) const;
+    void moveTo(const mapmakers::Configuration& q);
+    MoveOutcome solidMove(const mapmakers::Configuration& to);
+
+    mapmakers::Scene scene_;
+    std::unique_ptr<mapmakers::InterferenceChecker> checker_;
+    std::string checkerError_;
+    std::shared_ptr<const mapmakers::CSpaceMap> map_;
+    bool actSolid_ = false;
+    mapmakers::Configuration q_;
+    mapmakers::Classification classification_ = mapmakers::Classification::Safe;
+    std::optional<mapmakers::CheckReport> report_;
+};
+
+} // namespace orienteer::ui

@@ -1,0 +1,85 @@
+#pragma once
+// The DOF controller panel of thesis ch. 4: a group per nomad and manipulator, a row per DOF
+// with a slider and a spin box over the DOF's range. Translations are in scene units;
+// rotations are shown in degrees (the configuration itself is in radians, SPEC §1).
+//
+// Modes: absolute (slider / spin box set the value) and relative step (−/+ buttons move by the
+// step size). In both, the keyboard nudges: Up/Down pick the DOF row, Left/Right step it by the
+// step size (PageUp/PageDown by ten steps). The panel only *requests* moves (moveRequested); the
+// owner decides (act solid) and shows the outcome with setConfiguration().
+#include "orienteer/mapmakers/configuration.hpp"
+#include "orienteer/mapmakers/scene.hpp"
+
+#include <QWidget>
+
+#include <vector>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+
+namespace orienteer::ui {
+
+class DofPanel : public QWidget {
+    Q_OBJECT
+  public:
+    enum class Mode { Absolute, RelativeStep };
+
+    explicit DofPanel(const mapmakers::Scene& scene, QWidget* parent = nullptr);
+
+    /// Shows q (no moveRequested is emitted).
+    void setConfiguration(const mapmakers::Configuration& q);
+    const mapmakers::Configuration& configuration() const { return q_; }
+
+    void setMode(Mode mode);
+    Mode mode() const { return mode_; }
+    /// Step sizes of the relative mode: scene units for translations, degrees for rotations.
+    void setSteps(double translate, double rotateDegrees);
+    double translateStep() const;
+    double rotateStepDegrees() const;
+    /// The row Left/Right nudge.
+    void setCurrentDof(std::size_t dof);
+    std::size_t currentDof() const { return current_; }
+
+    /// Steps DOF `dof` by `steps` step sizes (requests the move).
+    void nudge(std::size_t dof, double steps);
+
+    QSlider* slider(std::size_t dof) const { return rows_[dof].slider; }
+    QDoubleSpinBox* spinBox(std::size_t dof) const { return rows_[dof].spin; }
+    static constexpr int kSliderTicks = 1000;
+
+  signals:
+    void moveRequested(const mapmakers::Configuration& q);
+    void resetRequested();
+
+  protected:
+    void keyPressEvent(QKeyEvent* event) override;
+
+  private:
+    struct Row {
+        QSlider* slider = nullptr;
+        QDoubleSpinBox* spin = nullptr;
+        QPushButton* minus = nullptr;
+        QPushButton* plus = nullptr;
+        QLabel* name = nullptr;
+    };
+    /// Value shown for a DOF value (degrees for rotations) and back.
+    double shown(std::size_t dof, double value) const;
+    double internal(std::size_t dof, double shownValue) const;
+    int tick(std::size_t dof, double value) const;
+    void request(std::size_t dof, double value);
+    void refreshRows();
+
+    mapmakers::Scene scene_;
+    mapmakers::Configuration q_;
+    std::vector<Row> rows_;
+    Mode mode_ = Mode::Absolute;
+    std::size_t current_ = 0;
+    QComboBox* modeBox_ = nullptr;
+    QDoubleSpinBox* translateStep_ = nullptr;
+    QDoubleSpinBox* rotateStep_ = nullptr;
+};
+
+} // namespace orienteer::ui

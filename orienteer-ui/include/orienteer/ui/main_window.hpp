@@ -1,0 +1,112 @@
+#pragma once
+// The Orienteer main window (thesis ch. 4, §9.6.1): workspace view in the centre, the DOF
+// controller panel docked at the side, the C-space slice view docked below it, the membership-test
+// indicator and the act-solid toggle in the tool bar; scene and map files from the File menu
+// (dialog, recent files, command line); map building on a worker thread with a progress bar and
+// Cancel in the status bar.
+//
+// Bad files never crash the window: the error is shown in a message box (and kept in
+// lastError(); on Qt's offscreen platform there is no box to click, so only lastError()).
+// QSettings keeps the layout, the recent scenes and the DOF panel's mode and steps.
+#include "orienteer/mapmakers/cspace_map.hpp"
+#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/ui/map_build_job.hpp"
+
+#include <QMainWindow>
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+
+namespace orienteer::ui {
+
+class ClassificationIndicator;
+class CSpaceSliceView;
+class ConfigurationModel;
+class DofPanel;
+class WorkspaceView;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+  public:
+    /// `useSettings` false: neither read nor write QSettings (headless screenshots, tests).
+    explicit MainWindow(bool useSettings = true, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Loads and shows a scene file. Throws mapmakers::SceneError, RenderError, PieceError;
+    /// the window keeps its previous scene then.
+    void openScene(const QString& path);
+    void setScene(const mapmakers::Scene& scene);
+    /// Loads a map file of the current scene (its hash must match). Throws MapFileError,
+    /// std::invalid_argument, std::logic_error when no scene is open.
+    void openMap(const QString& path);
+    void setMap(std::shared_ptr<const mapmakers::CSpaceMap> map, const QString& origin);
+    /// Writes the current map (omnimodel and precise maps). Throws MapFileError,
+    /// std::logic_error when there is none or its kind cannot be saved.
+    void saveMap(const QString& path) const;
+    /// Starts building a map of the current scene on the worker thread; false when a build is
+    /// running or there is no scene.
+    bool startBuild(const MapBuildRequest& request);
+
+    /// The same actions with dialogs, reporting errors instead of throwing.
+    void openSceneDialog();
+    void openMapDialog();
+    void buildMapDialog();
+    void saveMapDialog();
+    /// Shows a readable error (message box unless on the offscreen platform) and keeps it.
+    void reportError(const QString& title, const QString& message);
+
+    ConfigurationModel* model() const { return model_; }
+    WorkspaceView* workspaceView() const { return view_; }
+    DofPanel* dofPanel() const { return panel_; }
+    CSpaceSliceView* sliceView() const { return slice_; }
+    ClassificationIndicator* indicator() const { return indicator_; }
+    QAction* actSolidAction() const { return actSolid_; }
+    MapBuildJob* buildJob() const { return job_; }
+    QProgressBar* buildProgress() const { return progress_; }
+    QLabel* sourceLabel() const { return source_; }
+    const QString& lastError() const { return lastError_; }
+    QStringList recentScenes() const { return recent_; }
+
+  signals:
+    void buildEnded(const QString& outcome); ///< "finished", "cancelled" or the error
+
+  protected:
+    void closeEvent(QCloseEvent* event) override;
+
+  private:
+    void buildMenus();
+    void refresh();
+    void refreshActSolid();
+    void rememberScene(const QString& path);
+    void rebuildRecentMenu();
+    void saveSettings() const;
+
+    bool useSettings_;
+    ConfigurationModel* model_ = nullptr;
+    WorkspaceView* view_ = nullptr;
+    DofPanel* panel_ = nullptr;
+    CSpaceSliceView* slice_ = nullptr;
+    ClassificationIndicator* indicator_ = nullptr;
+    QLabel* source_ = nullptr;
+    QLabel* status_ = nullptr;
+    QAction* actSolid_ = nullptr;
+    QAction* saveMap_ = nullptr;
+    QAction* buildMap_ = nullptr;
+    QAction* openMap_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QPushButton* cancel_ = nullptr;
+    MapBuildJob* job_ = nullptr;
+    QString lastError_;
+    QStringList recent_;
+    QString sceneDir_;
+};
+
+} // namespace orienteer::ui

@@ -1,0 +1,40 @@
+#pragma once
+// The headless screenshot of SPEC §3: the main window with SCENE (and MAP) at CONFIG, rendered
+// off-screen at the requested size. Needs a QApplication (on the offscreen platform there is no
+// display to reach).
+#include "orienteer/mapmakers/classification.hpp"
+
+#include <QImage>
+#include <QRect>
+#include <QSize>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace orienteer::ui {
+
+/// Bad input for a screenshot (exit status 2): scene file, map file or configuration.
+class ScreenshotInputError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+struct WindowScreenshot {
+    QImage image;
+    mapmakers::Classification classification = mapmakers::Classification::Safe;
+    std::string source; ///< what classified it ("map analytic", "direct interference test ...")
+    QRect workspace;    ///< where the workspace view is in the image
+    QRect indicator;    ///< where the classification indicator is (empty: not shown)
+};
+
+/// Opens the scene (and map) in a MainWindow that reads no settings, moves to `config` (act
+/// solid off: the configuration asked for is the one shown), lays the window out at `size`
+/// and grabs it. A size smaller than the window's controls allow gives the workspace view alone
+/// at that size (indicator then empty). Throws ScreenshotInputError for a bad scene, map or configuration (the
+/// message names the file or token); RenderError / PieceError / std::runtime_error otherwise.
+WindowScreenshot screenshotMainWindow(const std::string& scenePath,
+                                      const std::optional<std::string>& mapPath,
+                                      const std::string& config, QSize size);
+
+} // namespace orienteer::ui

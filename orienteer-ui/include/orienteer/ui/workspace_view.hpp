@@ -1,0 +1,58 @@
+#pragma once
+// The workspace view of the Orienteer window: the scene at the current configuration, rendered
+// off-screen by VTK (DESIGN.md "Rendering") at the widget's size and shown 1:1. 2-D scenes are
+// seen top-down (drag pans, wheel zooms); 3-D scenes through an orbiting camera (drag orbits,
+// wheel zooms). Bodies that collide are outlined (CollisionHighlight).
+#include "orienteer/mapmakers/configuration.hpp"
+#include "orienteer/mapmakers/interference_checker.hpp"
+#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/ui/image_view.hpp"
+
+#include <QPoint>
+
+#include <memory>
+
+namespace orienteer::ui {
+
+class CollisionHighlight;
+class OffscreenRenderer;
+class WorkspacePicture;
+
+class WorkspaceView : public ImageView {
+    Q_OBJECT
+  public:
+    /// Throws RenderError (no OSMesa) and mapmakers::PieceError (undrawable shape).
+    explicit WorkspaceView(const mapmakers::Scene& scene, QWidget* parent = nullptr);
+    ~WorkspaceView() override;
+
+    /// Poses the bodies at q, outlines the colliding ones of `report` (may be null) and
+    /// renders.
+    void showConfiguration(const mapmakers::Configuration& q, const mapmakers::CheckReport* report);
+    /// The camera that frames the whole workspace box.
+    void resetView();
+    /// Renders at the widget's current size now (also done on resize).
+    void renderNow();
+
+    /// Camera moves, as the mouse does them: pan by a pixel offset (2-D) or orbit by it (3-D);
+    /// zoom by a factor (> 1 magnifies).
+    void dragBy(QPoint pixels);
+    void zoomBy(double factor);
+
+    const CollisionHighlight& highlight() const { return *highlight_; }
+
+  protected:
+    void resizeEvent(QResizeEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+  private:
+    mapmakers::Scene scene_;
+    std::unique_ptr<OffscreenRenderer> renderer_;
+    std::unique_ptr<WorkspacePicture> picture_;
+    std::unique_ptr<CollisionHighlight> highlight_;
+    QPoint lastMouse_;
+    bool userCamera_ = false; ///< panned / orbited / zoomed since the last resetView
+};
+
+} // namespace orienteer::ui

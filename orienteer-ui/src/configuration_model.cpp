@@ -1,0 +1,162 @@
+#include "orienteer/ui/configuration_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace orienteer::ui {
+
+namespace mm = orienteer::mapmakers;
+
+namespace {
+
+mm::Configuration along(const mm::Configuration& a, const mm::Configuration& b, double t) {
+    mm::Configuration q = a;
+    for (std::size_t i = 0; i < q.size(); ++i)
+        q[i] = a[i] + t * (b[i] - a[i]);
+    return q;
+}
+
+double distance(const mm::Configuration& a, const mm::Configuration& b) {
+    double sum = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        sum += (b[i] - a[i]) * (b[i] - a[i]);
+    return std::sqrt(sum);
+}
+
+} // namespace
+
+ConfigurationModel::ConfigurationModel(mm::Scene scene, QObject* parent)
+    : QObject(parent), scene_(std::move(scene)), q_(mm::initialConfiguration(scene_)) {
+    try {
+        checker_ = std::make_unique<mm::InterferenceChecker>(scene_);
+    } catch (const mm::CheckerError& e) {
+        checkerError_ = e.what();
+    }
+    moveTo(q_);
+}
+
+ConfigurationModel::~ConfigurationModel() = default;
+
+std::string ConfigurationModel::classificationSource() const {
+    if (map_) return "map " + map_->method();
+    if (checker_) return "direct interference test — no map";
+    return "no map, and no interference test: " + checkerError_;
+}
+
+void ConfigurationModel::setMap(std::shared_ptr<const mm::CSpaceMap> map) {
+    if (map && map->dofCount() != scene_.dimension())
+        throw std::invalid_argument("the map has " + std::to_string(map->dofCount()) +
+                                    " DOFs but the scene has " +
+                                    std::to_string(scene_.dimension()));
+    map_ = std::move(map);
+    if (!map_ && actSolid_) {
+        actSolid_ = false;
+        emit actSolidChanged(false);
+    }
+    emit mapChanged();
+    moveTo(q_);
+}
+
+void ConfigurationModel::setActSolid(bool on) {
+    on = on && actSolidAvailable();
+    if (on == actSolid_) return;
+    actSolid_ = on;
+    emit actSolidChanged(on);
+}
+
+mm::Classification ConfigurationModel::classify(const mm::Configuration& q) const {
+    if (map_) return map_->classify(q.values);
+    if (checker_) return checker_->classify(q);
+    throw std::runtime_error(classificationSource());
+}
+
+mm::Configuration ConfigurationModel::clamped(const mm::Configuration& q) const {
+    if (q.size() != scene_.dimension())
+        throw std::invalid_argument("configuration of " + std::to_string(q.size()) +
+                                    " values for a scene of " + std::to_string(scene_.dimension()) +
+                                    " DOFs");
+    mm::Configuration c = q;
+    for (std::size_t i = 0; i < c.size(); ++i)
+        c[i] = std::clamp(c[i], scene_.dofs[i].lo, scene_.dofs[i].hi);
+    return c;
+}
+
+void ConfigurationModel::moveTo(const mm::Configuration& q) {
+    q_ = q;
+    if (checker_) report_ = checker_->check(q_);
+    if (map_)
+        classification_ = map_->classify(q_.values);
+    else if (report_)
+        classification_ = report_->classification;
+    emit configurationChanged();
+}
+
+MoveOutcome ConfigurationModel::requestMove(const mm::Configuration& requested) {
+    const mm::Configuration to = clamped(requested);
+    if (!actSolid_ || !map_) {
+        moveTo(to);
+        return {};
+    }
+    return solidMove(to);
+}
+
+MoveOutcome ConfigurationModel::reset() {
+    return requestMove(mm::initialConfiguration(scene_));
+}
+
+MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
+    const mm::Configuration from = q_;
+    const double length = distance(from, to);
+    if (length == 0) return {};
+    if (classification_ == mm::Classification::Prohibited) {
+        // Inside an obstacle there is no contact to stop at: judge the target alone (the
+        // thesis' act-solid rule), so the user can step out.
+        if (map_->classify(to.values) == mm::Classification::Prohibited)
+            return {MoveOutcome::Kind::Refused, 0};
+        moveTo(to);
+        return {};
+    }
+    // A start in contact is its own first hit: look just past it, and trace from there if the
+    // step leaves the obstacle's boundary outwards.
+    double start = 0;
+    if (classification_ == mm::Classification::Contact) {
+        const double eps = std::min(1.0, 1e-7 * scene_.size() / length);
+        const mm::Configuration probe = along(from, to, eps);
+        if (map_->classify(probe.values) == mm::Classification::Prohibited)
+            return {MoveOutcome::Kind::Refused, 0};
+        start = eps;
+    }
+    const mm::Configuration origin = along(from, to, start);
+    const mm::TraceResult hit = map_->trace(origin.values, to.values);
+    if (hit.classification == mm::Classification::Safe && hit.t >= 1) {
+        moveTo(to);
+        return {};
+    }
+    // Stop at the first non-safe point; should rounding put it inside, back off towards the
+    // origin until the map agrees it is not prohibited.
+    double t = std::clamp(hit.t, 0.0, 1.0);
+    double back = 1e-12;
+    for (int i = 0; i < 60; ++i) {
+        if (map_->classify(along(origin, to, t).values) != mm::Classification::Prohibited) break;
+        t = std::max(0.0, t - back);
+        back *= 2;
+    }
+    // And should rounding leave it just short of the contact, creep on into the contact (never
+    // into the obstacle): the bodies are meant to touch.
+    double creep = 1e-14;
+    for (int i = 0; i < 24 && t < 1; ++i) {
+        const mm::Classification c = map_->classify(along(origin, to, t).values);
+        if (c != mm::Classification::Safe) break;
+        const double next = std::min(1.0, t + creep);
+        if (map_->classify(along(origin, to, next).values) == mm::Classification::Prohibited) break;
+        t = next;
+        creep *= 2;
+    }
+    const double total = start + (1 - start) * t;
+    if (total <= 0) return {MoveOutcome::Kind::Refused, 0};
+    moveTo(along(origin, to, t));
+    return {MoveOutcome::Kind::Stopped, total};
+}
+
+} // namespace orienteer::ui

@@ -1,0 +1,241 @@
+#include "orienteer/ui/dof_panel.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace orienteer::ui {
+
+namespace mm = orienteer::mapmakers;
+
+namespace {
+
+QString ownerName(const mm::Scene& scene, const mm::DofRef& ref) {
+    if (ref.owner == mm::DofRef::Owner::Nomad)
+        return QString::fromStdString("nomad " + scene.nomads[ref.body].name);
+    return QString::fromStdString("manipulator " + scene.manipulators[ref.body].name);
+}
+
+} // namespace
+
+DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
+    : QWidget(parent), scene_(scene), q_(mm::initialConfiguration(scene_)) {
+    setFocusPolicy(Qt::StrongFocus);
+    auto* outer = new QVBoxLayout(this);
+
+    auto* modeRow = new QFormLayout;
+    modeBox_ = new QComboBox(this);
+    modeBox_->addItem("absolute");
+    modeBox_->addItem("relative step");
+    modeBox_->setObjectName("mode");
+    modeRow->addRow("Mode", modeBox_);
+    translateStep_ = new QDoubleSpinBox(this);
+    translateStep_->setObjectName("translateStep");
+    translateStep_->setDecimals(4);
+    translateStep_->setRange(1e-4, std::max(1.0, scene_.size()));
+    translateStep_->setValue(std::max(1e-4, scene_.size() / 100));
+    modeRow->addRow("Step (scene units)", translateStep_);
+    rotateStep_ = new QDoubleSpinBox(this);
+    rotateStep_->setObjectName("rotateStep");
+    rotateStep_->setDecimals(3);
+    rotateStep_->setRange(1e-3, 180);
+    rotateStep_->setValue(2);
+    rotateStep_->setSuffix(" °");
+    modeRow->addRow("Step (rotations)", rotateStep_);
+    outer->addLayout(modeRow);
+    connect(modeBox_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this](int i) { setMode(i == 0 ? Mode::Absolute : Mode::RelativeStep); });
+    connect(translateStep_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this] { refreshRows(); });
+    connect(rotateStep_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this] { refreshRows(); });
+
+    rows_.resize(scene_.dimension());
+    QGroupBox* group = nullptr;
+    QGridLayout* grid = nullptr;
+    QString groupName;
+    int line = 0;
+    for (std::size_t i = 0; i < scene_.dimension(); ++i) {
+        const mm::Dof& dof = scene_.dofs[i];
+        const QString owner = ownerName(scene_, scene_.dofRefs[i]);
+        if (!group || owner != groupName) {
+            group = new QGroupBox(owner, this);
+            grid = new QGridLayout(group);
+            outer->addWidget(group);
+            groupName = owner;
+            line = 0;
+        }
+        Row& row = rows_[i];
+        const bool rotate = dof.type == mm::DofType::Rotate;
+        row.name = new QLabel(QString::fromStdString(dof.name) + (rotate ? " (°)" : ""), group);
+        row.name->setToolTip(QString::fromStdString(dof.fullName) +
+                             (rotate ? ": rotation, shown in degrees (radians inside)"
+                                     : ": translation, in scene units"));
+        row.slider = new QSlider(Qt::Horizontal, group);
+        row.slider->setRange(0, kSliderTicks);
+        row.slider->setObjectName(QString::fromStdString(dof.fullName) + ".slider");
+        row.spin = new QDoubleSpinBox(group);
+        row.spin->setObjectName(QString::fromStdString(dof.fullName) + ".spin");
+        row.spin->setDecimals(rotate ? 2 : 4);
+        row.spin->setRange(shown(i, dof.lo), shown(i, dof.hi));
+        row.spin->setKeyboardTracking(false);
+        row.minus = new QPushButton("−", group);
+        row.plus = new QPushButton("+", group);
+        for (QPushButton* b : {row.minus, row.plus}) {
+            b->setFixedWidth(28);
+            b->setAutoRepeat(true);
+        }
+        grid->addWidget(row.name, line, 0);
+        grid->addWidget(row.minus, line, 1);
+        grid->addWidget(row.slider, line, 2);
+        grid->addWidget(row.plus, line, 3);
+        grid->addWidget(row.spin, line, 4);
+        ++line;
+        connect(row.slider, &QSlider::valueChanged, this, [this, i](int t) {
+            const mm::Dof& d = scene_.dofs[i];
+            request(i, d.lo + (d.hi - d.lo) * t / kSliderTicks);
+        });
+        connect(row.spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                [this, i](double v) { request(i, internal(i, v)); });
+        connect(row.minus, &QPushButton::clicked, this, [this, i] { nudge(i, -1); });
+        connect(row.plus, &QPushButton::clicked, this, [this, i] { nudge(i, 1); });
+    }
+    auto* reset = new QPushButton("Reset to initial", this);
+    reset->setObjectName("reset");
+    connect(reset, &QPushButton::clicked, this, &DofPanel::resetRequested);
+    outer->addWidget(reset);
+    auto* help = new QLabel("Keys: Up/Down pick a DOF, Left/Right step it\n"
+                            "(PageUp/PageDown: ten steps).",
+                            this);
+    help->setEnabled(false);
+    outer->addWidget(help);
+    outer->addStretch(1);
+    setMode(Mode::Absolute);
+    setConfiguration(q_);
+}
+
+double DofPanel::shown(std::size_t dof, double value) const {
+    return scene_.dofs[dof].type == mm::DofType::Rotate ? value * 180 / std::numbers::pi : value;
+}
+
+double DofPanel::internal(std::size_t dof, double shownValue) const {
+    const mm::Dof& d = scene_.dofs[dof];
+    const double v =
+        d.type == mm::DofType::Rotate ? shownValue * std::numbers::pi / 180 : shownValue;
+    return std::clamp(v, d.lo, d.hi);
+}
+
+int DofPanel::tick(std::size_t dof, double value) const {
+    const mm::Dof& d = scene_.dofs[dof];
+    if (d.hi <= d.lo) return 0;
+    return static_cast<int>(std::lround((value - d.lo) / (d.hi - d.lo) * kSliderTicks));
+}
+
+void DofPanel::request(std::size_t dof, double value) {
+    mm::Configuration q = q_;
+    q[dof] = value;
+    emit moveRequested(q);
+}
+
+void DofPanel::setConfiguration(const mm::Configuration& q) {
+    q_ = q;
+    for (std::size_t i = 0; i < rows_.size() && i < q.size(); ++i) {
+        const QSignalBlocker a(rows_[i].slider), b(rows_[i].spin);
+        rows_[i].slider->setValue(tick(i, q[i]));
+        rows_[i].spin->setValue(shown(i, q[i]));
+    }
+}
+
+void DofPanel::setMode(Mode mode) {
+    mode_ = mode;
+    {
+        const QSignalBlocker block(modeBox_);
+        modeBox_->setCurrentIndex(mode == Mode::Absolute ? 0 : 1);
+    }
+    refreshRows();
+}
+
+void DofPanel::setSteps(double translate, double rotateDegrees) {
+    translateStep_->setValue(translate);
+    rotateStep_->setValue(rotateDegrees);
+}
+
+double DofPanel::translateStep() const {
+    return translateStep_->value();
+}
+double DofPanel::rotateStepDegrees() const {
+    return rotateStep_->value();
+}
+
+void DofPanel::refreshRows() {
+    const bool absolute = mode_ == Mode::Absolute;
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+        Row& row = rows_[i];
+        row.slider->setEnabled(absolute);
+        row.spin->setEnabled(absolute);
+        row.minus->setEnabled(!absolute);
+        row.plus->setEnabled(!absolute);
+        const bool rotate = scene_.dofs[i].type == mm::DofType::Rotate;
+        row.spin->setSingleStep(rotate ? rotateStep_->value() : translateStep_->value());
+        QFont f = row.name->font();
+        f.setBold(i == current_);
+        row.name->setFont(f);
+    }
+}
+
+void DofPanel::setCurrentDof(std::size_t dof) {
+    if (rows_.empty()) return;
+    current_ = std::min(dof, rows_.size() - 1);
+    refreshRows();
+}
+
+void DofPanel::nudge(std::size_t dof, double steps) {
+    if (dof >= rows_.size()) return;
+    const bool rotate = scene_.dofs[dof].type == mm::DofType::Rotate;
+    const double step =
+        rotate ? rotateStep_->value() * std::numbers::pi / 180 : translateStep_->value();
+    const mm::Dof& d = scene_.dofs[dof];
+    request(dof, std::clamp(q_[dof] + steps * step, d.lo, d.hi));
+}
+
+void DofPanel::keyPressEvent(QKeyEvent* event) {
+    switch (event->key()) {
+    case Qt::Key_Up:
+        if (current_ > 0) setCurrentDof(current_ - 1);
+        break;
+    case Qt::Key_Down:
+        setCurrentDof(current_ + 1);
+        break;
+    case Qt::Key_Left:
+        nudge(current_, -1);
+        break;
+    case Qt::Key_Right:
+        nudge(current_, 1);
+        break;
+    case Qt::Key_PageDown:
+        nudge(current_, -10);
+        break;
+    case Qt::Key_PageUp:
+        nudge(current_, 10);
+        break;
+    default:
+        QWidget::keyPressEvent(event);
+        return;
+    }
+    event->accept();
+}
+
+} // namespace orienteer::ui

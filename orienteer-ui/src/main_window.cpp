@@ -1,0 +1,438 @@
+#include "orienteer/ui/main_window.hpp"
+
+#include "orienteer/mapmakers/cell_tree_file.hpp"
+#include "orienteer/mapmakers/configuration.hpp"
+#include "orienteer/mapmakers/map_file.hpp"
+#include "orienteer/mapmakers/precise_map.hpp"
+#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/ui/classification_indicator.hpp"
+#include "orienteer/ui/configuration_model.hpp"
+#include "orienteer/ui/cspace_slice_view.hpp"
+#include "orienteer/ui/dof_panel.hpp"
+#include "orienteer/ui/workspace_view.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGuiApplication>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace orienteer::ui {
+
+namespace mm = orienteer::mapmakers;
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+
+QString q(const std::string& s) {
+    return QString::fromStdString(s);
+}
+
+} // namespace
+
+MainWindow::MainWindow(bool useSettings, QWidget* parent)
+    : QMainWindow(parent), useSettings_(useSettings), job_(new MapBuildJob(this)) {
+    setWindowTitle("Orienteer");
+    buildMenus();
+    auto* placeholder = new QLabel("No scene. File ▸ Open scene… (or: orienteer SCENE)", this);
+    placeholder->setAlignment(Qt::AlignCenter);
+    setCentralWidget(placeholder);
+
+    connect(job_, &MapBuildJob::progress, this,
+            [this](double f) { progress_->setValue(static_cast<int>(f * 1000)); });
+    auto ended = [this](const QString& outcome) {
+        progress_->setVisible(false);
+        cancel_->setVisible(false);
+        refresh();
+        emit buildEnded(outcome);
+    };
+    connect(job_, &MapBuildJob::finished, this,
+            [this, ended](std::shared_ptr<const mm::CSpaceMap> map) {
+                setMap(std::move(map), "built");
+                ended("finished");
+            });
+    connect(job_, &MapBuildJob::cancelled, this, [this, ended] {
+        status_->setText("map building cancelled");
+        ended("cancelled");
+    });
+    connect(job_, &MapBuildJob::failed, this, [this, ended](const QString& message) {
+        reportError("Building the map failed", message);
+        ended(message);
+    });
+
+    if (useSettings_) {
+        QSettings settings;
+        recent_ = settings.value("recentScenes").toStringList();
+        restoreGeometry(settings.value("geometry").toByteArray());
+        restoreState(settings.value("windowState").toByteArray());
+        rebuildRecentMenu();
+    }
+    refresh();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu("&File");
+    file->addAction("&Open scene…", QKeySequence::Open, this, &MainWindow::openSceneDialog);
+    recentMenu_ = file->addMenu("Open &recent");
+    openMap_ = file->addAction("Open &map…", this, &MainWindow::openMapDialog);
+    buildMap_ =
+        file->addAction("&Build map…", QKeySequence("Ctrl+B"), this, &MainWindow::buildMapDialog);
+    saveMap_ = file->addAction("&Save map…", QKeySequence::Save, this, &MainWindow::saveMapDialog);
+    file->addSeparator();
+    file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* viewMenu = menuBar()->addMenu("&View");
+    viewMenu->addAction("&Reset view", QKeySequence("Ctrl+R"), this, [this] {
+        if (view_) view_->resetView();
+    });
+
+    QToolBar* bar = addToolBar("Main");
+    bar->setObjectName("mainToolBar");
+    bar->addAction(openMap_);
+    bar->addAction(buildMap_);
+    actSolid_ = bar->addAction("Act solid");
+    actSolid_->setCheckable(true);
+    connect(actSolid_, &QAction::toggled, this, [this](bool on) {
+        if (model_) model_->setActSolid(on);
+    });
+    bar->addSeparator();
+    indicator_ = new ClassificationIndicator(this);
+    indicator_->setObjectName("classification");
+    bar->addWidget(indicator_);
+    source_ = new QLabel(this);
+    source_->setContentsMargins(8, 0, 8, 0);
+    bar->addWidget(source_);
+
+    status_ = new QLabel(this);
+    statusBar()->addWidget(status_, 1);
+    progress_ = new QProgressBar(this);
+    progress_->setRange(0, 1000);
+    progress_->setMaximumWidth(220);
+    progress_->setVisible(false);
+    statusBar()->addPermanentWidget(progress_);
+    cancel_ = new QPushButton("Cancel", this);
+    cancel_->setVisible(false);
+    connect(cancel_, &QPushButton::clicked, job_, &MapBuildJob::cancel);
+    statusBar()->addPermanentWidget(cancel_);
+}
+
+void MainWindow::setScene(const mm::Scene& scene) {
+    // Build the new widgets first: a scene that cannot be drawn leaves the window as it was.
+    auto* model = new ConfigurationModel(scene, this);
+    std::unique_ptr<WorkspaceView> view;
+    try {
+        view = std::make_unique<WorkspaceView>(scene, this);
+    } catch (...) {
+        delete model;
+        throw;
+    }
+    job_->cancel();
+    // The old slice view watches the old model: it goes first.
+    if (auto* old = findChild<QDockWidget*>("sliceDock")) delete old->widget();
+    slice_ = nullptr;
+    delete model_;
+    model_ = model;
+    view_ = view.release();
+    setCentralWidget(view_);
+
+    panel_ = new DofPanel(scene, this);
+    if (useSettings_) {
+        QSettings settings;
+        panel_->setMode(settings.value("dofMode").toInt() == 1 ? DofPanel::Mode::RelativeStep
+                                                               : DofPanel::Mode::Absolute);
+        if (settings.contains("translateStep"))
+            panel_->setSteps(settings.value("translateStep").toDouble(),
+                             settings.value("rotateStep").toDouble());
+    }
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(panel_);
+    scroll->setWidgetResizable(true);
+    auto* dock = findChild<QDockWidget*>("dofDock");
+    if (!dock) {
+        dock = new QDockWidget("Degrees of freedom", this);
+        dock->setObjectName("dofDock");
+        dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+        addDockWidget(Qt::LeftDockWidgetArea, dock);
+    }
+    delete dock->widget();
+    dock->setWidget(scroll);
+
+    auto* slicePane = new QWidget(this);
+    auto* sliceLayout = new QVBoxLayout(slicePane);
+    auto* axes = new QHBoxLayout;
+    auto* uBox = new QComboBox(slicePane);
+    auto* vBox = new QComboBox(slicePane);
+    for (const mm::Dof& d : scene.dofs) {
+        uBox->addItem(q(d.fullName));
+        vBox->addItem(q(d.fullName));
+    }
+    axes->addWidget(new QLabel("across", slicePane));
+    axes->addWidget(uBox);
+    axes->addWidget(new QLabel("up", slicePane));
+    axes->addWidget(vBox);
+    sliceLayout->addLayout(axes);
+    slice_ = new CSpaceSliceView(model_, slicePane);
+    sliceLayout->addWidget(slice_, 1);
+    uBox->setCurrentIndex(static_cast<int>(slice_->uDof()));
+    vBox->setCurrentIndex(static_cast<int>(slice_->vDof()));
+    auto chooseAxes = [this, uBox, vBox] {
+        if (uBox->currentIndex() != vBox->currentIndex())
+            slice_->setAxes(static_cast<std::size_t>(uBox->currentIndex()),
+                            static_cast<std::size_t>(vBox->currentIndex()));
+    };
+    connect(uBox, qOverload<int>(&QComboBox::currentIndexChanged), slice_, chooseAxes);
+    connect(vBox, qOverload<int>(&QComboBox::currentIndexChanged), slice_, chooseAxes);
+    auto* sliceDock = findChild<QDockWidget*>("sliceDock");
+    if (!sliceDock) {
+        sliceDock = new QDockWidget("C-space slice", this);
+        sliceDock->setObjectName("sliceDock");
+        sliceDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                               QDockWidget::DockWidgetClosable);
+        addDockWidget(Qt::LeftDockWidgetArea, sliceDock);
+    }
+    delete sliceDock->widget();
+    sliceDock->setWidget(slicePane);
+    sliceDock->setVisible(scene.dimension() >= 2);
+
+    connect(panel_, &DofPanel::moveRequested, model_, [this](const mm::Configuration& to) {
+        const MoveOutcome outcome = model_->requestMove(to);
+        if (outcome.kind == MoveOutcome::Kind::Stopped)
+            status_->setText(QString("act solid: stopped at the first contact, %1 % of "
+                                     "the step")
+                                 .arg(100 * outcome.t, 0, 'f', 1));
+        else if (outcome.kind == MoveOutcome::Kind::Refused)
+            status_->setText("act solid: move refused (it enters an obstacle)");
+        // Refused or stopped: the panel must show where the bodies really are.
+        panel_->setConfiguration(model_->configuration());
+    });
+    connect(panel_, &DofPanel::resetRequested, model_, [this] {
+        model_->reset();
+        panel_->setConfiguration(model_->configuration());
+    });
+    connect(model_, &ConfigurationModel::configurationChanged, this, &MainWindow::refresh);
+    connect(model_, &ConfigurationModel::actSolidChanged, this, &MainWindow::refreshActSolid);
+    connect(model_, &ConfigurationModel::mapChanged, this, &MainWindow::refreshActSolid);
+    setWindowTitle(q("Orienteer - " + scene.name));
+    status_->setText(q("scene " + scene.name + ": " + std::to_string(scene.dimension()) + " DOFs"));
+    refreshActSolid();
+    refresh();
+}
+
+void MainWindow::openScene(const QString& path) {
+    setScene(mm::loadScene(path.toStdString()));
+    rememberScene(path);
+    sceneDir_ = QFileInfo(path).absolutePath();
+}
+
+void MainWindow::openMap(const QString& path) {
+    if (!model_) throw std::logic_error("open a scene before its map");
+    std::unique_ptr<mm::CSpaceMap> map =
+        mm::loadMap(path.toStdString(), model_->scene().contentHash);
+    setMap(std::shared_ptr<const mm::CSpaceMap>(std::move(map)), path);
+}
+
+void MainWindow::setMap(std::shared_ptr<const mm::CSpaceMap> map, const QString& origin) {
+    if (!model_) throw std::logic_error("open a scene before its map");
+    model_->setMap(std::move(map));
+    status_->setText(model_->map() ? "map: " + origin : "no map");
+    refresh();
+}
+
+void MainWindow::saveMap(const QString& path) const {
+    if (!model_ || !model_->map()) throw std::logic_error("there is no map to save");
+    const mm::CSpaceMap* map = model_->map().get();
+    if (const auto* tree = dynamic_cast<const mm::CellTree*>(map))
+        mm::writeCellTreeMap(path.toStdString(), model_->scene(), *tree);
+    else if (const auto* precise = dynamic_cast<const mm::PreciseMap*>(map))
+        precise->save(path.toStdString(), model_->scene().contentHash);
+    else
+        throw std::logic_error("maps of method " + map->method() + " cannot be saved");
+}
+
+bool MainWindow::startBuild(const MapBuildRequest& request) {
+    if (!model_ || job_->running()) return false;
+    if (!job_->start(model_->scene(), request)) return false;
+    progress_->setValue(0);
+    progress_->setVisible(true);
+    cancel_->setVisible(true);
+    status_->setText(q("building a " + request.method + " map…"));
+    refresh();
+    return true;
+}
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+    lastError_ = title + ": " + message;
+    status_->setText(lastError_);
+    if (QGuiApplication::platformName() != "offscreen") QMessageBox::warning(this, title, message);
+}
+
+void MainWindow::openSceneDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, "Open scene", sceneDir_,
+                                                      "Scenes (*.json);;All files (*)");
+    if (path.isEmpty()) return;
+    try {
+        openScene(path);
+    } catch (const std::exception& e) {
+        reportError("Cannot open the scene", e.what());
+    }
+}
+
+void MainWindow::openMapDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, "Open map", sceneDir_,
+                                                      "Maps (*.map *.cmap);;All files (*)");
+    if (path.isEmpty()) return;
+    try {
+        openMap(path);
+    } catch (const std::exception& e) {
+        reportError("Cannot open the map", e.what());
+    }
+}
+
+void MainWindow::saveMapDialog() {
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Save map", sceneDir_, "Maps (*.map);;All files (*)");
+    if (path.isEmpty()) return;
+    try {
+        saveMap(path);
+        status_->setText("map saved to " + path);
+    } catch (const std::exception& e) {
+        reportError("Cannot save the map", e.what());
+    }
+}
+
+void MainWindow::buildMapDialog() {
+    if (!model_) return;
+    QDialog dialog(this);
+    dialog.setWindowTitle("Build map");
+    auto* form = new QFormLayout(&dialog);
+    auto* method = new QComboBox(&dialog);
+    for (const std::string& m : MapBuildJob::methods())
+        method->addItem(q(m));
+    const std::string wanted = model_->scene().mapmaker.value("method", std::string());
+    if (const int i = method->findText(q(wanted)); i >= 0) method->setCurrentIndex(i);
+    form->addRow("Method", method);
+    auto* depth = new QSpinBox(&dialog);
+    depth->setRange(-1, 16);
+    depth->setValue(-1);
+    depth->setSpecialValueText("default");
+    form->addRow("C-space depth", depth);
+    auto* wsDepth = new QSpinBox(&dialog);
+    wsDepth->setRange(-1, 16);
+    wsDepth->setValue(-1);
+    wsDepth->setSpecialValueText("default");
+    form->addRow("Workspace depth", wsDepth);
+    auto* threads = new QSpinBox(&dialog);
+    threads->setRange(0, 256);
+    threads->setSpecialValueText("all cores");
+    form->addRow("Threads", threads);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted) return;
+    MapBuildRequest request;
+    request.method = method->currentText().toStdString();
+    request.depth = depth->value();
+    request.workspaceDepth = wsDepth->value();
+    request.threads = static_cast<unsigned>(threads->value());
+    startBuild(request);
+}
+
+void MainWindow::refreshActSolid() {
+    const bool available = model_ && model_->actSolidAvailable();
+    actSolid_->setEnabled(available);
+    {
+        const QSignalBlocker block(actSolid_);
+        actSolid_->setChecked(model_ && model_->actSolid());
+    }
+    actSolid_->setToolTip(available
+                              ? "Act solid: a move stops at the first contact (the whole step is "
+                                "traced exactly through the map)"
+                              : "Act solid needs a map (open or build one): without a map the "
+                                "step cannot be traced exactly");
+}
+
+void MainWindow::refresh() {
+    const bool scene = model_ != nullptr;
+    openMap_->setEnabled(scene);
+    buildMap_->setEnabled(scene && !job_->running());
+    saveMap_->setEnabled(scene && model_->map() != nullptr);
+    if (!scene) {
+        source_->setText("no scene");
+        return;
+    }
+    indicator_->setClassification(model_->classification());
+    source_->setText(q("classified by " + model_->classificationSource()));
+    const auto& report = model_->report();
+    view_->showConfiguration(model_->configuration(), report ? &*report : nullptr);
+    if (panel_) panel_->setConfiguration(model_->configuration());
+}
+
+void MainWindow::rememberScene(const QString& path) {
+    const QString full = QFileInfo(path).absoluteFilePath();
+    recent_.removeAll(full);
+    recent_.prepend(full);
+    while (recent_.size() > kMaxRecent)
+        recent_.removeLast();
+    rebuildRecentMenu();
+    if (useSettings_) QSettings().setValue("recentScenes", recent_);
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    for (const QString& path : recent_)
+        recentMenu_->addAction(path, this, [this, path] {
+            try {
+                openScene(path);
+            } catch (const std::exception& e) {
+                reportError("Cannot open the scene", e.what());
+            }
+        });
+    recentMenu_->setEnabled(!recent_.isEmpty());
+}
+
+void MainWindow::saveSettings() const {
+    if (!useSettings_) return;
+    QSettings settings;
+    settings.setValue("geometry", saveGeometry());
+    settings.setValue("windowState", saveState());
+    settings.setValue("recentScenes", recent_);
+    if (panel_) {
+        settings.setValue("dofMode", panel_->mode() == DofPanel::Mode::Absolute ? 0 : 1);
+        settings.setValue("translateStep", panel_->translateStep());
+        settings.setValue("rotateStep", panel_->rotateStepDegrees());
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    job_->cancel();
+    saveSettings();
+    QMainWindow::closeEvent(event);
+}
+
+} // namespace orienteer::ui

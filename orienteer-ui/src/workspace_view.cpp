@@ -1,0 +1,118 @@
+#include "orienteer/ui/workspace_view.hpp"
+
+#include "orienteer/ui/collision_highlight.hpp"
+#include "orienteer/ui/offscreen_renderer.hpp"
+#include "orienteer/ui/workspace_picture.hpp"
+
+#include <QMouseEvent>
+#include <QResizeEvent>
+#include <QWheelEvent>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace orienteer::ui {
+
+namespace mm = orienteer::mapmakers;
+
+namespace {
+QSize atLeastOne(QSize s) {
+    return QSize(std::max(1, s.width()), std::max(1, s.height()));
+}
+} // namespace
+
+WorkspaceView::WorkspaceView(const mm::Scene& scene, QWidget* parent)
+    : ImageView(parent), scene_(scene),
+      renderer_(std::make_unique<OffscreenRenderer>(atLeastOne(size()))),
+      picture_(std::make_unique<WorkspacePicture>(scene_, renderer_->renderer())),
+      highlight_(std::make_unique<CollisionHighlight>(scene_, renderer_->renderer())) {
+    setMinimumSize(200, 150);
+    setFocusPolicy(Qt::ClickFocus);
+    setToolTip(scene_.dims == 2 ? "Drag to pan, wheel to zoom" : "Drag to orbit, wheel to zoom");
+    resetView();
+}
+
+WorkspaceView::~WorkspaceView() = default;
+
+void WorkspaceView::showConfiguration(const mm::Configuration& q, const mm::CheckReport* report) {
+    picture_->pose(q);
+    highlight_->show(q, report);
+    renderNow();
+}
+
+void WorkspaceView::resetView() {
+    userCamera_ = false;
+    picture_->frame(atLeastOne(size()));
+    renderNow();
+}
+
+void WorkspaceView::renderNow() {
+    const QSize s = atLeastOne(size());
+    if (renderer_->size() != s) renderer_->resize(s);
+    if (scene_.dims == 3) renderer_->renderer()->ResetCameraClippingRange();
+    setImage(renderer_->render());
+}
+
+void WorkspaceView::dragBy(QPoint pixels) {
+    userCamera_ = true;
+    vtkCamera* camera = renderer_->renderer()->GetActiveCamera();
+    if (scene_.dims == 2) {
+        // Parallel scale is half the visible height in world units.
+        const double k = 2 * camera->GetParallelScale() / std::max(1, height());
+        double f[3], p[3];
+        camera->GetFocalPoint(f);
+        camera->GetPosition(p);
+        const double dx = -pixels.x() * k, dy = pixels.y() * k;
+        camera->SetFocalPoint(f[0] + dx, f[1] + dy, f[2]);
+        camera->SetPosition(p[0] + dx, p[1] + dy, p[2]);
+    } else {
+        camera->Azimuth(-0.4 * pixels.x());
+        camera->Elevation(0.4 * pixels.y());
+        camera->OrthogonalizeViewUp();
+    }
+    renderNow();
+}
+
+void WorkspaceView::zoomBy(double factor) {
+    if (!(factor > 0)) return;
+    userCamera_ = true;
+    vtkCamera* camera = renderer_->renderer()->GetActiveCamera();
+    if (scene_.dims == 2)
+        camera->SetParallelScale(camera->GetParallelScale() / factor);
+    else
+        camera->Dolly(factor);
+    renderNow();
+}
+
+void WorkspaceView::resizeEvent(QResizeEvent* event) {
+    ImageView::resizeEvent(event);
+    // Until the user moves the camera, the view keeps framing the whole workspace box.
+    if (userCamera_)
+        renderNow();
+    else
+        resetView();
+}
+
+void WorkspaceView::mousePressEvent(QMouseEvent* event) {
+    lastMouse_ = event->position().toPoint();
+    event->accept();
+}
+
+void WorkspaceView::mouseMoveEvent(QMouseEvent* event) {
+    if (!(event->buttons() & Qt::LeftButton)) return;
+    const QPoint now = event->position().toPoint();
+    dragBy(now - lastMouse_);
+    lastMouse_ = now;
+    event->accept();
+}
+
+void WorkspaceView::wheelEvent(QWheelEvent* event) {
+    const double notches = event->angleDelta().y() / 120.0;
+    if (notches != 0) zoomBy(std::pow(1.15, notches));
+    event->accept();
+}
+
+} // namespace orienteer::ui
