@@ -1,0 +1,110 @@
+// `cspace map / classify / trace / validate` on an analytic map, as a user runs them.
+#include "util/run_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+using orienteer::test::runProgram;
+
+class PreciseCli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir = std::filesystem::temp_directory_path() /
+              ("orienteer_precise_cli_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::create_directories(dir);
+        scene = (dir / "rect.json").string();
+        map = (dir / "rect.map").string();
+        std::ofstream(scene) << R"({ "name": "rectangles",
+  "workspace": { "dims": 2, "box": [[-10, 10], [-10, 10]] },
+  "obstacles": [ { "name": "block", "shape": { "box": [[2, 4], [-1, 1]] } } ],
+  "nomads": [ { "name": "slider", "shape": { "hull": [[-1, -0.5], [1, -0.5], [1, 0.5], [-1, 0.5]] },
+      "dofs": [ { "name": "x", "type": "translate", "axis": "x", "range": [-9, 9] },
+        { "name": "y", "type": "translate", "axis": "y", "range": [-9, 9] },
+        { "name": "theta", "type": "rotate", "axis": "z", "range": [-3.14159265, 3.14159265] } ] } ] })";
+        const auto r = runProgram("cspace", {"map", scene, "-o", map});
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+    void TearDown() override { std::filesystem::remove_all(dir); }
+    std::filesystem::path dir;
+    std::string scene, map;
+};
+
+TEST_F(PreciseCli, ClassifyPrintsOneWordAConfiguration) {
+    auto r =
+        runProgram("cspace", {"classify", map, "--at", "slider.x=3,slider.y=0,slider.theta=0.3"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "prohibited\n");
+    r = runProgram("cspace", {"classify", map, "--at", "x=-5,y=0,theta=0"});
+    EXPECT_EQ(r.out, "safe\n");
+    r = runProgram("cspace", {"classify", map, "--at", "x=1,y=0,theta=0"});
+    EXPECT_EQ(r.out, "contact\n");
+    const std::string csv = (dir / "q.csv").string();
+    std::ofstream(csv) << "theta,x,y\n0,3,0\n0,-5,0\n";
+    r = runProgram("cspace", {"classify", map, "--batch", csv});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "prohibited\nsafe\n");
+}
+
+TEST_F(PreciseCli, TraceFindsTheFirstContact) {
+    const auto r = runProgram(
+        "cspace", {"trace", map, "--from", "x=-5,y=0,theta=0", "--to", "x=5,y=0,theta=0"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    ASSERT_EQ(r.out.rfind("t=0.59999999", 0), 0u) << r.out; // nomad edge x+1 meets the block at x=2
+    EXPECT_NE(r.out.find(" contact"), std::string::npos) << r.out;
+    const auto safe = runProgram(
+        "cspace", {"trace", map, "--from", "x=-5,y=0,theta=0", "--to", "x=-5,y=5,theta=1"});
+    EXPECT_EQ(safe.out, "t=1 safe\n");
+}
+
+// The exit status is not asserted: InterferenceChecker (FCL) misjudges about 1 in 10^5 of these
+// configurations (e.g. slider.x=0.953556,y=-0.205323,theta=-3.060716: FCL reports penetration
+// 8e-4 where the nomad is 0.0097 clear of the block — checked by hand and by the SAT oracle of
+// tests/util/polytope_oracle.hpp), which validate rightly reports as WRONG.
+TEST_F(PreciseCli, ValidateAgreesWithFcl) {
+    const auto r =
+        runProgram("cspace", {"validate", scene, map, "--samples", "100000", "--seed", "3"});
+    EXPECT_NE(r.out.find("samples: 100000"), std::string::npos) << r.out;
+    const auto at = r.out.find("agree: ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    EXPECT_GE(std::stol(r.out.substr(at + 7)), 99990) << r.out;
+}
+
+TEST_F(PreciseCli, BadInputExitsTwoWithTheReason) {
+    auto r = runProgram("cspace", {"classify", map, "--at", "x=12,y=0,theta=0"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("slider.x=12 is outside its range [-9, 9]"), std::string::npos) << r.err;
+    r = runProgram("cspace", {"classify", map, "--at", "x=0,y=0,bogus=1"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("unknown DOF 'bogus'"), std::string::npos) << r.err;
+    r = runProgram("cspace", {"classify", scene, "--at", "x=0,y=0,theta=0"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("not an Orienteer map file"), std::string::npos) << r.err;
+    const std::string other = (dir / "other.json").string();
+    std::ofstream(other)
+        << R"({ "name": "other", "workspace": { "dims": 2, "box": [[-10, 10], [-10, 10]] },
+  "obstacles": [], "nomads": [ { "name": "slider", "shape": { "box": [[-1, 1], [-1, 1]] },
+  "dofs": [ { "name": "x", "type": "translate", "axis": "x", "range": [-9, 9] },
+            { "name": "y", "type": "translate", "axis": "y", "range": [-9, 9] },
+            { "name": "theta", "type": "rotate", "axis": "z", "range": [-3, 3] } ] } ] })";
+    r = runProgram("cspace", {"validate", other, map, "--samples", "10"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("this map was made for another scene"), std::string::npos) << r.err;
+    const std::string ball = (dir / "ball.json").string();
+    std::ofstream(ball)
+        << R"({ "name": "b", "workspace": { "dims": 2, "box": [[-10, 10], [-10, 10]] },
+  "obstacles": [ { "name": "pillar", "shape": { "ball": { "center": [3, 0], "radius": 1 } } } ],
+  "nomads": [ { "name": "slider", "shape": { "box": [[-1, 1], [-1, 1]] },
+  "dofs": [ { "name": "x", "type": "translate", "axis": "x", "range": [-9, 9] } ] } ] })";
+    r = runProgram("cspace", {"map", ball, "-o", (dir / "b.map").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("obstacle 'pillar' has a curved shape"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("collDetBox"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "b.map"));
+}
+
+} // namespace
