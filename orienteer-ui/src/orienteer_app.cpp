@@ -1,14 +1,11 @@
 #include "orienteer/ui/orienteer_app.hpp"
 
 #include "orienteer/mapmakers/classification.hpp"
-#include "orienteer/mapmakers/configuration.hpp"
 #include "orienteer/mapmakers/convex_pieces.hpp"
-#include "orienteer/mapmakers/interference_checker.hpp"
 #include "orienteer/mapmakers/scene_loader.hpp"
-#include "orienteer/ui/image_view.hpp"
-#include "orienteer/ui/offscreen_renderer.hpp"
+#include "orienteer/ui/main_window.hpp"
 #include "orienteer/ui/orienteer_args.hpp"
-#include "orienteer/ui/workspace_picture.hpp"
+#include "orienteer/ui/window_screenshot.hpp"
 
 #include <QApplication>
 #include <QImage>
@@ -59,80 +56,45 @@ std::string noDisplayAdvice(const OrienteerArgs& args) {
            scene + "\n";
 }
 
-/// The scene and configuration the command line names. Throws Failure.
-struct LoadedScene {
-    mm::Scene scene;
-    mm::Configuration q;
-};
-
-LoadedScene loadFromArgs(const OrienteerArgs& args) {
-    LoadedScene loaded;
-    try {
-        loaded.scene = mm::loadScene(*args.scene);
-    } catch (const mm::SceneError& e) {
-        throw Failure{2, e.what()};
-    }
-    try {
-        loaded.q = args.at ? mm::parseConfiguration(loaded.scene, *args.at)
-                           : mm::initialConfiguration(loaded.scene);
-    } catch (const mm::ConfigError& e) {
-        throw Failure{2, "--at: " + std::string(e.what())};
-    }
-    if (args.map) throw Failure{1, "--map: reading map files is not implemented yet in this build"};
-    return loaded;
-}
-
-/// The current main window: one view of the workspace, rendered off-screen (DESIGN.md
-/// "Rendering"). Its size is the view's size.
-std::unique_ptr<QMainWindow> makeMainWindow(const std::optional<LoadedScene>& loaded, QSize size) {
-    OffscreenRenderer renderer(size);
-    std::optional<WorkspacePicture> picture;
-    if (loaded) {
-        picture.emplace(loaded->scene, renderer.renderer());
-        picture->pose(loaded->q);
-        picture->frame(size);
-    }
-    auto window = std::make_unique<QMainWindow>();
-    window->setWindowTitle(loaded ? QString::fromStdString("Orienteer - " + loaded->scene.name)
-                                  : QString("Orienteer - no scene (orienteer SCENE opens one)"));
-    auto* view = new ImageView(window.get());
-    view->setImage(renderer.render());
-    window->setCentralWidget(view);
-    window->resize(size);
-    return window;
-}
-
 int runScreenshot(const OrienteerArgs& args, int argc, char** argv) {
     // Before QApplication: the offscreen platform needs no display (SPEC §3).
     setenv("QT_QPA_PLATFORM", "offscreen", 1);
     QApplication app(argc, argv);
-    const LoadedScene loaded = loadFromArgs(args);
-    mm::Classification classification{};
+    WindowScreenshot shot;
     try {
-        classification = mm::InterferenceChecker(loaded.scene).classify(loaded.q);
-    } catch (const mm::CheckerError& e) {
-        throw Failure{1, e.what()};
+        shot = screenshotMainWindow(*args.scene, args.map, *args.at,
+                                    args.size.value_or(kDefaultWindowSize));
+    } catch (const ScreenshotInputError& e) {
+        throw Failure{2, e.what()};
     }
-    const QSize size = args.size.value_or(kDefaultWindowSize);
-    auto window = makeMainWindow(loaded, size);
-    const QImage image = window->grab().toImage();
-    if (image.size() != size)
-        throw Failure{1, "the window came out " + std::to_string(image.width()) + "x" +
-                             std::to_string(image.height()) + " instead of " +
-                             std::to_string(size.width()) + "x" + std::to_string(size.height())};
-    if (!image.save(QString::fromStdString(*args.screenshot), "PNG"))
+    if (!shot.image.save(QString::fromStdString(*args.screenshot), "PNG"))
         throw Failure{1, "cannot write '" + *args.screenshot + "'"};
-    std::cout << "classification: " << mm::toString(classification) << "\n";
+    std::cout << "classification: " << mm::toString(shot.classification) << "\n";
     return 0;
 }
 
 int runWindow(const OrienteerArgs& args, int argc, char** argv) {
     if (!displayAvailable()) throw Failure{1, noDisplayAdvice(args)};
-    std::optional<LoadedScene> loaded;
-    if (args.scene) loaded = loadFromArgs(args);
     QApplication app(argc, argv);
-    auto window = makeMainWindow(loaded, args.size.value_or(kDefaultWindowSize));
-    window->show();
+    QApplication::setOrganizationName("Orienteer");
+    QApplication::setApplicationName("orienteer");
+    MainWindow window;
+    if (args.scene) {
+        try {
+            window.openScene(QString::fromStdString(*args.scene));
+        } catch (const mm::SceneError& e) {
+            throw Failure{2, e.what()};
+        }
+        if (args.map) {
+            try {
+                window.openMap(QString::fromStdString(*args.map));
+            } catch (const std::exception& e) {
+                throw Failure{2, std::string("--map: ") + e.what()};
+            }
+        }
+    }
+    if (args.size) window.resize(*args.size);
+    window.show();
     return app.exec();
 }
 

@@ -57,6 +57,7 @@ WindowScreenshot screenshotMainWindow(const std::string& scenePath,
     } else {
         // Smaller than the window's controls allow: the workspace view alone, at that size.
         WorkspaceView view(window.model()->scene());
+        view.setMinimumSize(1, 1);
         view.resize(size);
         const auto& report = window.model()->report();
         view.showConfiguration(window.model()->configuration(), report ? &*report : nullptr);

@@ -1,12 +1,15 @@
 // `orienteer ... --screenshot` (SPEC §3) run as a user would, without a display: the PNG shows
-// the scene at CONFIG, the classification line is the FCL ground truth, bad input exits 2.
+// the main window with the scene at CONFIG, the classification line is the FCL ground truth, bad
+// input exits 2.
 #include "orienteer/ui/workspace_picture.hpp"
 #include "util/run_process.hpp"
 
 #include <QImage>
+#include <QRectF>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -59,14 +62,26 @@ bool near(const QColor& a, const QColor& b) {
            std::abs(a.blue() - b.blue()) <= 1;
 }
 
-/// Pixel colour of world (x, y) in a W x H screenshot of the [-10, 10]^2 workspace: the view
-/// fits the box with a 4 % margin.
-QColor worldPixel(const QImage& image, double x, double y) {
-    const double w = image.width(), h = image.height();
-    const double halfHeight = 1.04 * std::max(10.0, 10.0 / (w / h));
-    const double k = h / (2 * halfHeight);
-    return QColor(image.pixel(static_cast<int>(std::floor(w / 2 + k * x)),
-                              static_cast<int>(std::floor(h / 2 - k * y))));
+/// Where the [-10, 10]^2 workspace box is in a screenshot of the main window: the bounding
+/// rectangle of the workspace colour (the view is one part of the window, beside the docks).
+QRectF workspaceBox(const QImage& image) {
+    int left = image.width(), right = -1, top = image.height(), bottom = -1;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            if (near(QColor(image.pixel(x, y)), WorkspacePicture::workspaceColour())) {
+                left = std::min(left, x);
+                right = std::max(right, x);
+                top = std::min(top, y);
+                bottom = std::max(bottom, y);
+            }
+    return QRectF(QPointF(left, top), QPointF(right + 1, bottom + 1));
+}
+
+/// Pixel colour of world (x, y) given the box's place in the image.
+QColor worldPixel(const QImage& image, const QRectF& box, double x, double y) {
+    const double k = box.width() / 20;
+    return QColor(image.pixel(static_cast<int>(std::floor(box.center().x() + k * x)),
+                              static_cast<int>(std::floor(box.center().y() - k * y))));
 }
 
 } // namespace
@@ -84,13 +99,16 @@ TEST(OrienteerScreenshot, WritesTheSceneAtTheConfigurationAndItsClassification) 
     QImage image(QString::fromStdString(png));
     ASSERT_FALSE(image.isNull()) << "no PNG written";
     EXPECT_EQ(image.size(), QSize(640, 480));
+    const QRectF box = workspaceBox(image);
+    ASSERT_GT(box.width(), 100);
+    EXPECT_NEAR(box.width(), box.height(), 2); // square workspace, square on screen
     const QColor slider = WorkspacePicture::bodyColour(0);
-    EXPECT_TRUE(near(worldPixel(image, -5, 3), slider));
-    EXPECT_TRUE(near(worldPixel(image, -5.9, 3.4), slider));
-    EXPECT_TRUE(near(worldPixel(image, -5, 3.7), WorkspacePicture::workspaceColour()));
-    EXPECT_TRUE(near(worldPixel(image, 3, 0), WorkspacePicture::obstacleColour()));
-    EXPECT_TRUE(near(worldPixel(image, 4.3, 0), WorkspacePicture::workspaceColour()));
-    EXPECT_TRUE(near(QColor(image.pixel(3, 240)), WorkspacePicture::backgroundColour()));
+    EXPECT_TRUE(near(worldPixel(image, box, -5, 3), slider));
+    EXPECT_TRUE(near(worldPixel(image, box, -5.9, 3.4), slider));
+    EXPECT_TRUE(near(worldPixel(image, box, -5, 3.7), WorkspacePicture::workspaceColour()));
+    EXPECT_TRUE(near(worldPixel(image, box, 3, 0), WorkspacePicture::obstacleColour()));
+    EXPECT_TRUE(near(worldPixel(image, box, 4.3, 0), WorkspacePicture::workspaceColour()));
+    EXPECT_TRUE(near(worldPixel(image, box, 10.3, 0), WorkspacePicture::backgroundColour()));
 }
 
 TEST(OrienteerScreenshot, ProhibitedAndContactConfigurations) {
@@ -141,16 +159,20 @@ TEST(OrienteerScreenshot, BadInputExitsTwoWithTheReason) {
     }
 }
 
-TEST(OrienteerScreenshot, MapFilesAreRefusedHonestlyForNow) {
+TEST(OrienteerScreenshot, ABadMapFileExitsTwoNamingTheFile) {
     TempDir dir;
     const std::string scene = dir.file("rectangles.json", kRectangles);
-    auto r = runProgram("orienteer",
-                        {scene, "--map", dir.file("m.map", "x"), "--at", "x=0,y=0,theta=0",
-                         "--screenshot", dir.file("out.png")},
-                        kNoDisplay);
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("not implemented yet"), std::string::npos) << r.err;
+    const std::string map = dir.file("m.map", "x");
+    auto r = runProgram(
+        "orienteer",
+        {scene, "--map", map, "--at", "x=0,y=0,theta=0", "--screenshot", dir.file("out.png")},
+        kNoDisplay);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--map"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(map), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("not an Orienteer map file"), std::string::npos) << r.err;
     EXPECT_TRUE(r.out.empty());
+    EXPECT_TRUE(QImage(QString::fromStdString(dir.file("out.png"))).isNull());
 }
 
 TEST(OrienteerWindow, WithoutADisplaySaysHowToTakeAScreenshot) {
