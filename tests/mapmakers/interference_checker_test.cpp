@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 using namespace orienteer::mapmakers;
 
@@ -182,4 +184,34 @@ TEST(InterferenceChecker, ToleranceParameter) {
     EXPECT_EQ(loose.classify({{1 + 5e-3, 0, 0}}), Contact);
     EXPECT_EQ(loose.classify({{1 - 5e-3, 0, 0}}), Contact);
     EXPECT_EQ(loose.classify({{1 - 2e-2, 0, 0}}), Safe);
+}
+
+TEST(InterferenceChecker, ConcurrentQueriesAgreeWithSerialOnes) {
+    const Scene s = scene2d(R"({"polygon":[[0,0],[2,0],[2,1],[1,1],[1,2],[0,2]]})",
+                            R"({"hull":[[-1,-0.5],[1,-0.5],[1,0.5],[-1,0.5]]})");
+    const InterferenceChecker c(s);
+    std::vector<Configuration> qs;
+    for (int i = 0; i < 400; ++i)
+        qs.push_back({{-3 + 0.02 * i, 1 + 0.01 * i - 2, 0.03 * i - 6}});
+    for (auto& q : qs)
+        q[2] = std::clamp(q[2], -4.0, 4.0);
+    std::vector<Classification> serial;
+    for (const auto& q : qs)
+        serial.push_back(c.classify(q));
+    std::vector<std::vector<Classification>> parallel(4, std::vector<Classification>(qs.size()));
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+        threads.emplace_back([&, t] {
+            for (std::size_t i = 0; i < qs.size(); ++i)
+                parallel[t][i] = c.classify(qs[(i + 97 * t) % qs.size()]);
+        });
+    for (auto& th : threads)
+        th.join();
+    int nonSafe = 0;
+    for (int t = 0; t < 4; ++t)
+        for (std::size_t i = 0; i < qs.size(); ++i) {
+            EXPECT_EQ(parallel[t][i], serial[(i + 97 * t) % qs.size()]);
+            nonSafe += serial[i] != Classification::Safe;
+        }
+    EXPECT_GT(nonSafe, 0);
 }
