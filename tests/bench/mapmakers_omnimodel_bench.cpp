@@ -8,14 +8,12 @@
 // 1 → 2 thread speed-up is measured on one row per table afterwards. Google Benchmark flags
 // (--benchmark_*) run the registered micro-benchmarks instead of/in addition to the table.
 //
-// Cases: spheres (discs in 2-D) of equal radius, obstacle at the origin, nomad translating;
-// workspace [-1, 1]^b, translation range [-2, 2] per DOF (the Minkowski-difference box of
-// thesis §5.12.4 footnote 1), so the workspace depth is the C depth − 1 (§5.12.3). Medium
-// radius 0.25, big 0.5 (twice the C-obstacle surface, as the thesis says of its cases).
+// Cases: the thesis scenes of resources/scenes (medium_spheres_2d, big_spheres_2d,
+// medium_spheres_3d), built into omnimodels once per table; the workspace resolution is the
+// default (side = translational C side, §5.12.3).
 #include "orienteer/mapmakers/omnimodel.hpp"
 #include "orienteer/mapmakers/projection.hpp"
-
-#include "orienteer/kernel/sweep.hpp"
+#include "orienteer/mapmakers/scene_loader.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -28,41 +26,17 @@
 #include <vector>
 
 using namespace orienteer::mapmakers;
-using orienteer::kernel::Box;
-using orienteer::kernel::Dimension;
-using orienteer::kernel::Interval;
-using orienteer::kernel::Set;
 
 namespace {
 
-Omnimodel spheres(int dims, int dofs, double radius) {
-    const std::vector<Dimension> xyz = {Dimension::named("x"), Dimension::named("y"),
-                                        Dimension::named("z")};
-    const char* names[3] = {"sphere.x", "sphere.y", "sphere.z"};
-    auto ball = [&] {
-        Set s = Set::constant(0);
-        for (int k = 0; k < dims; ++k)
-            s = s + Set::var(xyz[k]) * Set::var(xyz[k]);
-        return sqrt(s) - Set::constant(radius);
-    };
-    Set nomad = ball();
-    std::vector<OmniDof> dof;
-    for (int k = 0; k < dofs; ++k) {
-        const Dimension q = Dimension::named(names[k]);
-        nomad = orienteer::kernel::sweepTranslate(nomad, xyz[k], q);
-        dof.push_back({names[k], q, DofType::Translate, -2.0, 2.0});
-    }
-    Box ws;
-    for (int k = 0; k < dims; ++k)
-        ws.set(xyz[k], Interval(-1, 1));
-    return Omnimodel(std::vector<Dimension>(xyz.begin(), xyz.begin() + dims), ws, dof,
-                     nomad & ball());
+Omnimodel sceneOmnimodel(const char* file) {
+    return Omnimodel::fromScene(
+        loadScene(std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + file));
 }
 
 struct Table {
     const char* title;
-    int dims, dofs;
-    double radius;
+    const char* scene;                         ///< resources/scenes file
     std::map<int, std::vector<double>> thesis; ///< depth → seconds per method (−1: not given)
     int fastMaxDepth;                          ///< deeper rows only with --full
 };
@@ -70,9 +44,7 @@ struct Table {
 std::vector<Table> tables() {
     return {
         {"B.1 2-D medium spheres, 2 DOFs",
-         2,
-         2,
-         0.25,
+         "medium_spheres_2d.json",
          {{4, {1, 2, 4, 1, 2}},
           {5, {8, 10, 15, 7, 10}},
           {6, {38, 52, 62, 34, 164}},
@@ -81,9 +53,7 @@ std::vector<Table> tables() {
           {9, {3634, 4781, 2727, 2553, 1501}}},
          9},
         {"B.2 2-D big spheres, 2 DOFs",
-         2,
-         2,
-         0.5,
+         "big_spheres_2d.json",
          {{3, {0, 1, 2, 1, 1}},
           {4, {4, 6, 12, 8, 8}},
           {5, {25, 34, 56, 34, 34}},
@@ -92,9 +62,7 @@ std::vector<Table> tables() {
           {8, {2322, 3198, 7834, 10579, 4752}}},
          8},
         {"B.3 3-D medium spheres, 3 DOFs (thesis: SG Origin)",
-         3,
-         3,
-         0.25,
+         "medium_spheres_3d.json",
          {{3, {18, 23, 33, 11, 18}},
           {4, {217, 322, 571, 225, 332}},
           {5, {2286, 3960, 6287, 3011, 3431}},
@@ -135,7 +103,7 @@ Run median(const Omnimodel& om, ProjectionMethod m, int depth, unsigned threads,
 
 void printTables(int reps, bool full, unsigned threads) {
     for (const Table& t : tables()) {
-        const Omnimodel om = spheres(t.dims, t.dofs, t.radius);
+        const Omnimodel om = sceneOmnimodel(t.scene);
         std::printf("\nTable %s — median of %d, %u thread(s); cells: ours s (thesis s, speed-up)\n",
                     t.title, reps, threads);
         std::printf("%-5s", "depth");
@@ -167,13 +135,13 @@ void printThreadSpeedup(int reps) {
     std::printf("\n1 → 2 threads (median of %d)\n", reps);
     struct Row {
         const char* name;
-        int dims, dofs;
-        double radius;
+        const char* scene;
         int depth;
     };
-    for (const Row& row : {Row{"B.1 medium 2-D", 2, 2, 0.25, 9}, Row{"B.2 big 2-D", 2, 2, 0.5, 8},
-                           Row{"B.3 medium 3-D", 3, 3, 0.25, 5}}) {
-        const Omnimodel om = spheres(row.dims, row.dofs, row.radius);
+    for (const Row& row : {Row{"B.1 medium 2-D", "medium_spheres_2d.json", 9},
+                           Row{"B.2 big 2-D", "big_spheres_2d.json", 8},
+                           Row{"B.3 medium 3-D", "medium_spheres_3d.json", 5}}) {
+        const Omnimodel om = sceneOmnimodel(row.scene);
         for (ProjectionMethod m : kMethods) {
             const double one = median(om, m, row.depth, 1, reps).seconds;
             const double two = median(om, m, row.depth, 2, reps).seconds;
@@ -185,7 +153,7 @@ void printThreadSpeedup(int reps) {
 }
 
 void BM_Project(benchmark::State& state, ProjectionMethod m, int depth) {
-    const Omnimodel om = spheres(2, 2, 0.25);
+    const Omnimodel om = sceneOmnimodel("medium_spheres_2d.json");
     for (auto _ : state)
         benchmark::DoNotOptimize(timeOnce(om, m, depth, 1));
 }
