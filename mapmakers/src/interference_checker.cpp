@@ -124,13 +124,21 @@ struct InterferenceChecker::Impl {
     int dims = 2;
     double halfHeight = 1;
 
+    // Overlap of two (eroded) pieces: both of FCL's GJK solvers must report it. Each alone is
+    // wrong on some inputs: libccd reports collisions of convex prisms that are clearly apart
+    // (e.g. 0.2 apart in housing_catch_2d at catch=(3.3339,-5.6633,2.5581)), while FCL's own
+    // solver reports pieces that only touch as colliding. Their errors do not coincide on any
+    // case seen, and a true overlap deeper than the erosion is reported by both.
     static bool meet(const fcl::CollisionGeometryd& a, const fcl::Transform3d& ta,
                      const fcl::CollisionGeometryd& b, const fcl::Transform3d& tb) {
-        fcl::CollisionRequestd request; // boolean GJK: no contacts, so no EPA
-        request.gjk_solver_type = fcl::GST_LIBCCD;
-        fcl::CollisionResultd result;
-        fcl::collide(&a, ta, &b, tb, request, result);
-        return result.isCollision();
+        for (auto solver : {fcl::GST_LIBCCD, fcl::GST_INDEP}) {
+            fcl::CollisionRequestd request; // boolean GJK: no contacts, so no EPA
+            request.gjk_solver_type = solver;
+            fcl::CollisionResultd result;
+            fcl::collide(&a, ta, &b, tb, request, result);
+            if (!result.isCollision()) return false;
+        }
+        return true;
     }
 
     // Largest δ such that the two pieces eroded by δ still meet (the radius of the largest ball
