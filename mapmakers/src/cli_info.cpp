@@ -3,6 +3,7 @@
 #include "orienteer/mapmakers/cli_commands.hpp"
 #include "orienteer/mapmakers/cli_support.hpp"
 #include "orienteer/mapmakers/convex_pieces.hpp"
+#include "orienteer/mapmakers/map_file.hpp"
 #include "orienteer/mapmakers/scene_loader.hpp"
 
 #include <nlohmann/json.hpp>
@@ -59,10 +60,21 @@ int runInfo(const Args& args, std::ostream& out, std::ostream&) {
     try {
         scene = loadScene(path);
     } catch (const SceneError& e) {
-        if (!looksLikeScene(path))
-            throw CliError(path +
-                           ": not a scene file (a JSON object with a \"workspace\"); map files "
-                           "are not described by this build's info yet");
+        if (!looksLikeScene(path)) {
+            // Not meant as a scene: describe it as a map file, or say it is neither.
+            std::vector<std::string> lines;
+            try {
+                lines = describeMap(path);
+            } catch (const MapFileError& m) {
+                throw CliError(path +
+                               ": neither a scene (a JSON object with a \"workspace\") "
+                               "nor a readable map file: " +
+                               m.what());
+            }
+            for (const auto& line : lines)
+                out << line << "\n";
+            return kExitOk;
+        }
         throw CliError(e.what());
     }
     const char* axes = "xyz";

@@ -1,23 +1,88 @@
 // `cspace map SCENE -o MAP [--method analytic] [--tolerance T]` (SPEC §3).
+#include "orienteer/mapmakers/cell_tree_file.hpp"
 #include "orienteer/mapmakers/cli.hpp"
 #include "orienteer/mapmakers/cli_commands.hpp"
 #include "orienteer/mapmakers/cli_support.hpp"
 #include "orienteer/mapmakers/map_file.hpp"
 #include "orienteer/mapmakers/precise_map.hpp"
+#include "orienteer/mapmakers/projection.hpp"
 
+#include <atomic>
+#include <csignal>
 #include <iomanip>
 
 namespace orienteer::mapmakers::cli {
 
 namespace {
-const char* kUsage = "cspace map SCENE -o MAP [--method analytic] [--tolerance T]";
+const char* kUsage = "cspace map SCENE -o MAP [--method NAME] [--depth N] [--workspace-depth N] "
+                     "[--threads N] [--tolerance T]";
+
+// Ctrl-C / SIGTERM cancel an omnimodel build: the projection throws ProjectionCancelled
+// promptly and nothing is written (the map file is only ever renamed into place when complete).
+std::atomic<bool> gCancel{false};
+extern "C" void onCancelSignal(int) {
+    gCancel.store(true);
 }
+
+int buildOmnimodel(const Scene& scene, const std::string& method, const ParsedArgs& p,
+                   const std::string& output, std::ostream& out, std::ostream& err) {
+    ProjectionOptions options;
+    if (auto d = p.get("--depth"))
+        options.depth = static_cast<int>(integerOption("--depth", *d, 0));
+    if (auto d = p.get("--workspace-depth"))
+        options.workspaceDepth = static_cast<int>(integerOption("--workspace-depth", *d, 0));
+    if (auto t = p.get("--threads"))
+        options.threads = static_cast<unsigned>(integerOption("--threads", *t, 1));
+    if (options.depth > 30 || options.workspaceDepth > 30)
+        throw CliError("--depth / --workspace-depth: expected at most 30");
+    int lastPercent = -1;
+    options.progress = [&err, &lastPercent](double fraction) {
+        const int percent = static_cast<int>(fraction * 100);
+        if (percent == lastPercent) return;
+        lastPercent = percent;
+        err << "\rcspace map: " << percent << "% of C-space volume" << std::flush;
+        if (percent >= 100) err << "\n";
+    };
+    gCancel.store(false);
+    options.cancel = &gCancel;
+    auto previousInt = std::signal(SIGINT, onCancelSignal);
+    auto previousTerm = std::signal(SIGTERM, onCancelSignal);
+    struct Restore {
+        decltype(previousInt) i, t;
+        ~Restore() {
+            std::signal(SIGINT, i);
+            std::signal(SIGTERM, t);
+        }
+    } restore{previousInt, previousTerm};
+    std::unique_ptr<CellTree> map;
+    try {
+        map = buildOmnimodelMap(scene, method, options);
+    } catch (const ProjectionCancelled&) {
+        err << "\ncspace map: cancelled; nothing written\n";
+        return kExitFailure;
+    } catch (const std::invalid_argument& e) {
+        throw CliError(scene.path + ": " + e.what());
+    }
+    try {
+        writeCellTreeMap(output, scene, *map);
+    } catch (const MapFileError& e) {
+        err << "cspace map: " << e.what() << "\n";
+        return kExitFailure;
+    }
+    out << "wrote " << output << ": " << method << " map of " << scene.dofs.size() << " DOFs, "
+        << map->leafCount() << " leaves\n";
+    return kExitOk;
+}
+
+} // namespace
 
 int runMap(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     Args args = rawArgs;
     for (auto& a : args)
         if (a == "-o") a = "--output";
-    const ParsedArgs p = parseArgs(args, {"--output", "--method", "--tolerance"}, {}, kUsage);
+    const ParsedArgs p = parseArgs(
+        args, {"--output", "--method", "--tolerance", "--depth", "--workspace-depth", "--threads"},
+        {}, kUsage);
     if (p.positional.size() != 1)
         throw CliError(std::string("expected one SCENE (usage: ") + kUsage + ")");
     const auto output = p.get("--output");
@@ -29,9 +94,17 @@ int runMap(const Args& rawArgs, std::ostream& out, std::ostream& err) {
         method = *m;
     else if (scene.mapmaker.contains("method") && scene.mapmaker["method"].is_string())
         method = scene.mapmaker["method"].get<std::string>();
+    if (isOmnimodelMethod(method)) {
+        if (p.get("--tolerance")) throw CliError("--tolerance applies to the analytic method only");
+        return buildOmnimodel(scene, method, p, *output, out, err);
+    }
     if (method != "analytic")
-        throw CliError("--method: '" + method +
-                       "' is not available in this build of `cspace map` (available: analytic)");
+        throw CliError("--method: unknown method '" + method +
+                       "' (expected analytic, collDetPoint, collDetBox, collDetBSD, "
+                       "isotropicBSD or L-collDetBSD)");
+    for (const char* option : {"--depth", "--workspace-depth", "--threads"})
+        if (p.get(option))
+            throw CliError(std::string(option) + " applies to the omnimodel methods only");
     PreciseBuildOptions options;
     if (auto t = p.get("--tolerance")) {
         options.tolerance = numberOption("--tolerance", *t);

@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/map_file.hpp"
 
+#include "orienteer/mapmakers/cell_tree_file.hpp"
+
 #include "orienteer/mapmakers/precise_map.hpp"
 
 #include <cerrno>
@@ -262,6 +264,7 @@ std::unique_ptr<CSpaceMap> loadMap(const std::string& path,
     MapFileContents c = readMapFile(path, expectedSceneHash);
     if (c.header.method == "analytic")
         return std::make_unique<PreciseMap>(PreciseMap::fromContents(c, path));
+    if (isOmnimodelMethod(c.header.method)) return cellTreeFromContents(c, path);
     fail(path, "maps of method '" + c.header.method + "' cannot be loaded by this build");
 }
 
@@ -283,6 +286,9 @@ std::vector<std::string> describeMap(const std::string& path) {
         lines.push_back("set-tree nodes: " + std::to_string(m.obstacle().nodeCount()));
         lines.push_back("flats: " + std::to_string(m.obstacle().flatCount()));
         lines.push_back("tape clauses: " + m.stats().entries.at("tape clauses"));
+    } else if (isOmnimodelMethod(c.header.method)) {
+        for (auto& line : describeCellTree(*cellTreeFromContents(c, path)))
+            lines.push_back(std::move(line));
     }
     lines.push_back("payload bytes: " + std::to_string(c.payload.size()));
     return lines;

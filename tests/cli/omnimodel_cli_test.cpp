@@ -1,0 +1,81 @@
+// `cspace map --method <omnimodel>`, `info MAP`, `classify` and `validate` on a CellTree map.
+#include "util/run_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+using orienteer::test::runProgram;
+
+class OmnimodelCli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir = std::filesystem::temp_directory_path() /
+              ("orienteer_omni_cli_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::create_directories(dir);
+        scene = (dir / "discs.json").string();
+        map = (dir / "discs.map").string();
+        // A disc of radius 1 translating past a disc of radius 2 at the origin: prohibited
+        // exactly where |q| < 3.
+        std::ofstream(scene) << R"({ "name": "discs",
+  "workspace": { "dims": 2, "box": [[-10, 10], [-10, 10]] },
+  "obstacles": [ { "name": "post", "shape": { "ball": { "center": [0, 0], "radius": 2 } } } ],
+  "nomads": [ { "name": "puck", "shape": { "ball": { "center": [0, 0], "radius": 1 } },
+      "dofs": [ { "name": "x", "type": "translate", "axis": "x", "range": [-8, 8] },
+                { "name": "y", "type": "translate", "axis": "y", "range": [-8, 8] } ] } ] })";
+    }
+    void TearDown() override { std::filesystem::remove_all(dir); }
+    std::filesystem::path dir;
+    std::string scene, map;
+};
+
+TEST_F(OmnimodelCli, MapInfoClassifyValidate) {
+    auto r =
+        runProgram("cspace", {"map", scene, "-o", map, "--method", "collDetBSD", "--depth", "6"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("collDetBSD map of 2 DOFs"), std::string::npos) << r.out;
+
+    r = runProgram("cspace", {"info", map});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("method: collDetBSD"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("leaves: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("dof: puck.x translate x [-8, 8]"), std::string::npos) << r.out;
+
+    r = runProgram("cspace", {"classify", map, "--at", "x=0,y=0"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "prohibited\n");
+    r = runProgram("cspace", {"classify", map, "--at", "x=7,y=7"});
+    EXPECT_EQ(r.out, "safe\n");
+
+    r = runProgram("cspace", {"validate", scene, map, "--samples", "20000", "--seed", "3"});
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("wrong safe: 0, wrong prohibited: 0"), std::string::npos) << r.out;
+}
+
+TEST_F(OmnimodelCli, OptionsOfTheOtherMethodAreRefused) {
+    auto r = runProgram(
+        "cspace", {"map", scene, "-o", map, "--method", "isotropicBSD", "--tolerance", "1e-3"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--tolerance applies to the analytic method only"), std::string::npos)
+        << r.err;
+    r = runProgram("cspace",
+                   {"map", scene, "-o", map, "--method", "isotropicBSD", "--depth", "-1"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(map));
+}
+
+TEST_F(OmnimodelCli, InfoOnAFileThatIsNeitherSceneNorMap) {
+    const std::string junk = (dir / "junk.bin").string();
+    std::ofstream(junk) << "not a map";
+    auto r = runProgram("cspace", {"info", junk});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("neither a scene"), std::string::npos) << r.err;
+}
+
+} // namespace
