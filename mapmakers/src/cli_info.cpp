@@ -67,7 +67,7 @@ int runInfo(const Args& args, std::ostream& out, std::ostream&) {
                 lines = describeMap(path);
             } catch (const MapFileError& m) {
                 throw CliError(path +
-                               ": neither a scene (a JSON object with a \"workspace\") "
+                               ": not a scene file (a JSON object with a \"workspace\") "
                                "nor a readable map file: " +
                                m.what());
             }

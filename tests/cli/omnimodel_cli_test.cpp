@@ -75,7 +75,8 @@ TEST_F(OmnimodelCli, InfoOnAFileThatIsNeitherSceneNorMap) {
     std::ofstream(junk) << "not a map";
     auto r = runProgram("cspace", {"info", junk});
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("neither a scene"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("junk.bin: not a scene file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("nor a readable map file"), std::string::npos) << r.err;
 }
 
 } // namespace
