@@ -29,6 +29,11 @@ inline bool isLeaf(Op op) {
 
 const char* opName(Op op);
 
+/// The set `op` makes of its children through the public factories (so hash-consing and the
+/// factories' simplifications apply): `b` is ignored by unary ops, `exponent` by all but Pow.
+/// The one place that maps an operator node back to its factory; leaves throw logic_error.
+Set applyOp(Op op, const Set& a, const Set& b, unsigned exponent);
+
 /// x^n by binary exponentiation in round-to-nearest. The interval pow rounds the same sequence of
 /// products outward, so by monotonicity of rounding its bounds contain this value.
 inline double powInt(double x, unsigned n) {

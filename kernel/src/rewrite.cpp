@@ -1,5 +1,7 @@
 #include "rewrite.hpp"
 
+#include "dag.hpp"
+
 #include "orienteer/kernel/evaluate.hpp"
 
 #include <cmath>
@@ -38,71 +40,9 @@ bool preservesSignOnly(Op op) {
     }
 }
 
-bool isUnary(Op op) {
-    switch (op) {
-    case Op::Neg:
-    case Op::Abs:
-    case Op::Sin:
-    case Op::Cos:
-    case Op::Sqrt:
-    case Op::Ssqrt:
-    case Op::Pow:
-        return true;
-    default:
-        return false;
-    }
-}
-
-bool isBinary(Op op) {
-    switch (op) {
-    case Op::Add:
-    case Op::Sub:
-    case Op::Mul:
-    case Op::Div:
-    case Op::Min:
-    case Op::Max:
-        return true;
-    default:
-        return false;
-    }
-}
-
 /// Constant folding through the reference evaluator, so folded values agree with evaluation.
 Set folded(const Set& s) {
     return Set::constant(evaluate(s, Point()));
-}
-
-Set build(Op op, const Set& a, const Set& b, unsigned exponent) {
-    switch (op) {
-    case Op::Neg:
-        return -a;
-    case Op::Abs:
-        return abs(a);
-    case Op::Sin:
-        return sin(a);
-    case Op::Cos:
-        return cos(a);
-    case Op::Sqrt:
-        return sqrt(a);
-    case Op::Ssqrt:
-        return ssqrt(a);
-    case Op::Pow:
-        return pow(a, exponent);
-    case Op::Add:
-        return a + b;
-    case Op::Sub:
-        return a - b;
-    case Op::Mul:
-        return a * b;
-    case Op::Div:
-        return a / b;
-    case Op::Min:
-        return a | b;
-    case Op::Max:
-        return a & b;
-    default:
-        throw std::logic_error("rewrite: build called for a leaf");
-    }
 }
 
 Set flatValue(const std::map<Dimension, double>& coefficients, double offset, bool signOnly) {
@@ -357,7 +297,7 @@ Set rebuild(const Node& original, const Set& a, const Set& b, bool signOnly) {
     case Op::Min:
     case Op::Max: {
         if (a == b) return a;
-        if (isConst(a) && isConst(b)) return folded(build(op, a, b, 0));
+        if (isConst(a) && isConst(b)) return folded(detail::applyOp(op, a, b, 0));
         if (signOnly) {
             // Union (min): a SOLID constant wins everywhere, an AIR constant never decides.
             // Intersection (max): the other way round. A zero constant is kept.
@@ -367,13 +307,13 @@ Set rebuild(const Node& original, const Set& a, const Set& b, bool signOnly) {
                 return constValue(c) * absorbing > 0 ? c : x;
             }
         }
-        return build(op, a, b, 0);
+        return detail::applyOp(op, a, b, 0);
     }
     default:
         break;
     }
     if (isUnary(op)) {
-        Set s = build(op, a, Set(), original.exponent());
+        Set s = detail::applyOp(op, a, Set(), original.exponent());
         return isConst(a) ? folded(s) : s;
     }
     throw std::logic_error("rewrite: rebuild called for a leaf");

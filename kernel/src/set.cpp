@@ -421,3 +421,41 @@ std::vector<Dimension> Set::dimensions() const {
 }
 
 } // namespace orienteer::kernel
+
+namespace orienteer::kernel::detail {
+
+Set applyOp(Op op, const Set& a, const Set& b, unsigned exponent) {
+    switch (op) {
+    case Op::Neg:
+        return -a;
+    case Op::Abs:
+        return abs(a);
+    case Op::Sin:
+        return sin(a);
+    case Op::Cos:
+        return cos(a);
+    case Op::Sqrt:
+        return sqrt(a);
+    case Op::Ssqrt:
+        return ssqrt(a);
+    case Op::Pow:
+        return pow(a, exponent);
+    case Op::Add:
+        return a + b;
+    case Op::Sub:
+        return a - b;
+    case Op::Mul:
+        return a * b;
+    case Op::Div:
+        return a / b;
+    case Op::Min:
+        return a | b;
+    case Op::Max:
+        return a & b;
+    default:
+        throw std::logic_error(std::string("applyOp: ") + opName(op) +
+                               " is a leaf, not an operator");
+    }
+}
+
+} // namespace orienteer::kernel::detail

@@ -310,44 +310,9 @@ Set Tape::toSet() const {
                 detail::intern(Op::Flat, c.imm, 0, std::move(terms), nullptr, nullptr));
             break;
         }
-        case Op::Neg:
-            sets.push_back(-A());
-            break;
-        case Op::Abs:
-            sets.push_back(abs(A()));
-            break;
-        case Op::Sin:
-            sets.push_back(sin(A()));
-            break;
-        case Op::Cos:
-            sets.push_back(cos(A()));
-            break;
-        case Op::Sqrt:
-            sets.push_back(sqrt(A()));
-            break;
-        case Op::Ssqrt:
-            sets.push_back(ssqrt(A()));
-            break;
-        case Op::Pow:
-            sets.push_back(pow(A(), c.b));
-            break;
-        case Op::Add:
-            sets.push_back(A() + B());
-            break;
-        case Op::Sub:
-            sets.push_back(A() - B());
-            break;
-        case Op::Mul:
-            sets.push_back(A() * B());
-            break;
-        case Op::Div:
-            sets.push_back(A() / B());
-            break;
-        case Op::Min:
-            sets.push_back(A() | B());
-            break;
-        case Op::Max:
-            sets.push_back(A() & B());
+        default: // every operator: children are built already (topological order)
+            sets.push_back(detail::applyOp(c.op, A(), detail::isUnary(c.op) ? Set() : B(),
+                                           c.op == Op::Pow ? c.b : 0));
             break;
         }
     }
