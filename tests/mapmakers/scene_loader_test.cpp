@@ -2,6 +2,7 @@
 // text (file, JSON path, what was expected) asserted.
 #include "orienteer/mapmakers/configuration.hpp"
 #include "orienteer/mapmakers/scene_loader.hpp"
+#include "util/spec_scene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,23 +14,7 @@ using namespace orienteer::mapmakers;
 
 namespace {
 
-const char* kRectangles = R"({
-  "name": "rectangles",
-  "workspace": { "dims": 2, "box": [[-10, 10], [-10, 10]] },
-  "obstacles": [ { "name": "block", "shape": { "box": [[2, 4], [-1, 1]] } } ],
-  "nomads": [
-    { "name": "slider",
-      "shape": { "hull": [[-1, -0.5], [1, -0.5], [1, 0.5], [-1, 0.5]] },
-      "dofs": [
-        { "name": "x", "type": "translate", "axis": "x", "range": [-9, 9] },
-        { "name": "y", "type": "translate", "axis": "y", "range": [-9, 9] },
-        { "name": "theta", "type": "rotate", "axis": "z", "range": [-3.14159265, 3.14159265] }
-      ],
-      "initial": { "x": -5, "y": 0, "theta": 0 } }
-  ],
-  "manipulators": [],
-  "mapmaker": { "method": "analytic" }
-})";
+const char* kRectangles = orienteer::test::kSpecRectangles;
 
 // A scene with `body` replacing the nomad's shape (2-D unless dims says otherwise).
 std::string withShape(const std::string& shape, int dims = 2) {

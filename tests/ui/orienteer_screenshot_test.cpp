@@ -3,6 +3,7 @@
 // input exits 2.
 #include "orienteer/ui/workspace_picture.hpp"
 #include "util/run_process.hpp"
+#include "util/spec_scene.hpp"
 
 #include <QImage>
 #include <QRectF>
@@ -22,23 +23,7 @@ using orienteer::ui::WorkspacePicture;
 namespace {
 
 // SPEC §1's example scene.
-const char* kRectangles = R"({
-  "name": "rectangles",
-  "workspace": { "dims": 2, "box": [[-10, 10], [-10, 10]] },
-  "obstacles": [ { "name": "block", "shape": { "box": [[2, 4], [-1, 1]] } } ],
-  "nomads": [
-    { "name": "slider",
-      "shape": { "hull": [[-1, -0.5], [1, -0.5], [1, 0.5], [-1, 0.5]] },
-      "dofs": [
-        { "name": "x", "type": "translate", "axis": "x", "range": [-9, 9] },
-        { "name": "y", "type": "translate", "axis": "y", "range": [-9, 9] },
-        { "name": "theta", "type": "rotate", "axis": "z", "range": [-3.14159265, 3.14159265] }
-      ],
-      "initial": { "x": -5, "y": 0, "theta": 0 } }
-  ],
-  "manipulators": [],
-  "mapmaker": { "method": "analytic" }
-})";
+const char* kRectangles = orienteer::test::kSpecRectangles;
 
 // No display and no platform chosen: the program must pick offscreen itself.
 const std::vector<std::string> kNoDisplay{"DISPLAY=", "WAYLAND_DISPLAY=", "QT_QPA_PLATFORM="};
