@@ -1,49 +1,18 @@
 #include "orienteer/mapmakers/precise_map.hpp"
 
-#include "orienteer/mapmakers/convex_pieces.hpp"
-
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/first_hit.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/serialize.hpp"
 #include "orienteer/kernel/tape.hpp"
 
-#include <Eigen/Geometry>
-
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
 namespace orienteer::mapmakers {
 
 namespace {
-
-const char* kCurvedMethods = "collDetBox, collDetBSD, isotropicBSD, L-collDetBSD or collDetPoint";
-
-void refuseCurved(const Shape& shape, int dims, const std::string& what) {
-    if (!shape.isCurved()) return;
-    (void)dims;
-    throw PreciseMapError(what +
-                          " has a curved shape (ball): the analytic mapmaker maps polytopes "
-                          "only; map this scene with " +
-                          kCurvedMethods);
-}
-
-// Radius about the body origin of a nomad piece (orientation independent).
-double radius(const ConvexPiece& p) {
-    double r = 0;
-    for (const auto& v : p.vertices)
-        r = std::max(r, v.norm());
-    return r;
-}
-
-Eigen::AlignedBox3d bounds(const ConvexPiece& p) {
-    Eigen::AlignedBox3d b;
-    for (const auto& v : p.vertices)
-        b.extend(v);
-    return b;
-}
 
 std::string formatDouble(double v) {
     std::ostringstream s;
@@ -95,68 +64,6 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
 PreciseMap::~PreciseMap() = default;
 PreciseMap::PreciseMap(PreciseMap&&) noexcept = default;
 PreciseMap& PreciseMap::operator=(PreciseMap&&) noexcept = default;
-
-PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& options) {
-    const auto start = std::chrono::steady_clock::now();
-    if (scene.nomads.size() != 1 || !scene.manipulators.empty())
-        throw PreciseMapError(
-            "scene '" + scene.name + "' has " + std::to_string(scene.nomads.size()) +
-            " nomad(s) and " + std::to_string(scene.manipulators.size()) +
-            " manipulator(s): the analytic mapmaker maps exactly one nomad and no manipulators");
-    const Nomad& nomad = scene.nomads.front();
-    refuseCurved(nomad.shape, scene.dims, "nomad '" + nomad.name + "'");
-    for (const Body& b : scene.obstacles)
-        refuseCurved(b.shape, scene.dims, "obstacle '" + b.name + "'");
-
-    const NomadMotion motion(scene.dims, nomad.dofs);
-    const auto nomadPieces = movingPieces(scene, MovingRef{MovingRef::Owner::Nomad, 0, 0});
-    PreciseBuildInfo info;
-    info.nomadPieces = nomadPieces.size();
-
-    // The region any nomad piece can reach: the box of translations grown by its radius.
-    Eigen::Vector3d tLo = Eigen::Vector3d::Zero(), tHi = Eigen::Vector3d::Zero();
-    for (const Dof& d : nomad.dofs)
-        if (d.type == DofType::Translate) {
-            tLo[static_cast<int>(d.axis)] += d.lo;
-            tHi[static_cast<int>(d.axis)] += d.hi;
-        }
-    const double tolerance = options.tolerance > 0 ? options.tolerance : 1e-9 * scene.size();
-
-    std::vector<std::vector<ConvexPiece>> obstaclePieceLists;
-    std::size_t total = 0;
-    for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
-        obstaclePieceLists.push_back(obstaclePieces(scene, i));
-        total += obstaclePieceLists.back().size();
-    }
-    info.obstaclePieces = total;
-
-    std::vector<kernel::Set> pairs;
-    std::size_t done = 0;
-    for (const auto& list : obstaclePieceLists)
-        for (const ConvexPiece& op : list) {
-            const Eigen::AlignedBox3d ob = bounds(op);
-            for (const ConvexPiece& np : nomadPieces) {
-                const double r = radius(np) + 2 * tolerance;
-                Eigen::AlignedBox3d reach(tLo - Eigen::Vector3d::Constant(r),
-                                          tHi + Eigen::Vector3d::Constant(r));
-                if (scene.dims == 2) {
-                    reach.min().z() = -1;
-                    reach.max().z() = 1;
-                }
-                if (!reach.intersects(ob)) {
-                    ++info.piecePairsCulled;
-                    continue;
-                }
-                pairs.push_back(convexPairObstacle(op, np, motion, options.contact, &info.counts));
-                ++info.piecePairs;
-            }
-            ++done;
-            if (options.progress) options.progress(done, total);
-        }
-    info.buildSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return PreciseMap(nomad.dofs, exactUnion(pairs), tolerance, info);
-}
 
 void PreciseMap::checkRange(std::span<const double> q) const {
     if (q.size() != dofs_.size())

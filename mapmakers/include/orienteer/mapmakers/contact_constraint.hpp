@@ -26,11 +26,17 @@
 // stays a lower bound of the true separation), which moves the surface by at most ε × body size
 // within ε radians of those orientations.
 //
+// Any rigid relative motion (RelativeMotion: a PoseChain) works the same way: the moving piece is
+// posed by p ↦ T + R p in the fixed piece's frame, with R and T trigonometric polynomials in the
+// chain's angles. Type A terms are written in the moving piece's frame (the fixed vertex posed by
+// the inverse motion, thesis's "change of perspective"), Type B and C in the fixed one's.
+//
 // Pose (SPEC §1): p_world = t + R p_body, t = Σ q_i e_axis(i) over translate DOFs,
 // R = R_1(q_1) … R_k(q_k) over rotate DOFs in listed order. DOFs a nomad lacks are absent
 // dimensions: translations 0, rotations identity — so a nomad with fewer DOFs gets the full map
 // sliced at those values.
 #include "orienteer/mapmakers/convex_pieces.hpp"
+#include "orienteer/mapmakers/pose_chain.hpp"
 #include "orienteer/mapmakers/scene.hpp"
 
 #include "orienteer/kernel/dimension.hpp"
@@ -45,6 +51,13 @@
 
 namespace orienteer::mapmakers {
 
+/// The pose of a moving piece in the frame of a fixed one (pose_chain.hpp), in a 2-D or 3-D
+/// workspace.
+struct RelativeMotion {
+    int dims = 2;
+    PoseChain chain;
+};
+
 /// A nomad's DOFs as kernel dimensions (Dimension::named(dof.fullName)).
 class NomadMotion {
   public:
@@ -57,6 +70,8 @@ class NomadMotion {
     const std::vector<std::size_t>& rotations() const { return rotations_; }
     /// Largest |t| over the DOF ranges.
     double maxTranslation() const;
+    /// The nomad's pose (SPEC §1) as a motion relative to the world.
+    RelativeMotion relative() const;
 
   private:
     int dims_;
@@ -110,6 +125,13 @@ std::optional<kernel::Set> typeCConstraint(const Eigen::Vector3d& e, const Eigen
 /// potential < 0 exactly where the interiors overlap. Both pieces bounded polytopes.
 kernel::Set convexPairObstacle(const ConvexPiece& obstacle, const ConvexPiece& nomad,
                                const NomadMotion& motion, const ContactOptions& options = {},
+                               ContactCounts* counts = nullptr);
+
+/// The same for any relative motion: `fixed` in its own frame, `moving` posed in that frame by
+/// `motion` (thesis ch. 7: a nomad relative to another; ch. 8: a link relative to the world or
+/// to another link).
+kernel::Set convexPairObstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
+                               const RelativeMotion& motion, const ContactOptions& options = {},
                                ContactCounts* counts = nullptr);
 
 } // namespace orienteer::mapmakers

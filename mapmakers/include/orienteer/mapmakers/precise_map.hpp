@@ -1,12 +1,14 @@
 #pragma once
-// The precise (analytic) C-space map of thesis ch. 6: the C-space obstacle of a scene's one
-// nomad as a kernel set over its DOF dimensions. classify is point membership, trace the
-// kernel's exact segment first hit.
+// The precise (analytic) C-space map of thesis ch. 6–8: the C-space obstacle of a scene's moving
+// bodies (nomads, manipulator links) as a kernel set over all the scene's DOF dimensions.
+// classify is point membership, trace the kernel's exact segment first hit.
 //
-// Construction (§6.7): every obstacle is split into convex pieces clipped to the workspace box,
-// the nomad into convex pieces; the obstacle is the union over piece pairs of the convex-pair
-// obstacles of contact_constraint.hpp. Pairs that cannot meet for any configuration in the DOF
-// ranges (bounding boxes apart) are left out.
+// Construction (§6.7, §7.3, §8.3): every obstacle is split into convex pieces clipped to the
+// workspace box, every moving body into convex pieces; for each of SPEC §1's collision pairs the
+// obstacle is the union over piece pairs of the convex-pair obstacles of contact_constraint.hpp,
+// with one body fixed and the other posed relative to it (pose_chain.hpp), and the map is the
+// union over the pairs — the product-space embedding of ch. 7. Pairs that cannot meet for any
+// configuration in the DOF ranges (reach boxes apart) are left out.
 //
 // Thread safety: const members may be called concurrently; each thread keeps its own cache of
 // an interval-pruned tape for the C-space box around its last query.
@@ -26,7 +28,7 @@
 
 namespace orienteer::mapmakers {
 
-/// The scene cannot be mapped analytically (curved body, several moving bodies, ...). The
+/// The scene cannot be mapped analytically (curved body, nothing moving). The
 /// message names the body and, for curved shapes, the methods that can map it.
 class PreciseMapError : public std::runtime_error {
   public:
@@ -37,15 +39,17 @@ struct PreciseBuildOptions {
     /// |potential| ≤ tolerance is contact; ≤ 0 selects 1e-9 × Scene::size().
     double tolerance = 0;
     ContactOptions contact;
-    /// Called after each obstacle piece with (pieces done, pieces total).
+    /// Called after each collision pair of bodies (SPEC §1) with (pairs done, pairs total).
     std::function<void(std::size_t, std::size_t)> progress;
 };
 
 /// What the construction produced, for `cspace info` and the Table 6.1–6.4 checks.
 struct PreciseBuildInfo {
     ContactCounts counts;
-    std::size_t obstaclePieces = 0, nomadPieces = 0;
-    std::size_t piecePairs = 0;       ///< pairs in the union
+    std::size_t obstaclePieces = 0;
+    std::size_t nomadPieces = 0; ///< pieces of every moving body (nomads and links)
+    std::size_t bodyPairs = 0;  ///< pairs of moving bodies (ch. 7 nomad–nomad, ch. 8 link–link)
+    std::size_t piecePairs = 0; ///< pairs in the union
     std::size_t piecePairsCulled = 0; ///< pairs that cannot meet in the DOF ranges
     double buildSeconds = 0;
 };
@@ -59,7 +63,8 @@ class PreciseMap final : public CSpaceMap {
     PreciseMap(PreciseMap&&) noexcept;
     PreciseMap& operator=(PreciseMap&&) noexcept;
 
-    /// Thesis ch. 6 for the scene's single nomad. Throws PreciseMapError.
+    /// Thesis ch. 6 for one nomad, ch. 7 for several, ch. 8 for manipulators: the union over
+    /// SPEC §1's collision pairs. Throws PreciseMapError (curved body, nothing moving).
     static PreciseMap build(const Scene& scene, const PreciseBuildOptions& options = {});
 
     /// Writes the map file (map_file.hpp; payload = kernel::writeSet of the obstacle).

@@ -1,0 +1,134 @@
+// Precise maps of several nomads (thesis ch. 7) and manipulators (ch. 8) against the FCL
+// InterferenceChecker (posed geometry, independent of the kernel) on random configurations of
+// the library scenes: ≤ 0.1 % disagreement, every disagreement within 1e-6 of contact.
+#include "orienteer/mapmakers/interference_checker.hpp"
+#include "orienteer/mapmakers/precise_map.hpp"
+#include "orienteer/mapmakers/scene_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <fstream>
+#include <random>
+
+using namespace orienteer::mapmakers;
+
+namespace {
+
+std::string libraryPath(const std::string& file) {
+    return std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + file;
+}
+
+struct Agreement {
+    std::size_t samples = 0, prohibited = 0, disagreements = 0, far = 0;
+    double worstGap = 0;
+    std::string firstFar;
+};
+
+Agreement compare(const Scene& scene, const PreciseMap& map, std::size_t n, unsigned seed) {
+    const InterferenceChecker checker(scene);
+    std::mt19937_64 rng(seed);
+    const std::size_t d = scene.dofs.size();
+    std::vector<double> flat(n * d);
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t k = 0; k < d; ++k)
+            flat[i * d + k] =
+                std::uniform_real_distribution<double>(scene.dofs[k].lo, scene.dofs[k].hi)(rng);
+    std::vector<Classification> answers(n);
+    map.classifyBatch(flat, answers);
+    Agreement a;
+    a.samples = n;
+    for (std::size_t i = 0; i < n; ++i) {
+        Configuration q;
+        q.values.assign(flat.begin() + i * d, flat.begin() + (i + 1) * d);
+        const Classification truth = checker.classify(q);
+        if (truth == Classification::Prohibited) ++a.prohibited;
+        if (truth == answers[i]) continue;
+        ++a.disagreements;
+        const CheckReport r = checker.check(q);
+        const double gap =
+            truth == Classification::Prohibited ? r.worst.penetration : r.worst.distance;
+        a.worstGap = std::max(a.worstGap, gap);
+        const bool near = truth == Classification::Contact ||
+                          answers[i] == Classification::Contact || gap <= 1e-6;
+        if (!near && a.far++ == 0)
+            a.firstFar = "map " + std::string(toString(answers[i])) + ", FCL " +
+                         std::string(toString(truth)) + " at " + formatConfiguration(scene, q) +
+                         " (" + r.worst.a + " / " + r.worst.b + ", gap " + std::to_string(gap) +
+                         ")";
+    }
+    return a;
+}
+
+struct Case {
+    const char* file;
+    std::size_t samples;
+};
+
+class MultiBodyPrecise : public ::testing::TestWithParam<Case> {};
+
+TEST_P(MultiBodyPrecise, AgreesWithPosedGeometryOnRandomConfigurations) {
+    const Scene scene = loadScene(libraryPath(GetParam().file));
+    const PreciseMap map = PreciseMap::build(scene);
+    EXPECT_EQ(map.dofCount(), scene.dofs.size());
+    const Agreement a = compare(scene, map, GetParam().samples, 11);
+    // Both answers occur, so the comparison can fail either way.
+    EXPECT_GT(a.prohibited, a.samples / 100) << scene.name;
+    EXPECT_LT(a.prohibited, a.samples - a.samples / 100) << scene.name;
+    EXPECT_EQ(a.far, 0u) << scene.name << ": " << a.firstFar;
+    EXPECT_LE(a.disagreements, a.samples / 1000) << scene.name;
+    RecordProperty("disagreements", static_cast<int>(a.disagreements));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Library, MultiBodyPrecise,
+    ::testing::Values(Case{"six_nomads_2d.json", 100000}, Case{"two_link_arm.json", 100000},
+                      Case{"two_link_arm_nonconvex.json", 100000},
+                      Case{"six_link_arm.json", 100000},
+                      Case{"six_link_arm_nonconvex.json", 100000},
+                      Case{"prismatic_arm.json", 100000}, Case{"two_nomads_3d.json", 100000},
+                      Case{"two_translating_nomads.json", 100000},
+                      Case{"two_rotating_nomads.json", 100000},
+                      Case{"arm_and_nomad_2d.json", 100000}, Case{"spatial_arm_3d.json", 100000}),
+    [](const auto& info) {
+        std::string n = info.param.file;
+        n = n.substr(0, n.find('.'));
+        for (char& c : n)
+            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+        return n;
+    });
+
+// §8.3.3: link–link obstacles follow the manipulator's self_collision policy.
+TEST(MultiBodyPrecise, SelfCollisionPolicyChangesTheMap) {
+    // A configuration where links 0 and 2 overlap but nothing touches an obstacle: prohibited
+    // under "all"/"non_adjacent", safe under "none".
+    std::ifstream in(libraryPath("six_link_arm.json"));
+    nlohmann::json j = nlohmann::json::parse(in);
+    Scene withSelf = parseScene(j.dump(), "six_link_arm");
+    const InterferenceChecker checker(withSelf);
+    const PreciseMap map = PreciseMap::build(withSelf);
+    j["manipulators"][0]["self_collision"] = "none";
+    const Scene without = parseScene(j.dump(), "six_link_arm_none");
+    const PreciseMap mapNone = PreciseMap::build(without);
+    // Fold the arm back on itself at several random shoulder angles: links overlap their
+    // non-neighbours.
+    std::mt19937_64 rng(3);
+    int selfOnly = 0;
+    for (int trial = 0; trial < 2000 && selfOnly < 5; ++trial) {
+        std::vector<double> q;
+        for (const Dof& d : withSelf.dofs)
+            q.push_back(std::uniform_real_distribution<double>(d.lo, d.hi)(rng));
+        const Classification a = map.classify(q), b = mapNone.classify(q);
+        if (a == b) continue;
+        EXPECT_EQ(a, Classification::Prohibited);
+        EXPECT_EQ(b, Classification::Safe);
+        EXPECT_EQ(checker.classify(Configuration{q}), Classification::Prohibited);
+        ++selfOnly;
+    }
+    EXPECT_EQ(selfOnly, 5) << "no configuration found where only self-collision matters";
+    EXPECT_GT(map.buildInfo().bodyPairs, mapNone.buildInfo().bodyPairs);
+}
+
+} // namespace
