@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
-#include <unordered_map>
-#include <unordered_set>
+#include <vector>
 
 namespace orienteer::kernel {
 namespace {
@@ -40,21 +41,36 @@ Node::Node(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, 
     hash_ = h;
 }
 
-// The process-wide hash-consing table. Entries hold a raw pointer (for comparison under the
-// lock) and a weak_ptr (to hand out a new reference). A node's deleter erases its entry under
-// the lock *before* deleting it, so a raw pointer found in the table is alive while locked.
+// The process-wide hash-consing table: open addressing with linear probing over slots that keep
+// the hash, a raw pointer (for comparison under the lock) and a weak_ptr (to hand out a new
+// reference); deletion shifts later slots back (no tombstones). A node's deleter erases its slot
+// under the lock *before* deleting it, so a raw pointer found in the table is alive while locked.
+// (One probe touches one contiguous slot, where std::unordered_multimap touched a bucket, a list
+// node and a modulo: interning is the hot path of every construction.)
 struct NodeTable {
-    struct Entry {
-        const Node* raw;
+    struct Slot {
+        std::size_t hash = 0;
+        const Node* raw = nullptr; ///< nullptr: empty
         std::weak_ptr<const Node> weak;
     };
     std::mutex mutex;
-    std::unordered_multimap<std::size_t, Entry> entries;
+    std::vector<Slot> slots = std::vector<Slot>(1024);
+    std::size_t used = 0;
 
     static NodeTable& instance() {
         static NodeTable* table = new NodeTable; // never destroyed: static Sets may outlive it
         return *table;
     }
+
+    // splitmix64's finaliser: the structural hash's low bits pick the slot.
+    static std::size_t spread(std::size_t h) {
+        h ^= h >> 30;
+        h *= 0xbf58476d1ce4e5b9ULL;
+        h ^= h >> 27;
+        h *= 0x94d049bb133111ebULL;
+        return h ^ (h >> 31);
+    }
+    std::size_t mask() const { return slots.size() - 1; }
 
     static bool equal(const Node& x, const Node& y) {
         if (x.op_ != y.op_ || x.exponent_ != y.exponent_ || !sameBits(x.value_, y.value_) ||
@@ -67,6 +83,49 @@ struct NodeTable {
         return true;
     }
 
+    void grow() {
+        std::vector<Slot> old(slots.size() * 2);
+        old.swap(slots);
+        for (Slot& s : old)
+            if (s.raw) {
+                std::size_t i = spread(s.hash) & mask();
+                while (slots[i].raw)
+                    i = (i + 1) & mask();
+                slots[i] = std::move(s);
+            }
+    }
+
+    void insert(std::size_t hash, const Node* raw, const NodePtr& strong) {
+        if (2 * (used + 1) > slots.size()) grow();
+        std::size_t i = spread(hash) & mask();
+        while (slots[i].raw)
+            i = (i + 1) & mask();
+        slots[i].hash = hash;
+        slots[i].raw = raw;
+        slots[i].weak = strong;
+        ++used;
+    }
+
+    void erase(const Node* node) {
+        std::size_t i = spread(node->hash_) & mask();
+        while (slots[i].raw && slots[i].raw != node)
+            i = (i + 1) & mask();
+        if (!slots[i].raw) return;
+        // Backward-shift deletion: move later members of the cluster into the hole when their
+        // home slot is not strictly between the hole and themselves.
+        std::size_t hole = i;
+        for (std::size_t j = (i + 1) & mask(); slots[j].raw; j = (j + 1) & mask()) {
+            const std::size_t home = spread(slots[j].hash) & mask();
+            const bool between =
+                hole <= j ? (hole < home && home <= j) : (hole < home || home <= j);
+            if (between) continue;
+            slots[hole] = std::move(slots[j]);
+            hole = j;
+        }
+        slots[hole] = Slot{};
+        --used;
+    }
+
     // Deletion is deferred through a per-thread intrusive list so that releasing a long chain
     // of nodes does not recurse once per level.
     static inline thread_local const Node* pendingHead = nullptr;
@@ -76,12 +135,7 @@ struct NodeTable {
         {
             NodeTable& t = instance();
             std::lock_guard lock(t.mutex);
-            auto [lo, hi] = t.entries.equal_range(node->hash_);
-            for (auto it = lo; it != hi; ++it)
-                if (it->second.raw == node) {
-                    t.entries.erase(it);
-                    break;
-                }
+            t.erase(node);
         }
         node->pendingNext_ = pendingHead;
         pendingHead = node;
@@ -106,25 +160,54 @@ NodePtr intern(Op op, double value, unsigned exponent, std::vector<FlatTerm> ter
     NodePtr found;
     {
         std::lock_guard lock(t.mutex);
-        auto [lo, hi] = t.entries.equal_range(candidate->hash());
-        for (auto it = lo; it != hi; ++it) {
-            if (it->second.weak.expired() || !NodeTable::equal(*it->second.raw, *candidate))
-                continue;
-            found = it->second.weak.lock();
+        const std::size_t h = candidate->hash();
+        for (std::size_t i = NodeTable::spread(h) & t.mask(); t.slots[i].raw;
+             i = (i + 1) & t.mask()) {
+            const NodeTable::Slot& s = t.slots[i];
+            if (s.hash != h || !NodeTable::equal(*s.raw, *candidate)) continue;
+            found = s.weak.lock(); // empty only while the node's deleter waits for the lock
             if (found) break;
         }
         if (!found) {
             const Node* raw = candidate.release();
             found = NodePtr(raw, [](const Node* n) { NodeTable::release(n); });
-            t.entries.emplace(raw->hash(), NodeTable::Entry{raw, found});
+            t.insert(h, raw, found);
         }
     }
     return found; // `candidate`, if unused, is destroyed here, outside the lock
 }
 
 std::vector<const Node*> topologicalOrder(const Node* root) {
+    // Visited set: open addressing over pointers (a std::unordered_set allocated per insert and
+    // was a tenth of a precise-map build).
+    std::vector<const Node*> seen(64, nullptr);
+    std::size_t count = 0;
+    auto slot = [](const Node* n, std::size_t mask) {
+        return NodeTable::spread(reinterpret_cast<std::uintptr_t>(n)) & mask;
+    };
+    auto insert = [&](const Node* n) {
+        if (2 * (count + 1) > seen.size()) {
+            std::vector<const Node*> old(seen.size() * 2, nullptr);
+            old.swap(seen);
+            for (const Node* x : old)
+                if (x) {
+                    std::size_t i = slot(x, seen.size() - 1);
+                    while (seen[i])
+                        i = (i + 1) & (seen.size() - 1);
+                    seen[i] = x;
+                }
+        }
+        const std::size_t mask = seen.size() - 1;
+        std::size_t i = slot(n, mask);
+        while (seen[i]) {
+            if (seen[i] == n) return false;
+            i = (i + 1) & mask;
+        }
+        seen[i] = n;
+        ++count;
+        return true;
+    };
     std::vector<const Node*> order;
-    std::unordered_set<const Node*> seen;
     std::vector<std::pair<const Node*, bool>> stack{{root, false}};
     while (!stack.empty()) {
         auto [n, expanded] = stack.back();
@@ -133,7 +216,7 @@ std::vector<const Node*> topologicalOrder(const Node* root) {
             order.push_back(n);
             continue;
         }
-        if (!seen.insert(n).second) continue;
+        if (!insert(n)) continue;
         stack.emplace_back(n, true);
         if (n->b()) stack.emplace_back(n->b().get(), false);
         if (n->a()) stack.emplace_back(n->a().get(), false);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -338,6 +339,9 @@ class Algebra {
     double maxTranslation() const { return maxTranslation_; }
     std::size_t factorCount() const { return factors_.size(); }
     const LinearExpr& factor(std::size_t f) const { return factors_[f]; }
+    /// Memo of emitted monomials: every term of a pair shares a few of them, and building one
+    /// again costs a hash-consing lookup per node.
+    std::map<Mono, Set>& monomials() const { return monomials_; }
 
   private:
     std::size_t dimIndex(Dimension d) const {
@@ -393,9 +397,12 @@ class Algebra {
     PolyMat r_;
     std::array<Expr, 3> t_ = {Expr(0), Expr(0), Expr(0)};
     double maxTranslation_ = 0;
+    mutable std::map<Mono, Set> monomials_;
 };
 
 Set monomialSet(const Algebra& algebra, Mono m) {
+    auto& memo = algebra.monomials();
+    if (auto it = memo.find(m); it != memo.end()) return it->second;
     Set product;
     bool any = false;
     auto times = [&](const Set& f) {
@@ -410,7 +417,7 @@ Set monomialSet(const Algebra& algebra, Mono m) {
         if (c > 1) times(pow(cos(angle), c));
         if (s) times(sin(angle));
     }
-    return any ? product : Set::constant(1.0);
+    return memo[m] = any ? product : Set::constant(1.0);
 }
 
 // An affine function as a kernel expression: a flat (unit normal, so its value is a signed
@@ -649,17 +656,26 @@ std::optional<Set> typeCConstraint(const Eigen::Vector3d& e, const Eigen::Vector
     return typeCAxis(e, o, obstacle, nomad, Algebra(motion.relative()), options);
 }
 
-Set convexPairObstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
-                       const RelativeMotion& motion, const ContactOptions& options,
-                       ContactCounts* counts) {
+struct PairObstacleBuilder::Algebras {
+    explicit Algebras(const RelativeMotion& m) : dims(m.dims), forward(m), inverse(inverted(m)) {}
+    int dims;
+    Algebra forward, inverse;
+};
+
+PairObstacleBuilder::PairObstacleBuilder(const RelativeMotion& motion, ContactOptions options)
+    : algebras_(std::make_unique<Algebras>(motion)), options_(options) {}
+PairObstacleBuilder::~PairObstacleBuilder() = default;
+
+Set PairObstacleBuilder::obstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
+                                  ContactCounts* counts) const {
     if (fixed.isBall || moving.isBall)
         throw std::invalid_argument(
             "convexPairObstacle: curved pieces have no contact constraints");
     if (fixed.vertices.empty() || moving.vertices.empty())
         throw std::invalid_argument("convexPairObstacle: pieces must be bounded polytopes");
     ContactCounts local;
-    const Algebra forward(motion);
-    const Algebra inverse(inverted(motion));
+    const Algebra& forward = algebras_->forward;
+    const Algebra& inverse = algebras_->inverse;
     std::vector<Set> halfspaces;
 
     // Type A: each moving face, union over fixed vertices (§6.4.1, §6.4.3), written in the
@@ -681,10 +697,10 @@ Set convexPairObstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
     }
 
     // Type C: edge-direction pairs (§6.6), 3-D only.
-    if (motion.dims == 3)
+    if (algebras_->dims == 3)
         for (const auto& e : edgeDirections(moving))
             for (const auto& o : edgeDirections(fixed)) {
-                auto axis = typeCAxis(e, o, fixed, moving, forward, options);
+                auto axis = typeCAxis(e, o, fixed, moving, forward, options_);
                 if (!axis) {
                     ++local.parallelDropped;
                     continue;
@@ -694,6 +710,12 @@ Set convexPairObstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
             }
     if (counts) *counts += local;
     return exactIntersection(halfspaces);
+}
+
+Set convexPairObstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
+                       const RelativeMotion& motion, const ContactOptions& options,
+                       ContactCounts* counts) {
+    return PairObstacleBuilder(motion, options).obstacle(fixed, moving, counts);
 }
 
 Set convexPairObstacle(const ConvexPiece& obstacle, const ConvexPiece& nomad,

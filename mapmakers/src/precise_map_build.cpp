@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <chrono>
+#include <memory>
 
 namespace orienteer::mapmakers {
 
@@ -109,11 +110,17 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
     // space's obstacle is the union over all of them.
     const auto collisionList = collisionPairs(scene);
     std::vector<kernel::Set> pairs;
+    std::vector<std::unique_ptr<PairObstacleBuilder>> worldBuilders(bodies.size());
     std::size_t done = 0;
     for (const CollisionPair& cp : collisionList) {
         const MovingBody& a = bodies[cp.a];
         if (cp.bIsObstacle) {
-            const RelativeMotion motion{scene.dims, a.chain};
+            // One algebra per body against the world, shared by every obstacle piece.
+            auto& slot = worldBuilders[cp.a];
+            if (!slot)
+                slot = std::make_unique<PairObstacleBuilder>(RelativeMotion{scene.dims, a.chain},
+                                                             options.contact);
+            const PairObstacleBuilder& builder = *slot;
             for (const ConvexPiece& op : obstacles[cp.b]) {
                 const Eigen::AlignedBox3d ob = bounds(op);
                 for (std::size_t k = 0; k < a.pieces.size(); ++k) {
@@ -121,14 +128,14 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
                         ++info.piecePairsCulled;
                         continue;
                     }
-                    pairs.push_back(
-                        convexPairObstacle(op, a.pieces[k], motion, options.contact, &info.counts));
+                    pairs.push_back(builder.obstacle(op, a.pieces[k], &info.counts));
                     ++info.piecePairs;
                 }
             }
         } else {
             const MovingBody& b = bodies[cp.b];
-            const RelativeMotion motion{scene.dims, PoseChain::relative(b.chain, a.chain)};
+            const PairObstacleBuilder builder(
+                RelativeMotion{scene.dims, PoseChain::relative(b.chain, a.chain)}, options.contact);
             ++info.bodyPairs;
             for (std::size_t k = 0; k < a.pieces.size(); ++k)
                 for (std::size_t l = 0; l < b.pieces.size(); ++l) {
@@ -136,8 +143,7 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
                         ++info.piecePairsCulled;
                         continue;
                     }
-                    pairs.push_back(convexPairObstacle(b.pieces[l], a.pieces[k], motion,
-                                                       options.contact, &info.counts));
+                    pairs.push_back(builder.obstacle(b.pieces[l], a.pieces[k], &info.counts));
                     ++info.piecePairs;
                 }
         }

@@ -45,6 +45,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -126,6 +127,25 @@ std::optional<kernel::Set> typeCConstraint(const Eigen::Vector3d& e, const Eigen
 kernel::Set convexPairObstacle(const ConvexPiece& obstacle, const ConvexPiece& nomad,
                                const NomadMotion& motion, const ContactOptions& options = {},
                                ContactCounts* counts = nullptr);
+
+/// Pair obstacles of many piece pairs under one relative motion (the pieces of two non-convex
+/// bodies, or one body against every obstacle piece): the motion's trigonometric algebra and its
+/// emitted monomials are built once and shared.
+class PairObstacleBuilder {
+  public:
+    explicit PairObstacleBuilder(const RelativeMotion& motion, ContactOptions options = {});
+    ~PairObstacleBuilder();
+    PairObstacleBuilder(const PairObstacleBuilder&) = delete;
+    PairObstacleBuilder& operator=(const PairObstacleBuilder&) = delete;
+    /// convexPairObstacle(fixed, moving, motion, options, counts).
+    kernel::Set obstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
+                         ContactCounts* counts = nullptr) const;
+
+  private:
+    struct Algebras;
+    std::unique_ptr<Algebras> algebras_;
+    ContactOptions options_;
+};
 
 /// The same for any relative motion: `fixed` in its own frame, `moving` posed in that frame by
 /// `motion` (thesis ch. 7: a nomad relative to another; ch. 8: a link relative to the world or
