@@ -8,13 +8,14 @@
 //
 // Geometry follows the thesis's cases: convex bodies of 8 planes (octagons), non-convex bodies the
 // union of an octagon and a 4-plane rectangle. Nomads sit on a ring among four blocks; links are
-// 2 units long, the arm's base in the middle of a ring of blocks.
+// 2 units long, the arm's base in the middle of four blocks that the first link can reach.
 #include "orienteer/mapmakers/interference_checker.hpp"
 #include "orienteer/mapmakers/precise_map.hpp"
 #include "orienteer/mapmakers/scene_loader.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <malloc.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -73,12 +74,14 @@ json bodyShape(bool convex, double length, double width) {
     return {{"union", {oct, bar}}};
 }
 
-json blocks() {
+// Four octagonal blocks on the diagonals at `distance` from the origin.
+json blocks(double distance, double radius) {
     json obs = json::array();
-    const double at[4][2] = {{6, 6}, {-6, 6}, {-6, -6}, {6, -6}};
-    for (int i = 0; i < 4; ++i)
-        obs.push_back(
-            {{"name", "block" + std::to_string(i)}, {"shape", octagon(at[i][0], at[i][1], 1.5)}});
+    for (int i = 0; i < 4; ++i) {
+        const double a = M_PI / 4 + i * M_PI / 2;
+        obs.push_back({{"name", "block" + std::to_string(i)},
+                       {"shape", octagon(distance * std::cos(a), distance * std::sin(a), radius)}});
+    }
     return obs;
 }
 
@@ -97,7 +100,7 @@ Scene nomadScene(int count, bool convex) {
     }
     json j = {{"name", "nomads"},
               {"workspace", {{"dims", 2}, {"box", {{-10, 10}, {-10, 10}}}}},
-              {"obstacles", blocks()},
+              {"obstacles", blocks(8.5, 1.5)},
               {"nomads", nomads},
               {"manipulators", json::array()}};
     return parseScene(j.dump(), "nomads");
@@ -116,7 +119,7 @@ Scene armScene(int links, bool convex, bool interactions) {
                 {"links", ls}};
     json j = {{"name", "arm"},
               {"workspace", {{"dims", 2}, {"box", {{-14, 14}, {-14, 14}}}}},
-              {"obstacles", blocks()},
+              {"obstacles", blocks(2.4, 0.6)}, // within reach of the first link
               {"nomads", json::array()},
               {"manipulators", json::array({arm})}};
     return parseScene(j.dump(), "arm");
@@ -147,6 +150,7 @@ Measure measure(const Scene& scene) {
     const pid_t pid = fork();
     if (pid == 0) {
         close(fds[0]);
+        malloc_trim(0); // the parent's freed heap would otherwise be reused unseen
         std::ofstream("/proc/self/clear_refs") << "5"; // reset VmHWM to the current RSS
         const long base = statusKb("VmRSS:");
         { const PreciseMap map = PreciseMap::build(scene); }
