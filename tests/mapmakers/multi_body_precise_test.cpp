@@ -12,6 +12,7 @@
 #include <cctype>
 #include <fstream>
 #include <random>
+#include <thread>
 
 using namespace orienteer::mapmakers;
 
@@ -38,24 +39,37 @@ Agreement compare(const Scene& scene, const PreciseMap& map, std::size_t n, unsi
                 std::uniform_real_distribution<double>(scene.dofs[k].lo, scene.dofs[k].hi)(rng);
     std::vector<Classification> answers(n);
     map.classifyBatch(flat, answers);
+    // FCL is the slow side: the checker's queries are thread-safe, so split the samples.
+    std::vector<Classification> truth(n);
+    const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w)
+        pool.emplace_back([&, w] {
+            for (std::size_t i = w; i < n; i += workers) {
+                Configuration q;
+                q.values.assign(flat.begin() + i * d, flat.begin() + (i + 1) * d);
+                truth[i] = checker.classify(q);
+            }
+        });
+    for (auto& t : pool)
+        t.join();
     Agreement a;
     a.samples = n;
     for (std::size_t i = 0; i < n; ++i) {
+        if (truth[i] == Classification::Prohibited) ++a.prohibited;
+        if (truth[i] == answers[i]) continue;
         Configuration q;
         q.values.assign(flat.begin() + i * d, flat.begin() + (i + 1) * d);
-        const Classification truth = checker.classify(q);
-        if (truth == Classification::Prohibited) ++a.prohibited;
-        if (truth == answers[i]) continue;
         ++a.disagreements;
         const CheckReport r = checker.check(q);
         const double gap =
-            truth == Classification::Prohibited ? r.worst.penetration : r.worst.distance;
+            truth[i] == Classification::Prohibited ? r.worst.penetration : r.worst.distance;
         a.worstGap = std::max(a.worstGap, gap);
-        const bool near = truth == Classification::Contact ||
+        const bool near = truth[i] == Classification::Contact ||
                           answers[i] == Classification::Contact || gap <= 1e-6;
         if (!near && a.far++ == 0)
             a.firstFar = "map " + std::string(toString(answers[i])) + ", FCL " +
-                         std::string(toString(truth)) + " at " + formatConfiguration(scene, q) +
+                         std::string(toString(truth[i])) + " at " + formatConfiguration(scene, q) +
                          " (" + r.worst.a + " / " + r.worst.b + ", gap " + std::to_string(gap) +
                          ")";
     }
@@ -91,7 +105,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"prismatic_arm.json", 100000}, Case{"two_nomads_3d.json", 100000},
                       Case{"two_translating_nomads.json", 100000},
                       Case{"two_rotating_nomads.json", 100000},
-                      Case{"arm_and_nomad_2d.json", 100000}, Case{"spatial_arm_3d.json", 100000}),
+                      Case{"arm_and_nomad_2d.json", 100000}, Case{"spatial_arm_3d.json", 100000},
+                      Case{"two_arms_2d.json", 100000}, Case{"mixed_nomads_3d.json", 100000}),
     [](const auto& info) {
         std::string n = info.param.file;
         n = n.substr(0, n.find('.'));
