@@ -1,5 +1,7 @@
 #include "orienteer/ui/configuration_model.hpp"
 
+#include "orienteer/ui/prohibited_trace.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -50,6 +52,7 @@ void ConfigurationModel::setMap(std::shared_ptr<const mm::CSpaceMap> map) {
                                     " DOFs but the scene has " +
                                     std::to_string(scene_.dimension()));
     map_ = std::move(map);
+    prohibited_ = prohibitedTrace(map_);
     if (!map_ && actSolid_) {
         actSolid_ = false;
         emit actSolidChanged(false);
@@ -101,8 +104,8 @@ MoveOutcome ConfigurationModel::requestMove(const mm::Configuration& requested) 
     return solidMove(to);
 }
 
-MoveOutcome ConfigurationModel::reset() {
-    return requestMove(mm::initialConfiguration(scene_));
+void ConfigurationModel::reset() {
+    moveTo(mm::initialConfiguration(scene_));
 }
 
 MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
@@ -117,25 +120,62 @@ MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
         moveTo(to);
         return {};
     }
-    // A start in contact is its own first hit: look just past it, and trace from there if the
-    // step leaves the obstacle's boundary outwards.
-    double start = 0;
     if (classification_ == mm::Classification::Contact) {
+        // In contact the bodies may slide along it or leave it: only entering the prohibited
+        // region stops them. A "stop" closer than `negligible` is no move at all (the step
+        // pushes straight in).
+        if (prohibited_) {
+            const mm::TraceResult hit = prohibited_(from.values, to.values);
+            if (hit.classification == mm::Classification::Safe && hit.t >= 1) {
+                moveTo(to);
+                return {};
+            }
+            const double t = settle(from, to, std::clamp(hit.t, 0.0, 1.0));
+            const double negligible = 1e-7 * scene_.size();
+            if (t * length <= negligible) return {MoveOutcome::Kind::Refused, 0};
+            moveTo(along(from, to, t));
+            return {MoveOutcome::Kind::Stopped, t};
+        }
+        // Any other map (cell trees): probe just past the start, and just before it.
         const double eps = std::min(1.0, 1e-7 * scene_.size() / length);
         const mm::Configuration probe = along(from, to, eps);
-        if (map_->classify(probe.values) == mm::Classification::Prohibited)
-            return {MoveOutcome::Kind::Refused, 0};
-        start = eps;
+        const mm::Classification ahead = map_->classify(probe.values);
+        if (ahead == mm::Classification::Prohibited) return {MoveOutcome::Kind::Refused, 0};
+        if (ahead == mm::Classification::Contact) {
+            // Free just behind: the bodies touch the non-safe region's boundary and the step
+            // goes into it. Not free behind either: they are inside an unknown region the map
+            // cannot guide through, so the target alone is judged (as from a prohibited start).
+            if (map_->classify(clamped(along(from, to, -eps)).values) == mm::Classification::Safe ||
+                map_->classify(to.values) == mm::Classification::Prohibited)
+                return {MoveOutcome::Kind::Refused, 0};
+            moveTo(to);
+            return {};
+        }
+        // Leaving: trace from the probe, stopping at the next contact.
+        const mm::TraceResult hit = map_->trace(probe.values, to.values);
+        if (hit.classification == mm::Classification::Safe && hit.t >= 1) {
+            moveTo(to);
+            return {};
+        }
+        const double t = settle(probe, to, std::clamp(hit.t, 0.0, 1.0));
+        moveTo(along(probe, to, t));
+        return {MoveOutcome::Kind::Stopped, eps + (1 - eps) * t};
     }
-    const mm::Configuration origin = along(from, to, start);
-    const mm::TraceResult hit = map_->trace(origin.values, to.values);
+    const mm::TraceResult hit = map_->trace(from.values, to.values);
     if (hit.classification == mm::Classification::Safe && hit.t >= 1) {
         moveTo(to);
         return {};
     }
-    // Stop at the first non-safe point; should rounding put it inside, back off towards the
-    // origin until the map agrees it is not prohibited.
-    double t = std::clamp(hit.t, 0.0, 1.0);
+    const double t = settle(from, to, std::clamp(hit.t, 0.0, 1.0));
+    if (t <= 0) return {MoveOutcome::Kind::Refused, 0};
+    moveTo(along(from, to, t));
+    return {MoveOutcome::Kind::Stopped, t};
+}
+
+double ConfigurationModel::settle(const mm::Configuration& origin, const mm::Configuration& to,
+                                  double t) const {
+    // Should rounding put the stop inside, back off towards the origin until the map agrees it
+    // is not prohibited.
     double back = 1e-12;
     for (int i = 0; i < 60; ++i) {
         if (map_->classify(along(origin, to, t).values) != mm::Classification::Prohibited) break;
@@ -146,17 +186,13 @@ MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
     // into the obstacle): the bodies are meant to touch.
     double creep = 1e-14;
     for (int i = 0; i < 24 && t < 1; ++i) {
-        const mm::Classification c = map_->classify(along(origin, to, t).values);
-        if (c != mm::Classification::Safe) break;
+        if (map_->classify(along(origin, to, t).values) != mm::Classification::Safe) break;
         const double next = std::min(1.0, t + creep);
         if (map_->classify(along(origin, to, next).values) == mm::Classification::Prohibited) break;
         t = next;
         creep *= 2;
     }
-    const double total = start + (1 - start) * t;
-    if (total <= 0) return {MoveOutcome::Kind::Refused, 0};
-    moveTo(along(origin, to, t));
-    return {MoveOutcome::Kind::Stopped, total};
+    return t;
 }
 
 } // namespace orienteer::ui

@@ -12,6 +12,7 @@
 #include "orienteer/mapmakers/cspace_map.hpp"
 #include "orienteer/mapmakers/interference_checker.hpp"
 #include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/ui/prohibited_trace.hpp"
 
 #include <QObject>
 
@@ -62,12 +63,20 @@ class ConfigurationModel : public QObject {
 
     /// Moves towards `to` (clamped into the DOF ranges). With act solid on, the straight step
     /// is traced through the map: a safe step is carried out whole; a step that meets an
-    /// obstacle stops at its first contact; a step from a contact configuration that enters an
-    /// obstacle at once is refused. From a prohibited configuration (act solid switched on
-    /// inside an obstacle) only a move whose target is not prohibited is carried out.
+    /// obstacle stops at its first contact. From a contact configuration:
+    /// - precise maps: the bodies may slide along the contact or leave it (carried out whole)
+    ///   and stop where the step would enter the prohibited region (prohibitedTrace); a step
+    ///   that enters it at once is refused;
+    /// - other maps (cell trees): a step that leaves the non-safe cells is traced from just
+    ///   past the start; one that goes into them from their boundary is refused; from inside
+    ///   them (free neither just ahead nor just behind) only the target is judged.
+    /// From a prohibited configuration (act solid switched on inside an obstacle) only a move
+    /// whose target is not prohibited is carried out.
     MoveOutcome requestMove(const mapmakers::Configuration& to);
-    /// requestMove to the scene's initial configuration.
-    MoveOutcome reset();
+    /// Straight back to the scene's initial configuration (SPEC §1 `initial`), act solid or
+    /// not: a reset is a fresh start, not a move of the bodies, and the way home from behind a
+    /// wall.
+    void reset();
 
     /// Classifies q with the current source (map, else checker). Throws std::runtime_error when
     /// there is neither.
@@ -82,11 +91,16 @@ class ConfigurationModel : public QObject {
     mapmakers::Configuration clamped(const mapmakers::Configuration& q) const;
     void moveTo(const mapmakers::Configuration& q);
     MoveOutcome solidMove(const mapmakers::Configuration& to);
+    /// The stop t of the step origin → to near the trace's hit t: not prohibited, and in
+    /// contact when rounding left it just short.
+    double settle(const mapmakers::Configuration& origin, const mapmakers::Configuration& to,
+                  double t) const;
 
     mapmakers::Scene scene_;
     std::unique_ptr<mapmakers::InterferenceChecker> checker_;
     std::string checkerError_;
     std::shared_ptr<const mapmakers::CSpaceMap> map_;
+    ProhibitedTrace prohibited_; ///< of map_; empty for a kind of map it does not know
     bool actSolid_ = false;
     mapmakers::Configuration q_;
     mapmakers::Classification classification_ = mapmakers::Classification::Safe;
