@@ -29,6 +29,12 @@ target_link_libraries(orienteer_ui
   PUBLIC orienteer::mapmakers Qt6::Core Qt6::Gui Qt6::Widgets PkgConfig::OSMESA ${VTK_LIBRARIES}
   PRIVATE orienteer_warnings)
 vtk_module_autoinit(TARGETS orienteer_ui MODULES ${VTK_LIBRARIES})
+# SpaceMouse through libspnav (libspnav-dev, .ci/setup); without it the feature is off.
+pkg_check_modules(SPNAV IMPORTED_TARGET GLOBAL spnav)
+if(SPNAV_FOUND)
+  target_link_libraries(orienteer_ui PRIVATE PkgConfig::SPNAV)
+  target_compile_definitions(orienteer_ui PRIVATE ORIENTEER_HAVE_SPNAV=1)
+endif()
 
 # orienteer_put_osmesa_first(<executable>)
 # Links the executable against the remedy and libOSMesa as its *first* libraries, before

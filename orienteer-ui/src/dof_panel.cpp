@@ -92,6 +92,14 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
         row.spin->setDecimals(rotate ? 2 : 4);
         row.spin->setRange(shown(i, dof.lo), shown(i, dof.hi));
         row.spin->setKeyboardTracking(false);
+        if (rotate) row.spin->setSuffix(" °");
+        const QString range = QString("%1: range [%2, %3] %4")
+                                  .arg(QString::fromStdString(dof.fullName))
+                                  .arg(shown(i, dof.lo), 0, 'g', 6)
+                                  .arg(shown(i, dof.hi), 0, 'g', 6)
+                                  .arg(rotate ? "degrees" : "scene units");
+        row.slider->setToolTip(range);
+        row.spin->setToolTip(range);
         row.minus = new QPushButton("−", group);
         row.plus = new QPushButton("+", group);
         for (QPushButton* b : {row.minus, row.plus}) {

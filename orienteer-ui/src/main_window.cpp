@@ -9,15 +9,18 @@
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 #include "orienteer/ui/dof_panel.hpp"
+#include "orienteer/ui/space_mouse.hpp"
 #include "orienteer/ui/workspace_view.hpp"
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -88,6 +91,7 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
         recent_ = settings.value("recentScenes").toStringList();
         restoreGeometry(settings.value("geometry").toByteArray());
         restoreState(settings.value("windowState").toByteArray());
+        mouseMapping_.sensitivity = settings.value("spaceMouseSensitivity", 1.0).toDouble();
         rebuildRecentMenu();
     }
     refresh();
@@ -110,6 +114,7 @@ void MainWindow::buildMenus() {
     viewMenu->addAction("&Reset view", QKeySequence("Ctrl+R"), this, [this] {
         if (view_) view_->resetView();
     });
+    viewMenu->addAction("&SpaceMouse axes…", this, &MainWindow::spaceMouseDialog);
 
     QToolBar* bar = addToolBar("Main");
     bar->setObjectName("mainToolBar");
@@ -130,12 +135,16 @@ void MainWindow::buildMenus() {
 
     status_ = new QLabel(this);
     statusBar()->addWidget(status_, 1);
+    mouseLabel_ = new QLabel(this);
+    mouseLabel_->setVisible(false);
+    statusBar()->addPermanentWidget(mouseLabel_);
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1000);
     progress_->setMaximumWidth(220);
     progress_->setVisible(false);
     statusBar()->addPermanentWidget(progress_);
     cancel_ = new QPushButton("Cancel", this);
+    cancel_->setObjectName("cancelBuild");
     cancel_->setVisible(false);
     connect(cancel_, &QPushButton::clicked, job_, &MapBuildJob::cancel);
     statusBar()->addPermanentWidget(cancel_);
@@ -198,6 +207,15 @@ void MainWindow::setScene(const mm::Scene& scene) {
     sliceLayout->addLayout(axes);
     slice_ = new CSpaceSliceView(model_, slicePane);
     sliceLayout->addWidget(slice_, 1);
+    if (useSettings_) {
+        // Kept axes that fit this scene (other scenes have other DOF counts).
+        QSettings settings;
+        const int u = settings.value("sliceU", -1).toInt(),
+                  v = settings.value("sliceV", -1).toInt();
+        const int n = static_cast<int>(scene.dimension());
+        if (u >= 0 && v >= 0 && u < n && v < n && u != v)
+            slice_->setAxes(static_cast<std::size_t>(u), static_cast<std::size_t>(v));
+    }
     uBox->setCurrentIndex(static_cast<int>(slice_->uDof()));
     vBox->setCurrentIndex(static_cast<int>(slice_->vDof()));
     auto chooseAxes = [this, uBox, vBox] {
@@ -219,17 +237,8 @@ void MainWindow::setScene(const mm::Scene& scene) {
     sliceDock->setWidget(slicePane);
     sliceDock->setVisible(scene.dimension() >= 2);
 
-    connect(panel_, &DofPanel::moveRequested, model_, [this](const mm::Configuration& to) {
-        const MoveOutcome outcome = model_->requestMove(to);
-        if (outcome.kind == MoveOutcome::Kind::Stopped)
-            status_->setText(QString("act solid: stopped at the first contact, %1 % of "
-                                     "the step")
-                                 .arg(100 * outcome.t, 0, 'f', 1));
-        else if (outcome.kind == MoveOutcome::Kind::Refused)
-            status_->setText("act solid: move refused (it enters an obstacle)");
-        // Refused or stopped: the panel must show where the bodies really are.
-        panel_->setConfiguration(model_->configuration());
-    });
+    connect(panel_, &DofPanel::moveRequested, model_,
+            [this](const mm::Configuration& to) { requestMove(to); });
     connect(panel_, &DofPanel::resetRequested, model_, [this] {
         model_->reset();
         panel_->setConfiguration(model_->configuration());
@@ -237,10 +246,105 @@ void MainWindow::setScene(const mm::Scene& scene) {
     connect(model_, &ConfigurationModel::configurationChanged, this, &MainWindow::refresh);
     connect(model_, &ConfigurationModel::actSolidChanged, this, &MainWindow::refreshActSolid);
     connect(model_, &ConfigurationModel::mapChanged, this, &MainWindow::refreshActSolid);
+    {
+        const double sensitivity = mouseMapping_.sensitivity;
+        mouseMapping_ = defaultSpaceMouseMapping(scene);
+        mouseMapping_.sensitivity = sensitivity;
+    }
     setWindowTitle(q("Orienteer - " + scene.name));
     status_->setText(q("scene " + scene.name + ": " + std::to_string(scene.dimension()) + " DOFs"));
     refreshActSolid();
     refresh();
+}
+
+void MainWindow::requestMove(const mm::Configuration& to) {
+    if (!model_) return;
+    const MoveOutcome outcome = model_->requestMove(to);
+    if (outcome.kind == MoveOutcome::Kind::Stopped)
+        status_->setText(QString("act solid: stopped at the first contact, %1 % of the step")
+                             .arg(100 * outcome.t, 0, 'f', 1));
+    else if (outcome.kind == MoveOutcome::Kind::Refused)
+        status_->setText("act solid: move refused (it enters an obstacle)");
+    // Refused or stopped: the panel must show where the bodies really are.
+    if (panel_) panel_->setConfiguration(model_->configuration());
+}
+
+void MainWindow::enableSpaceMouse() {
+    if (!spaceMouse_) {
+        spaceMouse_ = new SpaceMouse(this);
+        connect(spaceMouse_, &SpaceMouse::motion, this, &MainWindow::applySpaceMouse);
+    }
+    spaceMouse_->open();
+    mouseLabel_->setText(spaceMouse_->statusNote());
+    mouseLabel_->setVisible(true);
+}
+
+void MainWindow::applySpaceMouse(const SpaceMouseValues& values, double seconds) {
+    if (!model_) return;
+    const mm::Configuration to =
+        spaceMouseStep(model_->scene(), mouseMapping_, model_->configuration(), values, seconds);
+    if (to != model_->configuration()) requestMove(to);
+}
+
+void MainWindow::setSpaceMouseMapping(const SpaceMouseMapping& mapping) {
+    mouseMapping_ = mapping;
+    const int n = model_ ? static_cast<int>(model_->scene().dimension()) : 0;
+    for (SpaceMouseAxis& a : mouseMapping_.axes)
+        if (a.dof >= n) a.dof = -1;
+}
+
+void MainWindow::spaceMouseDialog() {
+    if (!model_) return;
+    const mm::Scene& scene = model_->scene();
+    QDialog dialog(this);
+    dialog.setWindowTitle("SpaceMouse axes");
+    auto* form = new QFormLayout(&dialog);
+    auto* nomad = new QComboBox(&dialog);
+    for (const mm::Nomad& n : scene.nomads)
+        nomad->addItem(q(n.name));
+    if (!scene.nomads.empty()) form->addRow("Defaults for nomad", nomad);
+    static const char* kAxisNames[kSpaceMouseAxes] = {
+        "x (right)", "y (up)", "z (away)", "rx (tilt forward)", "ry (spin)", "rz (tilt sideways)"};
+    std::array<QComboBox*, kSpaceMouseAxes> dofs{};
+    std::array<QCheckBox*, kSpaceMouseAxes> reverse{};
+    for (std::size_t a = 0; a < kSpaceMouseAxes; ++a) {
+        auto* row = new QHBoxLayout;
+        dofs[a] = new QComboBox(&dialog);
+        dofs[a]->addItem("(none)");
+        for (const mm::Dof& d : scene.dofs)
+            dofs[a]->addItem(q(d.fullName));
+        reverse[a] = new QCheckBox("reverse", &dialog);
+        row->addWidget(dofs[a], 1);
+        row->addWidget(reverse[a]);
+        form->addRow(kAxisNames[a], row);
+    }
+    auto show = [&](const SpaceMouseMapping& m) {
+        for (std::size_t a = 0; a < kSpaceMouseAxes; ++a) {
+            dofs[a]->setCurrentIndex(m.axes[a].dof + 1);
+            reverse[a]->setChecked(m.axes[a].sign < 0);
+        }
+    };
+    show(mouseMapping_);
+    connect(nomad, qOverload<int>(&QComboBox::currentIndexChanged), &dialog, [&](int i) {
+        if (i >= 0) show(defaultSpaceMouseMapping(scene, static_cast<std::size_t>(i)));
+    });
+    auto* sensitivity = new QDoubleSpinBox(&dialog);
+    sensitivity->setRange(0.01, 100);
+    sensitivity->setDecimals(2);
+    sensitivity->setValue(mouseMapping_.sensitivity);
+    form->addRow("Sensitivity", sensitivity);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted) return;
+    SpaceMouseMapping m;
+    for (std::size_t a = 0; a < kSpaceMouseAxes; ++a) {
+        m.axes[a].dof = dofs[a]->currentIndex() - 1;
+        m.axes[a].sign = reverse[a]->isChecked() ? -1 : 1;
+    }
+    m.sensitivity = sensitivity->value();
+    setSpaceMouseMapping(m);
 }
 
 void MainWindow::openScene(const QString& path) {
@@ -291,38 +395,53 @@ void MainWindow::reportError(const QString& title, const QString& message) {
     if (QGuiApplication::platformName() != "offscreen") QMessageBox::warning(this, title, message);
 }
 
+bool MainWindow::tryOpenScene(const QString& path) {
+    try {
+        openScene(path);
+        return true;
+    } catch (const std::exception& e) {
+        reportError("Cannot open the scene", e.what());
+        return false;
+    }
+}
+
+bool MainWindow::tryOpenMap(const QString& path) {
+    try {
+        openMap(path);
+        return true;
+    } catch (const std::exception& e) {
+        reportError("Cannot open the map", e.what());
+        return false;
+    }
+}
+
+bool MainWindow::trySaveMap(const QString& path) {
+    try {
+        saveMap(path);
+        status_->setText("map saved to " + path);
+        return true;
+    } catch (const std::exception& e) {
+        reportError("Cannot save the map", e.what());
+        return false;
+    }
+}
+
 void MainWindow::openSceneDialog() {
     const QString path = QFileDialog::getOpenFileName(this, "Open scene", sceneDir_,
                                                       "Scenes (*.json);;All files (*)");
-    if (path.isEmpty()) return;
-    try {
-        openScene(path);
-    } catch (const std::exception& e) {
-        reportError("Cannot open the scene", e.what());
-    }
+    if (!path.isEmpty()) tryOpenScene(path);
 }
 
 void MainWindow::openMapDialog() {
     const QString path = QFileDialog::getOpenFileName(this, "Open map", sceneDir_,
                                                       "Maps (*.map *.cmap);;All files (*)");
-    if (path.isEmpty()) return;
-    try {
-        openMap(path);
-    } catch (const std::exception& e) {
-        reportError("Cannot open the map", e.what());
-    }
+    if (!path.isEmpty()) tryOpenMap(path);
 }
 
 void MainWindow::saveMapDialog() {
     const QString path =
         QFileDialog::getSaveFileName(this, "Save map", sceneDir_, "Maps (*.map);;All files (*)");
-    if (path.isEmpty()) return;
-    try {
-        saveMap(path);
-        status_->setText("map saved to " + path);
-    } catch (const std::exception& e) {
-        reportError("Cannot save the map", e.what());
-    }
+    if (!path.isEmpty()) trySaveMap(path);
 }
 
 void MainWindow::buildMapDialog() {
@@ -406,13 +525,7 @@ void MainWindow::rememberScene(const QString& path) {
 void MainWindow::rebuildRecentMenu() {
     recentMenu_->clear();
     for (const QString& path : recent_)
-        recentMenu_->addAction(path, this, [this, path] {
-            try {
-                openScene(path);
-            } catch (const std::exception& e) {
-                reportError("Cannot open the scene", e.what());
-            }
-        });
+        recentMenu_->addAction(path, this, [this, path] { tryOpenScene(path); });
     recentMenu_->setEnabled(!recent_.isEmpty());
 }
 
@@ -426,6 +539,11 @@ void MainWindow::saveSettings() const {
         settings.setValue("dofMode", panel_->mode() == DofPanel::Mode::Absolute ? 0 : 1);
         settings.setValue("translateStep", panel_->translateStep());
         settings.setValue("rotateStep", panel_->rotateStepDegrees());
+    }
+    settings.setValue("spaceMouseSensitivity", mouseMapping_.sensitivity);
+    if (slice_) {
+        settings.setValue("sliceU", static_cast<int>(slice_->uDof()));
+        settings.setValue("sliceV", static_cast<int>(slice_->vDof()));
     }
 }
 

@@ -94,6 +94,7 @@ int runWindow(const OrienteerArgs& args, int argc, char** argv) {
         }
     }
     if (args.size) window.resize(*args.size);
+    window.enableSpaceMouse();
     window.show();
     return app.exec();
 }

@@ -7,10 +7,13 @@
 //
 // Bad files never crash the window: the error is shown in a message box (and kept in
 // lastError(); on Qt's offscreen platform there is no box to click, so only lastError()).
-// QSettings keeps the layout, the recent scenes and the DOF panel's mode and steps.
+// QSettings keeps the layout (geometry, docks), the recent scenes and the view options: the DOF
+// panel's mode and steps, the C-space slice axes, the SpaceMouse sensitivity. They are written when
+// the window closes and read when it opens (the slice axes and DOF options when a scene opens).
 #include "orienteer/mapmakers/cspace_map.hpp"
 #include "orienteer/mapmakers/scene.hpp"
 #include "orienteer/ui/map_build_job.hpp"
+#include "orienteer/ui/space_mouse_mapping.hpp"
 
 #include <QMainWindow>
 #include <QString>
@@ -30,6 +33,7 @@ class ClassificationIndicator;
 class CSpaceSliceView;
 class ConfigurationModel;
 class DofPanel;
+class SpaceMouse;
 class WorkspaceView;
 
 class MainWindow : public QMainWindow {
@@ -54,11 +58,31 @@ class MainWindow : public QMainWindow {
     /// running or there is no scene.
     bool startBuild(const MapBuildRequest& request);
 
+    /// openScene / openMap / saveMap reporting an error (reportError) instead of throwing;
+    /// false then. The dialogs, the recent-files menu and the command line use these.
+    bool tryOpenScene(const QString& path);
+    bool tryOpenMap(const QString& path);
+    bool trySaveMap(const QString& path);
     /// The same actions with dialogs, reporting errors instead of throwing.
     void openSceneDialog();
     void openMapDialog();
     void buildMapDialog();
     void saveMapDialog();
+    /// Requests a move of the bodies as the DOF panel does (act solid respected); the panel,
+    /// the view and the status bar show the outcome.
+    void requestMove(const mapmakers::Configuration& to);
+
+    /// Connects to a SpaceMouse through spacenavd (libspnav). Without the daemon the feature is
+    /// simply off: a note in the status bar, no error. The application calls this; tests do not.
+    void enableSpaceMouse();
+    /// One SpaceMouse motion event through the current mapping (what the device's events do).
+    void applySpaceMouse(const SpaceMouseValues& values, double seconds);
+    const SpaceMouseMapping& spaceMouseMapping() const { return mouseMapping_; }
+    /// Axes that name no DOF of the scene are left unused.
+    void setSpaceMouseMapping(const SpaceMouseMapping& mapping);
+    void spaceMouseDialog();
+    QLabel* spaceMouseLabel() const { return mouseLabel_; }
+
     /// Shows a readable error (message box unless on the offscreen platform) and keeps it.
     void reportError(const QString& title, const QString& message);
 
@@ -71,8 +95,14 @@ class MainWindow : public QMainWindow {
     MapBuildJob* buildJob() const { return job_; }
     QProgressBar* buildProgress() const { return progress_; }
     QLabel* sourceLabel() const { return source_; }
+    /// The status bar's message: scene, map, act-solid outcomes, errors.
+    QLabel* statusLabel() const { return status_; }
     const QString& lastError() const { return lastError_; }
     QStringList recentScenes() const { return recent_; }
+    /// File ▸ Open recent: one action a scene, newest first.
+    QMenu* recentMenu() const { return recentMenu_; }
+    /// Writes the settings now (also done on close); nothing when useSettings is false.
+    void saveSettings() const;
 
   signals:
     void buildEnded(const QString& outcome); ///< "finished", "cancelled" or the error
@@ -86,7 +116,6 @@ class MainWindow : public QMainWindow {
     void refreshActSolid();
     void rememberScene(const QString& path);
     void rebuildRecentMenu();
-    void saveSettings() const;
 
     bool useSettings_;
     ConfigurationModel* model_ = nullptr;
@@ -96,6 +125,9 @@ class MainWindow : public QMainWindow {
     ClassificationIndicator* indicator_ = nullptr;
     QLabel* source_ = nullptr;
     QLabel* status_ = nullptr;
+    QLabel* mouseLabel_ = nullptr;
+    SpaceMouse* spaceMouse_ = nullptr;
+    SpaceMouseMapping mouseMapping_;
     QAction* actSolid_ = nullptr;
     QAction* saveMap_ = nullptr;
     QAction* buildMap_ = nullptr;
