@@ -6,6 +6,8 @@
 #include "orienteer/kernel/serialize.hpp"
 #include "orienteer/kernel/tape.hpp"
 
+#include "query_tape.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -23,28 +25,60 @@ std::string formatDouble(double v) {
 
 } // namespace
 
-// Per-thread query state: a tape pruned to the C-space box around the thread's last query
-// (PruneMode::Exact, so values — and the contact tolerance — are unchanged inside the box).
+// Query state (thesis §3.2.10 pruning, used as a per-thread cache):
+//
+// The obstacle is evaluated through prunableForm (query_tape.hpp: the same values bit for bit,
+// in a form whose min/max nodes interval pruning can resolve). Each thread keeps a stack of
+// nested C-space boxes around its recent queries, each with the tape pruned to it
+// (PruneMode::Exact: values — so the contact tolerance too — are unchanged inside the box) from
+// the level above, and evaluates a query on the deepest level whose box contains it.
+//
+// Box sizes follow the queries' motion: per DOF the thread tracks the step size m (the last step,
+// or half the previous m if larger). Level k's half-width is range / (16 · 4^k) for a DOF that
+// moves and range / (16 · 4^6) for one that has not moved (a slider drag moves one DOF: the box is
+// long in that DOF only, and thin boxes prune well). A level is pruned around a query only when
+// every DOF's step m is at most a quarter of its half-width (the next queries are likely to land
+// inside, so pruning — some 30 evaluations of the parent tape — pays), and the box reaches
+// further ahead in DOFs that keep moving one way. Scattered (cold) queries never prune.
 struct PreciseMap::Evaluators {
     std::vector<kernel::Dimension> dims;
-    kernel::Tape tape;
-    std::vector<double> halfWidth; ///< of the cache box, per DOF
+    kernel::Set prunable; ///< detail::prunableForm(obstacle)
+    kernel::Tape tape;    ///< of prunable
+    detail::QueryTape full;
+    std::vector<double> range; ///< hi − lo per DOF (level k half-width: range / (16 · 4^k))
     std::uint64_t id = 0;
 };
 
 namespace {
 std::atomic<std::uint64_t> nextMapId{1};
 
+constexpr std::size_t kLevels = 6; // half-widths 1/64 … 1/65536 of each range
+
+struct Level {
+    std::vector<double> lo, hi;
+    kernel::Interval range; ///< of the potential over the box
+    kernel::Tape tape;
+    detail::QueryTape code;
+};
+
 struct ThreadCache {
     std::uint64_t mapId = 0;
-    std::vector<double> lo, hi;
-    kernel::Tape pruned;
-    kernel::PointEvaluator point;
+    std::vector<Level> levels; ///< levels[1..depth] are valid, nested
+    std::size_t depth = 0;
+    std::vector<double> previous; ///< last query
+    std::vector<double> step;     ///< per DOF: recent step size m (see above)
+    std::vector<int> direction;   ///< per DOF: signed run of steps the same way
+    std::vector<int> still;       ///< per DOF: queries without change (up to 2)
+    std::vector<double> half;     ///< scratch: half-widths of a new level
+    std::vector<double> slots;
     kernel::IntervalEvaluator interval;
     kernel::BatchEvaluator batch;
-    bool prunedValid = false;
 };
 thread_local ThreadCache cache;
+
+double nominalHalfWidth(double range, std::size_t level) {
+    return std::max(range / (16.0 * static_cast<double>(1u << (2 * level))), 1e-12);
+}
 } // namespace
 
 PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double tolerance,
@@ -53,11 +87,11 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
       info_(std::move(info)), eval_(std::make_unique<Evaluators>()) {
     for (const Dof& d : dofs_) {
         eval_->dims.push_back(kernel::Dimension::named(d.fullName));
-        // Cache boxes of 1/32 of each range: small enough that pruning leaves only the contact
-        // terms near the query, large enough that a drag of a slider stays inside for a while.
-        eval_->halfWidth.push_back(std::max((d.hi - d.lo) / 64.0, 1e-12));
+        eval_->range.push_back(d.hi - d.lo);
     }
-    eval_->tape = kernel::Tape::compile(obstacle_);
+    eval_->prunable = detail::prunableForm(obstacle_);
+    eval_->tape = kernel::Tape::compile(eval_->prunable);
+    eval_->full = detail::QueryTape(eval_->tape, eval_->dims);
     eval_->id = nextMapId++;
 }
 
@@ -81,40 +115,99 @@ Classification PreciseMap::fromPotential(double v) const {
     return v < 0 ? Classification::Prohibited : Classification::Safe;
 }
 
+namespace {
+// The deepest cached level containing q, after descending one level when the queries' motion
+// allows (see above); null when no pruned level holds q (use the full tape).
+const Level* cachedLevel(ThreadCache& c, std::span<const double> q, const std::vector<Dof>& dofs,
+                         const std::vector<kernel::Dimension>& dims,
+                         const std::vector<double>& range, const kernel::Tape& full,
+                         std::uint64_t mapId) {
+    const std::size_t n = q.size();
+    if (c.mapId != mapId || c.previous.size() != n) {
+        c.mapId = mapId;
+        c.depth = 0;
+        c.levels.assign(kLevels + 1, Level{});
+        c.previous.assign(q.begin(), q.end());
+        c.step.assign(n, 0.0);
+        c.direction.assign(n, 0);
+        c.still.assign(n, 0);
+        return nullptr;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const double delta = q[i] - c.previous[i];
+        c.step[i] = std::max(std::abs(delta), 0.5 * c.step[i]);
+        c.still[i] = delta == 0 ? std::min(c.still[i] + 1, 2) : 0;
+        // Signed count of consecutive steps the same way (a step of 0 changes nothing).
+        const int sign = delta > 0 ? 1 : delta < 0 ? -1 : 0;
+        int& run = c.direction[i];
+        if (sign != 0)
+            run = run != 0 && (run > 0) == (sign > 0) ? std::clamp(run + sign, -8, 8) : sign;
+    }
+    c.previous.assign(q.begin(), q.end());
+    auto inside = [&](const Level& l) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (!(q[i] >= l.lo[i] && q[i] <= l.hi[i])) return false;
+        return true;
+    };
+    while (c.depth > 0 && !inside(c.levels[c.depth]))
+        --c.depth;
+    if (c.depth < kLevels) {
+        const std::size_t k = c.depth + 1;
+        const Level* parent = c.depth > 0 ? &c.levels[c.depth] : nullptr;
+        bool worth = true, smaller = parent == nullptr;
+        std::vector<double>& half = c.half;
+        half.resize(n);
+        for (std::size_t i = 0; worth && i < n; ++i) {
+            // A DOF unchanged over the last two queries counts as fixed.
+            const bool fixed = c.still[i] >= 2;
+            half[i] = nominalHalfWidth(range[i], fixed ? kLevels : k);
+            worth = fixed || c.step[i] <= 0.25 * half[i];
+            if (parent) smaller = smaller || 2 * half[i] < parent->hi[i] - parent->lo[i];
+        }
+        if (worth && smaller) {
+            Level& l = c.levels[k];
+            l.lo.resize(n);
+            l.hi.resize(n);
+            kernel::Box box;
+            for (std::size_t i = 0; i < n; ++i) {
+                // A DOF that made its last two steps one way gets 3/4 of its box ahead of q.
+                const int run = c.direction[i];
+                const int dir = run >= 2 ? 1 : run <= -2 ? -1 : 0;
+                const double centre = q[i] + 0.5 * half[i] * dir;
+                l.lo[i] = std::max(parent ? parent->lo[i] : dofs[i].lo, centre - half[i]);
+                l.hi[i] = std::min(parent ? parent->hi[i] : dofs[i].hi, centre + half[i]);
+                box.set(dims[i], kernel::Interval(l.lo[i], l.hi[i]));
+            }
+            auto [r, t] = c.interval.evalAndPrune(parent ? parent->tape : full, box,
+                                                  kernel::PruneMode::Exact);
+            l.range = r;
+            l.tape = std::move(t);
+            l.code = detail::QueryTape(l.tape, dims);
+            c.depth = k;
+        }
+    }
+    return c.depth > 0 ? &c.levels[c.depth] : nullptr;
+}
+} // namespace
+
 double PreciseMap::potential(std::span<const double> q) const {
     checkRange(q);
-    kernel::Point p;
-    for (std::size_t i = 0; i < q.size(); ++i)
-        p.set(eval_->dims[i], q[i]);
     ThreadCache& c = cache;
-    bool inside = c.mapId == eval_->id;
-    for (std::size_t i = 0; inside && i < q.size(); ++i)
-        inside = q[i] >= c.lo[i] && q[i] <= c.hi[i];
-    if (!inside) {
-        // A cold query costs one evaluation of the whole tape; the box around it is pruned only
-        // when a second query lands in it, so scattered queries never pay for pruning.
-        c.lo.resize(q.size());
-        c.hi.resize(q.size());
-        for (std::size_t i = 0; i < q.size(); ++i) {
-            c.lo[i] = std::max(dofs_[i].lo, q[i] - eval_->halfWidth[i]);
-            c.hi[i] = std::min(dofs_[i].hi, q[i] + eval_->halfWidth[i]);
-        }
-        c.mapId = eval_->id;
-        c.prunedValid = false;
-        return c.point.eval(eval_->tape, p);
-    }
-    if (!c.prunedValid) {
-        kernel::Box box;
-        for (std::size_t i = 0; i < q.size(); ++i)
-            box.set(eval_->dims[i], kernel::Interval(c.lo[i], c.hi[i]));
-        c.pruned = c.interval.evalAndPrune(eval_->tape, box, kernel::PruneMode::Exact).second;
-        c.prunedValid = true;
-    }
-    return c.point.eval(c.pruned, p);
+    const Level* l = cachedLevel(c, q, dofs_, eval_->dims, eval_->range, eval_->tape, eval_->id);
+    return (l ? l->code : eval_->full).eval(q.data(), c.slots);
 }
 
 Classification PreciseMap::classify(std::span<const double> q) const {
-    return fromPotential(potential(q));
+    checkRange(q);
+    ThreadCache& c = cache;
+    const Level* l = cachedLevel(c, q, dofs_, eval_->dims, eval_->range, eval_->tape, eval_->id);
+    // A box whose whole range is beyond the tolerance has one answer everywhere (the range
+    // encloses every point value, rounding included).
+    if (l && !l->range.isEmpty()) {
+        if (l->range.lo() > tolerance_) return Classification::Safe;
+        if (l->range.hi() < -tolerance_) return Classification::Prohibited;
+    }
+    return fromPotential((l ? l->code : eval_->full).eval(q.data(), c.slots));
 }
 
 void PreciseMap::classifyBatch(std::span<const double> configs,
@@ -159,7 +252,7 @@ TraceResult PreciseMap::trace(std::span<const double> from, std::span<const doub
     // Exact to the map's tolerance in C-space distance along the segment.
     o.tolerance = length2 > 0 ? std::max(tolerance_ / std::sqrt(length2), 1e-15) : 1.0;
     o.surfaceTolerance = tolerance_;
-    const auto hit = kernel::firstHit(obstacle_, a, b, o);
+    const auto hit = kernel::firstHit(eval_->prunable, a, b, o);
     if (!hit) return {1.0, Classification::Safe};
     TraceResult r;
     r.t = std::min(1.0, hit->t);

@@ -1,7 +1,15 @@
-// Thesis Table 6.6 case by case: build time, memory, flats of the precise (analytic) C-space map,
-// next to the thesis figures (SGI Onyx R4400 150 MHz; * = Origin R10000), plus classify latency
-// (cold / near a previous query) and batch throughput next to FCL's direct check.
-// Run: build/bin/mapmakers_precise_bench   (prints one table; medians of 5 builds)
+// Thesis Table 6.6 case by case: build time, peak memory, flats of the precise (analytic) C-space
+// map, next to the thesis figures (SGI Onyx R4400 150 MHz; * = Origin R10000), plus classify
+// latency and batch throughput next to FCL's direct check.
+// Run: build/bin/mapmakers_precise_bench   (prints one table; medians)
+//
+// Columns: build s = median of 5 builds; peak MB = the build's peak resident memory, measured in
+// a fresh child process per case (this program re-run with --memory N): VmHWM after the build
+// minus VmRSS before it, with the high-water mark reset (/proc/self/clear_refs) just before;
+// cold us = median classify of scattered random configurations; near us = median classify of
+// configurations within ±1e-4 of each DOF range about points on the obstacle surface (found by
+// bisection), each after the previous one; drag us = median classify along a slider drag through
+// such a point (one DOF, steps of 1/2000 of its range).
 #include "orienteer/mapmakers/interference_checker.hpp"
 #include "orienteer/mapmakers/precise_map.hpp"
 #include "orienteer/mapmakers/scene_loader.hpp"
@@ -11,6 +19,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -26,11 +36,34 @@ double now() {
         .count();
 }
 
-long rssKb() {
-    std::ifstream in("/proc/self/statm");
-    long size = 0, resident = 0;
-    in >> size >> resident;
-    return resident * 4;
+long statusKb(const char* key) {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    const std::string k = std::string(key) + ":";
+    while (std::getline(in, line))
+        if (line.rfind(k, 0) == 0) return std::stol(line.substr(k.size()));
+    return -1;
+}
+
+// Child mode: one build of case `index`, printing its peak memory increase in kB.
+int measureMemory(const Scene& scene) {
+    const long before = statusKb("VmRSS");
+    std::ofstream("/proc/self/clear_refs") << "5"; // reset VmHWM to the current RSS
+    const PreciseMap map = PreciseMap::build(scene);
+    const long peak = statusKb("VmHWM");
+    std::printf("%ld\n", peak - before);
+    return map.dofCount() > 0 ? 0 : 1;
+}
+
+// Peak kB of one build of case `index` in a fresh process (this program with --memory), or -1.
+long childPeakKb(const char* self, std::size_t index) {
+    const std::string cmd = std::string(self) + " --memory " + std::to_string(index);
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return -1;
+    long kb = -1;
+    if (std::fscanf(p, "%ld", &kb) != 1) kb = -1;
+    pclose(p);
+    return kb;
 }
 
 double median(std::vector<double> v) {
@@ -62,7 +95,7 @@ Scene variant(const Case& c) {
 
 } // namespace
 
-int main() {
+int main(int argc, char** argv) {
     const std::vector<Case> cases = {
         {"Cuboids", "cuboids.json", {"x", "y", "z"}, 0.28, 0.6, "B"},
         {"3-D Plunger & shaft", "plunger_shaft_3d.json", {"x", "y", "z"}, 9.69, 1.3, "B"},
@@ -89,10 +122,14 @@ int main() {
          881.6,
          "U*"},
     };
-    std::printf("%-30s %-20s %3s | %9s %8s | %9s %8s %7s | %8s %8s %6s | %9s %9s %9s\n", "case",
-                "DOFs", "B?", "thesis s", "thesis MB", "build s", "MB", "speedup", "flats", "nodes",
-                "pairs", "cold us", "near us", "batch/FCL");
-    for (const Case& c : cases) {
+    for (int i = 1; i + 1 < argc; ++i)
+        if (std::strcmp(argv[i], "--memory") == 0)
+            return measureMemory(variant(cases.at(std::stoul(argv[i + 1]))));
+    std::printf("%-30s %-20s %3s | %9s %9s | %9s %7s %7s %7s | %6s %6s %5s | %7s %7s %7s %9s\n",
+                "case", "DOFs", "B?", "thesis s", "thesis MB", "build s", "speedup", "peak MB",
+                "target", "flats", "nodes", "pairs", "cold us", "near us", "drag us", "batch/FCL");
+    for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+        const Case& c = cases[ci];
         Scene scene;
         try {
             scene = variant(c);
@@ -100,16 +137,14 @@ int main() {
             std::printf("%-30s skipped: %s\n", c.label, e.what());
             continue;
         }
+        const long peakKb = childPeakKb(argv[0], ci);
         std::vector<double> times;
-        long mem = 0;
         std::unique_ptr<PreciseMap> map;
         for (int rep = 0; rep < 5; ++rep) {
             map.reset();
-            const long before = rssKb();
             const double t0 = now();
             auto m = std::make_unique<PreciseMap>(PreciseMap::build(scene));
             times.push_back(now() - t0);
-            if (rep == 0) mem = rssKb() - before; // first build: nothing to reuse yet
             map = std::move(m);
         }
         std::string dofs;
@@ -131,16 +166,52 @@ int main() {
             sink = sink + static_cast<int>(map->classify(q));
             cold.push_back(now() - t0);
         }
-        std::vector<double> base(flat.begin(), flat.begin() + d);
-        for (int i = 0; i < 2000; ++i) {
-            std::vector<double> q = base;
-            for (std::size_t k = 0; k < d; ++k)
-                q[k] = std::clamp(q[k] + 1e-4 * ((i * 7 + k) % 13), scene.dofs[k].lo,
-                                  scene.dofs[k].hi);
-            double t0 = now();
-            sink = sink + static_cast<int>(map->classify(q));
-            near.push_back(now() - t0);
+        // Surface points: bisection between a safe and a prohibited configuration.
+        std::vector<std::vector<double>> surface;
+        {
+            std::vector<std::size_t> safe, prohibited;
+            for (std::size_t i = 0; i < n && (safe.size() < 20 || prohibited.size() < 20); ++i) {
+                const auto k = map->classify(std::span<const double>(flat.data() + i * d, d));
+                (k == Classification::Safe ? safe : prohibited).push_back(i);
+            }
+            for (std::size_t j = 0; j < std::min(safe.size(), prohibited.size()); ++j) {
+                std::vector<double> a(flat.begin() + safe[j] * d, flat.begin() + safe[j] * d + d);
+                std::vector<double> b(flat.begin() + prohibited[j] * d,
+                                      flat.begin() + prohibited[j] * d + d);
+                for (int it = 0; it < 60; ++it) {
+                    std::vector<double> m(d);
+                    for (std::size_t k = 0; k < d; ++k)
+                        m[k] = 0.5 * (a[k] + b[k]);
+                    (map->classify(m) == Classification::Safe ? a : b) = m;
+                }
+                surface.push_back(a);
+            }
         }
+        std::uniform_real_distribution<double> jitter(-1e-4, 1e-4);
+        for (const auto& s : surface)
+            for (int i = 0; i < 100; ++i) {
+                std::vector<double> q = s;
+                for (std::size_t k = 0; k < d; ++k)
+                    q[k] = std::clamp(q[k] + jitter(rng) * (scene.dofs[k].hi - scene.dofs[k].lo),
+                                      scene.dofs[k].lo, scene.dofs[k].hi);
+                double t0 = now();
+                sink = sink + static_cast<int>(map->classify(q));
+                near.push_back(now() - t0);
+            }
+        std::vector<double> drag;
+        for (std::size_t j = 0; j < surface.size(); ++j) {
+            const std::size_t k = j % d;
+            const double step = (scene.dofs[k].hi - scene.dofs[k].lo) / 2000;
+            for (int i = -100; i <= 100; ++i) {
+                std::vector<double> q = surface[j];
+                q[k] = std::clamp(q[k] + i * step, scene.dofs[k].lo, scene.dofs[k].hi);
+                double t0 = now();
+                sink = sink + static_cast<int>(map->classify(q));
+                drag.push_back(now() - t0);
+            }
+        }
+        if (near.empty()) near.push_back(0); // no prohibited configuration found
+        if (drag.empty()) drag.push_back(0);
         std::vector<Classification> out(n);
         double t0 = now();
         map->classifyBatch(flat, out);
@@ -154,12 +225,15 @@ int main() {
         }
         const double fcl = now() - t0;
         const double build = median(times);
-        std::printf(
-            "%-30s %-20s %3s | %9.2f %8.1f | %9.4f %8.2f %7.0f | %8zu %8zu %6zu | %9.1f %9.2f "
-            "%9.2f\n",
-            c.label, dofs.c_str(), c.bounded, c.thesisSeconds, c.thesisMb, build, mem / 1024.0,
-            c.thesisSeconds / build, map->obstacle().flatCount(), map->obstacle().nodeCount(),
-            map->buildInfo().piecePairs, median(cold) * 1e6, median(near) * 1e6, fcl / batch);
+        char peak[32] = "?";
+        if (peakKb >= 0) std::snprintf(peak, sizeof peak, "%.2f", peakKb / 1024.0);
+        std::printf("%-30s %-20s %3s | %9.2f %9.1f | %9.4f %7.0f %7s %7.2f | %6zu %6zu %5zu | "
+                    "%7.1f %7.2f %7.2f %9.2f\n",
+                    c.label, dofs.c_str(), c.bounded, c.thesisSeconds, c.thesisMb, build,
+                    c.thesisSeconds / build, peak, c.thesisMb / 20, map->obstacle().flatCount(),
+                    map->obstacle().nodeCount(), map->buildInfo().piecePairs, median(cold) * 1e6,
+                    median(near) * 1e6, median(drag) * 1e6, fcl / batch);
+        std::fflush(stdout);
     }
     return 0;
 }
