@@ -110,7 +110,7 @@ void MainWindow::buildMenus() {
     file->addSeparator();
     file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 
-    QMenu* viewMenu = menuBar()->addMenu("&View");
+    QMenu* viewMenu = viewMenu_ = menuBar()->addMenu("&View");
     viewMenu->addAction("&Reset view", QKeySequence("Ctrl+R"), this, [this] {
         if (view_) view_->resetView();
     });
@@ -181,8 +181,11 @@ void MainWindow::setScene(const mm::Scene& scene) {
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(panel_);
     scroll->setWidgetResizable(true);
+    // The docks are made with the first scene: only then can the kept layout place them.
+    bool newDocks = false;
     auto* dock = findChild<QDockWidget*>("dofDock");
     if (!dock) {
+        newDocks = true;
         dock = new QDockWidget("Degrees of freedom", this);
         dock->setObjectName("dofDock");
         dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -232,10 +235,18 @@ void MainWindow::setScene(const mm::Scene& scene) {
         sliceDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
                                QDockWidget::DockWidgetClosable);
         addDockWidget(Qt::LeftDockWidgetArea, sliceDock);
+        viewMenu_->addSeparator();
+        viewMenu_->addAction(dock->toggleViewAction());
+        viewMenu_->addAction(sliceDock->toggleViewAction());
     }
     delete sliceDock->widget();
     sliceDock->setWidget(slicePane);
-    sliceDock->setVisible(scene.dimension() >= 2);
+    const bool restored =
+        newDocks && useSettings_ && restoreState(QSettings().value("windowState").toByteArray());
+    if (scene.dimension() < 2)
+        sliceDock->setVisible(false); // nothing to slice
+    else if (!restored)
+        sliceDock->setVisible(true);
 
     connect(panel_, &DofPanel::moveRequested, model_,
             [this](const mm::Configuration& to) { requestMove(to); });

@@ -141,6 +141,11 @@ TEST(MainWindowFiles, RecentScenesAndViewOptionsAreKeptBetweenRuns) {
         window.dofPanel()->setSteps(0.25, 7.5);
         window.sliceView()->setAxes(0, 2); // slider.x across, slider.theta up
         window.show();
+        // The user drags the slice dock to the right and floats the DOF dock.
+        auto* slice = window.findChild<QDockWidget*>("sliceDock");
+        ASSERT_NE(slice, nullptr);
+        window.addDockWidget(Qt::RightDockWidgetArea, slice);
+        ASSERT_EQ(window.dockWidgetArea(slice), Qt::RightDockWidgetArea);
         QApplication::processEvents();
         window.close(); // as the user quits: the settings are written
     }
@@ -159,6 +164,12 @@ TEST(MainWindowFiles, RecentScenesAndViewOptionsAreKeptBetweenRuns) {
     EXPECT_EQ(window.dofPanel()->mode(), DofPanel::Mode::RelativeStep);
     EXPECT_DOUBLE_EQ(window.dofPanel()->translateStep(), 0.25);
     EXPECT_DOUBLE_EQ(window.dofPanel()->rotateStepDegrees(), 7.5);
+    // The docks are where the user left them.
+    auto* slice = window.findChild<QDockWidget*>("sliceDock");
+    ASSERT_NE(slice, nullptr);
+    EXPECT_EQ(window.dockWidgetArea(slice), Qt::RightDockWidgetArea);
+    EXPECT_EQ(window.dockWidgetArea(window.findChild<QDockWidget*>("dofDock")),
+              Qt::LeftDockWidgetArea);
     // Slice axes 0 and 2 do not fit a 2-DOF scene: the default ones are kept...
     EXPECT_EQ(window.sliceView()->uDof(), 0u);
     EXPECT_EQ(window.sliceView()->vDof(), 1u);

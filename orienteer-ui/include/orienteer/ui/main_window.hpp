@@ -133,6 +133,7 @@ class MainWindow : public QMainWindow {
     QAction* buildMap_ = nullptr;
     QAction* openMap_ = nullptr;
     QMenu* recentMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QPushButton* cancel_ = nullptr;
     MapBuildJob* job_ = nullptr;
