@@ -227,6 +227,22 @@ TEST(MainWindowFiles, CancelInTheStatusBarStopsTheBuildAndKeepsTheMapTheWindowHa
     EXPECT_NE(window.model()->map(), kept);
 }
 
+TEST(MainWindowFiles, APreciseBuildIsCancelledTooAndTheWindowCarriesOn) {
+    MainWindow window(false);
+    window.openScene(QString(ORIENTEER_SOURCE_DIR) + "/resources/scenes/housing_catch_2d.json");
+    QSignalSpy ended(&window, &MainWindow::buildEnded);
+    MapBuildRequest analytic;
+    analytic.method = "analytic";
+    ASSERT_TRUE(window.startBuild(analytic));
+    // Cancelled before its first obstacle piece is done: it stops there, whatever the speed.
+    QTest::mouseClick(window.findChild<QPushButton*>("cancelBuild"), Qt::LeftButton);
+    ASSERT_TRUE(ended.wait(120000));
+    EXPECT_EQ(ended.takeFirst().at(0).toString(), "cancelled");
+    EXPECT_EQ(window.model()->map(), nullptr);
+    EXPECT_TRUE(window.lastError().isEmpty());
+    EXPECT_FALSE(window.buildJob()->running());
+}
+
 TEST(MainWindowFiles, BadFilesEndInAReadableMessageAndTheWindowKeepsItsSceneAndMap) {
     QTemporaryDir dir;
     MainWindow window(false);
