@@ -1,5 +1,7 @@
 #include "orienteer/ui/collision_highlight.hpp"
 
+#include "orienteer/ui/body_geometry.hpp"
+
 #include "orienteer/mapmakers/convex_pieces.hpp"
 #include "orienteer/mapmakers/pose.hpp"
 
@@ -26,8 +28,8 @@ namespace {
 const QColor kProhibited(230, 20, 20);
 const QColor kContact(255, 170, 0);
 
-vtkSmartPointer<vtkActor> outlineActor(const std::vector<mm::ConvexPiece>& pieces, int dims,
-                                       double lift) {
+vtkSmartPointer<vtkPolyData> pieceOutlines(const std::vector<mm::ConvexPiece>& pieces, int dims,
+                                           double lift) {
     vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> lines;
     auto loop = [&](const std::vector<Eigen::Vector3d>& ring) {
@@ -61,12 +63,22 @@ vtkSmartPointer<vtkActor> outlineActor(const std::vector<mm::ConvexPiece>& piece
                 loop({piece.vertices[t[0]], piece.vertices[t[1]], piece.vertices[t[2]]});
         }
     }
-    vtkNew<vtkPolyData> poly;
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
     poly->SetPoints(points);
     poly->SetLines(lines);
+    return poly;
+}
+
+vtkSmartPointer<vtkActor> outlineActor(const BodyGeometry& geometry, int dims, double lift) {
     vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(poly);
     auto actor = vtkSmartPointer<vtkActor>::New();
+    if (geometry.sampled) {
+        // The sampled boundary lies at z = 0 (2-D): the actor lifts it above the bodies.
+        mapper->SetInputData(geometry.outline);
+        actor->SetPosition(0, 0, lift);
+    } else {
+        mapper->SetInputData(pieceOutlines(geometry.pieces, dims, lift));
+    }
     actor->SetMapper(mapper);
     vtkProperty* p = actor->GetProperty();
     p->SetAmbient(1);
@@ -84,15 +96,19 @@ void setColour(vtkActor* actor, const QColor& c) {
 } // namespace
 
 CollisionHighlight::CollisionHighlight(const mm::Scene& scene, vtkRenderer* renderer)
+    : CollisionHighlight(scene, SceneGeometry::of(scene), renderer) {}
+
+CollisionHighlight::CollisionHighlight(const mm::Scene& scene, const SceneGeometry& geometry,
+                                       vtkRenderer* renderer)
     : scene_(scene) {
     // 2-D: above the bodies (which lie at z = 0 and below), seen from +z.
     const double lift = scene_.dims == 2 ? 2e-3 * scene_.size() : 0;
-    for (const mm::MovingRef& ref : scene_.movingBodies()) {
-        moving_.push_back(outlineActor(mm::movingPieces(scene_, ref), scene_.dims, lift));
+    for (const BodyGeometry& body : geometry.moving) {
+        moving_.push_back(outlineActor(body, scene_.dims, lift));
         renderer->AddActor(moving_.back());
     }
-    for (std::size_t i = 0; i < scene_.obstacles.size(); ++i) {
-        obstacles_.push_back(outlineActor(mm::obstaclePieces(scene_, i), scene_.dims, lift));
+    for (const BodyGeometry& body : geometry.obstacles) {
+        obstacles_.push_back(outlineActor(body, scene_.dims, lift));
         renderer->AddActor(obstacles_.back());
     }
 }

@@ -1,5 +1,7 @@
 #include "orienteer/ui/workspace_picture.hpp"
 
+#include "orienteer/ui/body_geometry.hpp"
+
 #include "orienteer/mapmakers/convex_pieces.hpp"
 #include "orienteer/mapmakers/pose.hpp"
 
@@ -79,14 +81,17 @@ vtkSmartPointer<vtkPolyData> piecePolyData(const mapmakers::ConvexPiece& piece, 
     return poly;
 }
 
-vtkSmartPointer<vtkActor> bodyActor(const std::vector<mapmakers::ConvexPiece>& pieces, int dims,
-                                    const Colour& colour) {
-    vtkNew<vtkAppendPolyData> append;
-    for (const auto& piece : pieces)
-        append->AddInputData(piecePolyData(piece, dims));
-    append->Update();
+vtkSmartPointer<vtkActor> bodyActor(const BodyGeometry& geometry, int dims, const Colour& colour) {
     vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(append->GetOutput());
+    if (geometry.sampled) {
+        mapper->SetInputData(geometry.surface);
+    } else {
+        vtkNew<vtkAppendPolyData> append;
+        for (const auto& piece : geometry.pieces)
+            append->AddInputData(piecePolyData(piece, dims));
+        append->Update();
+        mapper->SetInputData(append->GetOutput());
+    }
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
     vtkProperty* property = actor->GetProperty();
@@ -109,6 +114,10 @@ Colour colourOf(const mapmakers::Scene& scene, const mapmakers::MovingRef& ref) 
 } // namespace
 
 WorkspacePicture::WorkspacePicture(const mapmakers::Scene& scene, vtkRenderer* renderer)
+    : WorkspacePicture(scene, SceneGeometry::of(scene), renderer) {}
+
+WorkspacePicture::WorkspacePicture(const mapmakers::Scene& scene, const SceneGeometry& geometry,
+                                   vtkRenderer* renderer)
     : scene_(scene), renderer_(renderer) {
     const int dims = scene_.dims;
     // 2-D layers are seen from +z: workspace below obstacles below moving bodies.
@@ -119,14 +128,15 @@ WorkspacePicture::WorkspacePicture(const mapmakers::Scene& scene, vtkRenderer* r
     outline->SetBounds(scene_.boxLo.x(), scene_.boxHi.x(), scene_.boxLo.y(), scene_.boxHi.y(),
                        scene_.boxLo.z(), scene_.boxHi.z());
     if (dims == 2) {
-        mapmakers::ConvexPiece box;
+        BodyGeometry area;
+        mapmakers::ConvexPiece& box = area.pieces.emplace_back();
         box.vertices = {{scene_.boxLo.x(), scene_.boxLo.y(), 0},
                         {scene_.boxHi.x(), scene_.boxLo.y(), 0},
                         {scene_.boxHi.x(), scene_.boxHi.y(), 0},
                         {scene_.boxLo.x(), scene_.boxHi.y(), 0}};
-        auto area = bodyActor({box}, 2, kWorkspace);
-        area->SetPosition(0, 0, -2 * layer);
-        renderer_->AddActor(area);
+        auto areaActor = bodyActor(area, 2, kWorkspace);
+        areaActor->SetPosition(0, 0, -2 * layer);
+        renderer_->AddActor(areaActor);
     }
     vtkNew<vtkPolyDataMapper> outlineMapper;
     outlineMapper->SetInputConnection(outline->GetOutputPort());
@@ -140,12 +150,14 @@ WorkspacePicture::WorkspacePicture(const mapmakers::Scene& scene, vtkRenderer* r
     renderer_->AddActor(outlineActor);
 
     for (std::size_t i = 0; i < scene_.obstacles.size(); ++i) {
-        auto actor = bodyActor(mapmakers::obstaclePieces(scene_, i), dims, kObstacle);
+        auto actor = bodyActor(geometry.obstacles.at(i), dims, kObstacle);
         actor->SetPosition(0, 0, -layer);
         renderer_->AddActor(actor);
     }
-    for (const mapmakers::MovingRef& ref : scene_.movingBodies()) {
-        auto actor = bodyActor(mapmakers::movingPieces(scene_, ref), dims, colourOf(scene_, ref));
+    const std::vector<mapmakers::MovingRef> refs = scene_.movingBodies();
+    for (std::size_t i = 0; i < refs.size(); ++i) {
+        const mapmakers::MovingRef& ref = refs[i];
+        auto actor = bodyActor(geometry.moving.at(i), dims, colourOf(scene_, ref));
         renderer_->AddActor(actor);
         moving_.push_back(actor);
     }

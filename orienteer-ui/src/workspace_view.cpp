@@ -1,5 +1,6 @@
 #include "orienteer/ui/workspace_view.hpp"
 
+#include "orienteer/ui/body_geometry.hpp"
 #include "orienteer/ui/collision_highlight.hpp"
 #include "orienteer/ui/offscreen_renderer.hpp"
 #include "orienteer/ui/workspace_picture.hpp"
@@ -25,10 +26,13 @@ QSize atLeastOne(QSize s) {
 } // namespace
 
 WorkspaceView::WorkspaceView(const mm::Scene& scene, QWidget* parent)
+    : WorkspaceView(scene, SceneGeometry::of(scene), parent) {}
+
+WorkspaceView::WorkspaceView(const mm::Scene& scene, const SceneGeometry& geometry, QWidget* parent)
     : ImageView(parent), scene_(scene),
       renderer_(std::make_unique<OffscreenRenderer>(atLeastOne(size()))),
-      picture_(std::make_unique<WorkspacePicture>(scene_, renderer_->renderer())),
-      highlight_(std::make_unique<CollisionHighlight>(scene_, renderer_->renderer())) {
+      picture_(std::make_unique<WorkspacePicture>(scene_, geometry, renderer_->renderer())),
+      highlight_(std::make_unique<CollisionHighlight>(scene_, geometry, renderer_->renderer())) {
     setMinimumSize(200, 150);
     setFocusPolicy(Qt::ClickFocus);
     setToolTip(scene_.dims == 2 ? "Drag to pan, wheel to zoom" : "Drag to orbit, wheel to zoom");

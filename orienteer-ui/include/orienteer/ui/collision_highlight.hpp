@@ -2,7 +2,8 @@
 // Outlines drawn over the bodies that collide at the current configuration (the pairs of the
 // interference checker's report): red for interiors overlapping, amber for touching. Each body's
 // outline is the boundary of its convex pieces — closed polygons in 2-D, the triangle mesh as a
-// wireframe in 3-D — posed like the body itself.
+// wireframe in 3-D — or, for a sampled body (BodyGeometry), its contour lines / cross-sections,
+// posed like the body itself.
 #include "orienteer/mapmakers/configuration.hpp"
 #include "orienteer/mapmakers/interference_checker.hpp"
 #include "orienteer/mapmakers/scene.hpp"
@@ -18,11 +19,16 @@ class vtkRenderer;
 
 namespace orienteer::ui {
 
+struct SceneGeometry;
+
 class CollisionHighlight {
   public:
     /// Adds hidden outline actors for every moving body and obstacle to `renderer` (which must
-    /// outlive this object). Throws mapmakers::PieceError like WorkspacePicture.
+    /// outlive this object).
     CollisionHighlight(const mapmakers::Scene& scene, vtkRenderer* renderer);
+    /// The same with the bodies' geometry already computed (SceneGeometry::of(scene)).
+    CollisionHighlight(const mapmakers::Scene& scene, const SceneGeometry& geometry,
+                       vtkRenderer* renderer);
 
     /// Shows the outlines of the bodies named by the report's colliding pairs (nothing for
     /// nullptr), posed at q.

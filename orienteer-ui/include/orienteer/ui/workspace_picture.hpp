@@ -1,8 +1,10 @@
 #pragma once
 // The workspace drawn with VTK: the workspace box, the obstacles (clipped to it, SPEC §1) and
 // every moving body posed at a configuration. Polytopes are exact meshes of their convex pieces
-// (DESIGN.md "Rendering"); balls are fine polygons / spheres. 2-D scenes are seen from +z with a
-// parallel camera and flat colours; 3-D scenes from an oblique perspective, lit.
+// (DESIGN.md "Rendering"); balls are fine polygons / spheres; shapes with no convex pieces
+// (curved differences) are contours of their sampled kernel sets (BodyGeometry). 2-D scenes are
+// seen from +z with a parallel camera and flat colours; 3-D scenes from an oblique perspective,
+// lit.
 #include "orienteer/mapmakers/configuration.hpp"
 #include "orienteer/mapmakers/scene.hpp"
 
@@ -18,12 +20,16 @@ class vtkRenderer;
 
 namespace orienteer::ui {
 
+struct SceneGeometry;
+
 class WorkspacePicture {
   public:
     /// Adds the scene's actors to `renderer` (which must outlive this object) and poses the
-    /// bodies at the scene's initial configuration. Throws mapmakers::PieceError for shapes that
-    /// have no convex pieces.
+    /// bodies at the scene's initial configuration.
     WorkspacePicture(const mapmakers::Scene& scene, vtkRenderer* renderer);
+    /// The same with the bodies' geometry already computed (SceneGeometry::of(scene)).
+    WorkspacePicture(const mapmakers::Scene& scene, const SceneGeometry& geometry,
+                     vtkRenderer* renderer);
 
     /// Moves every moving body to its pose at q (q must have Scene::dimension() values).
     void pose(const mapmakers::Configuration& q);

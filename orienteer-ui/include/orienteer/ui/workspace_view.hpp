@@ -15,14 +15,18 @@
 namespace orienteer::ui {
 
 class CollisionHighlight;
+struct SceneGeometry;
 class OffscreenRenderer;
 class WorkspacePicture;
 
 class WorkspaceView : public ImageView {
     Q_OBJECT
   public:
-    /// Throws RenderError (no OSMesa) and mapmakers::PieceError (undrawable shape).
+    /// Throws RenderError (no OSMesa). Every shape is drawable (BodyGeometry samples the ones
+    /// without convex pieces).
     explicit WorkspaceView(const mapmakers::Scene& scene, QWidget* parent = nullptr);
+    WorkspaceView(const mapmakers::Scene& scene, const SceneGeometry& geometry,
+                  QWidget* parent = nullptr);
     ~WorkspaceView() override;
 
     /// Poses the bodies at q, outlines the colliding ones of `report` (may be null) and
