@@ -2,10 +2,15 @@
 
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/configuration_model.hpp"
+#include "orienteer/ui/cspace_surface.hpp"
+#include "orienteer/ui/slice_raster.hpp"
 
+#include <QContextMenuEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QResizeEvent>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -25,9 +30,17 @@ CSpaceSliceView::CSpaceSliceView(ConfigurationModel* model, QWidget* parent)
             &CSpaceSliceView::refreshSlice);
     connect(model_, &ConfigurationModel::mapChanged, this, [this] {
         sampled_ = false;
+        surfaceSampled_ = false;
         refreshSlice();
     });
-    setToolTip("C-space slice through the current configuration; click to move there");
+    setToolTip("C-space slice through the current configuration; click to move there "
+               "(right-click: 3-D surface over a third DOF)");
+}
+
+CSpaceSliceView::~CSpaceSliceView() = default;
+
+bool CSpaceSliceView::canClassify() const {
+    return model_->map() || model_->checkerError().empty();
 }
 
 QColor CSpaceSliceView::colour(mm::Classification c) {
@@ -41,8 +54,25 @@ void CSpaceSliceView::setAxes(std::size_t u, std::size_t v) {
         throw std::invalid_argument("slice axes must be two different DOFs of the scene");
     u_ = u;
     v_ = v;
+    if (w_ && (*w_ == u || *w_ == v)) w_.reset();
     sampled_ = false;
+    surfaceSampled_ = false;
     refreshSlice();
+}
+
+void CSpaceSliceView::setSurfaceDof(std::optional<std::size_t> w) {
+    if (w && (*w >= model_->scene().dimension() || *w == u_ || *w == v_))
+        throw std::invalid_argument("the 3-D slice's third axis must be a DOF other than the two "
+                                    "across and up");
+    w_ = w;
+    surfaceSampled_ = false;
+    sampled_ = false;
+    if (!w_) surface_.reset();
+    refreshSlice();
+}
+
+std::size_t CSpaceSliceView::surfaceSamples() const {
+    return model_->map() ? 56 : 20;
 }
 
 void CSpaceSliceView::resizeEvent(QResizeEvent* event) {
@@ -53,6 +83,7 @@ void CSpaceSliceView::resizeEvent(QResizeEvent* event) {
 
 void CSpaceSliceView::refreshSlice() {
     if (u_ == v_ || width() < 2 || height() < 2) return;
+    if (w_) return refreshSurface();
     const mm::Configuration& q = model_->configuration();
     bool same = sampled_ && sampledMap_ == model_->map().get() && plane_.size() == q.size();
     for (std::size_t i = 0; same && i < q.size(); ++i)
@@ -71,9 +102,19 @@ void CSpaceSliceView::resample() {
     const mm::Dof& du = scene.dofs[u_];
     const mm::Dof& dv = scene.dofs[v_];
     const mm::SliceAxis u{u_, du.lo, du.hi, nu_}, v{v_, dv.lo, dv.hi, nv_};
-    if (model_->map()) {
-        model_->map()->sampleSlice(plane_.values, u, v, grid_);
-    } else {
+    if (const auto& map = model_->map()) {
+        if (const auto* precise = dynamic_cast<const mm::PreciseMap*>(map.get())) {
+            if (!raster_ || rasterMap_ != map.get()) {
+                raster_ = std::make_unique<PreciseSliceRasteriser>(*precise);
+                rasterMap_ = map.get();
+            }
+            raster_->sample(plane_.values, u, v, grid_);
+        } else {
+            raster_.reset();
+            rasterMap_ = nullptr;
+            map->sampleSlice(plane_.values, u, v, grid_);
+        }
+    } else if (canClassify()) {
         mm::Configuration p = plane_;
         for (std::size_t j = 0; j < nv_; ++j)
             for (std::size_t i = 0; i < nu_; ++i) {
@@ -105,6 +146,20 @@ void CSpaceSliceView::valuesAt(QPoint pixel, double& u, double& v) const {
 }
 
 void CSpaceSliceView::draw() {
+    if (!canClassify()) {
+        QImage image(size(), QImage::Format_RGB32);
+        image.fill(QColor(210, 210, 210));
+        QPainter painter(&image);
+        painter.setPen(QColor(0, 0, 0));
+        painter.drawText(image.rect().adjusted(8, 8, -8, -8), Qt::AlignCenter | Qt::TextWordWrap,
+                         "No C-space slice: this scene has no map and no interference test "
+                         "(" +
+                             QString::fromStdString(model_->checkerError()) +
+                             "). Build a map to see it.");
+        painter.end();
+        setImage(image);
+        return;
+    }
     QImage grid(static_cast<int>(nu_), static_cast<int>(nv_), QImage::Format_RGB32);
     const QRgb colours[3] = {colour(mm::Classification::Safe).rgb(),
                              colour(mm::Classification::Prohibited).rgb(),
@@ -133,7 +188,116 @@ void CSpaceSliceView::draw() {
     setImage(image);
 }
 
+void CSpaceSliceView::refreshSurface() {
+    if (!canClassify()) {
+        draw(); // the "nothing to show" message
+        return;
+    }
+    const mm::Scene& scene = model_->scene();
+    const mm::Configuration& q = model_->configuration();
+    bool same =
+        surfaceSampled_ && surfaceMap_ == model_->map().get() && surfacePlane_.size() == q.size();
+    for (std::size_t i = 0; same && i < q.size(); ++i)
+        if (i != u_ && i != v_ && i != *w_ && surfacePlane_[i] != q[i]) same = false;
+    if (!surface_) surface_ = std::make_unique<CSpaceSurface>(size());
+    if (!same) {
+        const std::array<std::size_t, 3> axes{u_, v_, *w_};
+        surfacePlane_ = q;
+        if (const auto& map = model_->map()) {
+            surface_->setField(sampleField(*map, scene.dofs, q.values, axes, surfaceSamples()),
+                               scene.dofs);
+        } else {
+            const std::size_t n = scene.dimension();
+            const BatchClassifier direct = [this, n](std::span<const double> configs,
+                                                     std::span<mm::Classification> out) {
+                mm::Configuration c = model_->configuration();
+                for (std::size_t i = 0; i < out.size(); ++i) {
+                    std::copy_n(configs.begin() + static_cast<std::ptrdiff_t>(i * n), n,
+                                c.values.begin());
+                    out[i] = model_->classify(c);
+                }
+            };
+            surface_->setField(sampleField(direct, scene.dofs, q.values, axes, surfaceSamples()),
+                               scene.dofs);
+        }
+        surfaceMap_ = model_->map().get();
+        surfaceSampled_ = true;
+    }
+    surface_->setMarker(q.values);
+    redrawSurface();
+}
+
+void CSpaceSliceView::redrawSurface() {
+    if (!surface_) return;
+    QImage image = surface_->render(size());
+    QPainter painter(&image);
+    painter.setPen(QColor(0, 0, 0));
+    painter.drawText(6, image.height() - 6,
+                     QString(model_->map() ? "C-obstacle surface (drag to orbit)"
+                                           : "C-obstacle surface, no map: direct test, coarse"));
+    painter.end();
+    setImage(image);
+}
+
+void CSpaceSliceView::mouseMoveEvent(QMouseEvent* event) {
+    if (!w_ || !surface_ || !(event->buttons() & Qt::LeftButton)) return;
+    const QPoint now = event->position().toPoint();
+    surface_->orbit(now - lastMouse_);
+    lastMouse_ = now;
+    redrawSurface();
+    event->accept();
+}
+
+void CSpaceSliceView::wheelEvent(QWheelEvent* event) {
+    if (!w_ || !surface_) return;
+    const double notches = event->angleDelta().y() / 120.0;
+    if (notches != 0) {
+        surface_->zoom(std::pow(1.15, notches));
+        redrawSurface();
+    }
+    event->accept();
+}
+
+void CSpaceSliceView::contextMenuEvent(QContextMenuEvent* event) {
+    const mm::Scene& scene = model_->scene();
+    QMenu menu(this);
+    QAction* flat = menu.addAction("2-D slice");
+    flat->setCheckable(true);
+    flat->setChecked(!w_);
+    connect(flat, &QAction::triggered, this, [this] { setSurfaceDof(std::nullopt); });
+    for (std::size_t w = 0; w < scene.dimension(); ++w) {
+        if (w == u_ || w == v_) continue;
+        QAction* a =
+            menu.addAction(QString::fromStdString("3-D surface with " + scene.dofs[w].fullName));
+        a->setCheckable(true);
+        a->setChecked(w_ == w);
+        connect(a, &QAction::triggered, this, [this, w] { setSurfaceDof(w); });
+    }
+    if (w_ && surface_) {
+        menu.addSeparator();
+        connect(menu.addAction("Reset view"), &QAction::triggered, this, [this] {
+            surface_->resetCamera();
+            redrawSurface();
+        });
+        const std::string names[3] = {scene.dofs[u_].fullName, scene.dofs[v_].fullName,
+                                      scene.dofs[*w_].fullName};
+        for (int k = 0; k < 3; ++k)
+            connect(menu.addAction(QString::fromStdString("Look along " + names[k])),
+                    &QAction::triggered, this, [this, k] {
+                        surface_->viewAlong(k);
+                        redrawSurface();
+                    });
+    }
+    menu.exec(event->globalPos());
+    event->accept();
+}
+
 void CSpaceSliceView::mousePressEvent(QMouseEvent* event) {
+    lastMouse_ = event->position().toPoint();
+    if (w_ || event->button() != Qt::LeftButton) {
+        event->accept();
+        return;
+    }
     double u = 0, v = 0;
     valuesAt(event->position().toPoint(), u, v);
     mm::Configuration q = model_->configuration();

@@ -6,8 +6,14 @@
 // its DOF's whole range. A click requests a move there through the ConfigurationModel, so act
 // solid is respected.
 //
+// With a PreciseMap the image is rasterised by interval pruning (slice_raster.hpp: a quadtree of
+// pixel blocks, identical to per-pixel classification); other maps answer CSpaceMap::sampleSlice.
 // Without a map the view samples the direct interference test instead (clearly labelled, and
-// at a coarser resolution: every sample is an FCL query).
+// at a coarser resolution: every sample is an FCL query); without either it says so.
+//
+// Optionally (context menu, or setSurfaceDof) the view shows the map over three DOFs — u, v and
+// a third w — as the contoured C-obstacle surface of thesis Figure 6.7 (CSpaceSurface), with a
+// marker at the current configuration; dragging then orbits the camera, the wheel zooms.
 #include "orienteer/mapmakers/classification.hpp"
 #include "orienteer/mapmakers/configuration.hpp"
 #include "orienteer/ui/image_view.hpp"
@@ -15,17 +21,22 @@
 #include <QPoint>
 
 #include <cstddef>
+#include <memory>
+#include <optional>
 #include <vector>
 
 namespace orienteer::ui {
 
 class ConfigurationModel;
+class CSpaceSurface;
+class PreciseSliceRasteriser;
 
 class CSpaceSliceView : public ImageView {
     Q_OBJECT
   public:
     /// Follows `model` (which must outlive the view); axes default to DOFs 0 and 1.
     explicit CSpaceSliceView(ConfigurationModel* model, QWidget* parent = nullptr);
+    ~CSpaceSliceView() override;
 
     /// Chooses the two DOFs (distinct, < dimension; std::invalid_argument otherwise).
     void setAxes(std::size_t u, std::size_t v);
@@ -45,15 +56,32 @@ class CSpaceSliceView : public ImageView {
 
     static QColor colour(mapmakers::Classification c);
 
+    /// Shows the 3-D surface over u, v and w (w distinct from both, < dimension;
+    /// std::invalid_argument otherwise), or the 2-D slice again for nullopt. setAxes keeps the
+    /// mode (a w equal to the new u or v leaves it).
+    void setSurfaceDof(std::optional<std::size_t> w);
+    std::optional<std::size_t> surfaceDof() const { return w_; }
+    /// The surface picture while in 3-D mode (null otherwise), e.g. to point its camera.
+    CSpaceSurface* surface() const { return surface_.get(); }
+    /// Samples a side of the 3-D grid: with a map 56, without one (FCL queries) 20.
+    std::size_t surfaceSamples() const;
+    /// Renders the 3-D picture again (after moving its camera).
+    void redrawSurface();
+
   protected:
     void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
 
   private:
     /// Resamples when the slice plane (DOFs other than u, v), the map or the size changed.
     void refreshSlice();
     void resample();
     void draw();
+    void refreshSurface();
+    bool canClassify() const;
 
     ConfigurationModel* model_;
     std::size_t u_ = 0, v_ = 1;
@@ -62,6 +90,15 @@ class CSpaceSliceView : public ImageView {
     mapmakers::Configuration plane_; ///< the configuration the grid was sampled through
     const void* sampledMap_ = nullptr;
     bool sampled_ = false;
+    std::unique_ptr<PreciseSliceRasteriser> raster_; ///< for the current map, when precise
+    const void* rasterMap_ = nullptr;
+    // 3-D mode.
+    std::optional<std::size_t> w_;
+    std::unique_ptr<CSpaceSurface> surface_;
+    mapmakers::Configuration surfacePlane_;
+    const void* surfaceMap_ = nullptr;
+    bool surfaceSampled_ = false;
+    QPoint lastMouse_;
 };
 
 } // namespace orienteer::ui
