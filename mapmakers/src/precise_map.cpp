@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <random>
 #include <sstream>
 
 namespace orienteer::mapmakers {
@@ -45,6 +46,8 @@ struct PreciseMap::Evaluators {
     kernel::Set prunable; ///< detail::prunableForm(obstacle)
     kernel::Tape tape;    ///< of prunable
     detail::QueryTape full;
+    detail::ShortCircuit cold; ///< classify without a cached level
+    bool useCold = false;      ///< when it runs less than half the tape on typical queries
     std::vector<double> range; ///< hi − lo per DOF (level k half-width: range / (16 · 4^k))
     std::uint64_t id = 0;
 };
@@ -92,6 +95,21 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
     eval_->prunable = detail::prunableForm(obstacle_);
     eval_->tape = kernel::Tape::compile(eval_->prunable);
     eval_->full = detail::QueryTape(eval_->tape, eval_->dims);
+    eval_->cold = detail::ShortCircuit(eval_->tape, eval_->dims, tolerance_);
+    if (eval_->cold.usable()) {
+        // Deterministic sample of the work it saves (clauses run, not time).
+        std::mt19937 rng(1);
+        std::vector<double> q(dofs_.size()), slots;
+        std::size_t work = 0, runs = 32;
+        for (std::size_t r = 0; r < runs; ++r) {
+            for (std::size_t i = 0; i < q.size(); ++i)
+                q[i] = std::uniform_real_distribution<double>(dofs_[i].lo, dofs_[i].hi)(rng);
+            std::size_t w = eval_->full.size();
+            if (eval_->cold.classify(q.data(), slots, &w) < 0) w = 2 * eval_->full.size();
+            work += w;
+        }
+        eval_->useCold = 2 * work < runs * eval_->full.size();
+    }
     eval_->id = nextMapId++;
 }
 
@@ -206,6 +224,14 @@ Classification PreciseMap::classify(std::span<const double> q) const {
     if (l && !l->range.isEmpty()) {
         if (l->range.lo() > tolerance_) return Classification::Safe;
         if (l->range.hi() < -tolerance_) return Classification::Prohibited;
+    }
+    if (!l && eval_->useCold) {
+        // Cold: evaluate the terms until the min/max skeleton decides (query_tape.hpp).
+        const int k = eval_->cold.classify(q.data(), c.slots);
+        if (k >= 0)
+            return k == 0   ? Classification::Prohibited
+                   : k == 1 ? Classification::Contact
+                            : Classification::Safe;
     }
     return fromPotential((l ? l->code : eval_->full).eval(q.data(), c.slots));
 }

@@ -91,7 +91,7 @@ std::vector<std::vector<double>> querySequence(Reference& ref, std::uint32_t see
     std::mt19937 rng(seed);
     const auto& dofs = ref.map.dofs();
     std::vector<std::vector<double>> seq;
-    for (int i = 0; i < 100; ++i)
+    for (int i = 0; i < 400; ++i) // scattered: the cold (short-circuit) path
         seq.push_back(randomConfig(dofs, rng));
     const auto surface = surfacePoints(ref, 3, rng);
     EXPECT_FALSE(surface.empty()) << "no prohibited configuration found: nothing to test";
