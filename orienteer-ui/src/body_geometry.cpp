@@ -6,6 +6,7 @@
 
 #include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
+#include <vtkCleanPolyData.h>
 #include <vtkClipPolyData.h>
 #include <vtkCutter.h>
 #include <vtkDoubleArray.h>
@@ -17,6 +18,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkQuadricDecimation.h>
 
 #include <algorithm>
 #include <cmath>
@@ -91,7 +94,11 @@ vtkSmartPointer<vtkImageData> image(const Grid& g, vtkDoubleArray* values) {
     return data;
 }
 
-// 2-D fill: the grid squares that reach the body, as triangles, clipped to potential ≤ 0.
+// 2-D fill. A grid square with every corner inside is kept whole, and a row's consecutive whole
+// squares are one rectangle (two triangles), so the fill has a few triangles a row instead of
+// two a square (llvmpipe draws every triangle). The squares the boundary crosses are clipped as
+// triangles to potential <= 0. Run ends and clipped squares share grid points exactly, and the
+// joins along rows are horizontal, so the fill has no cracks.
 vtkSmartPointer<vtkPolyData> filled2d(const Grid& g, vtkDoubleArray* values) {
     vtkNew<vtkPoints> points;
     points->SetNumberOfPoints(static_cast<vtkIdType>(g.size()));
@@ -99,28 +106,53 @@ vtkSmartPointer<vtkPolyData> filled2d(const Grid& g, vtkDoubleArray* values) {
         for (int i = 0; i < g.n[0]; ++i)
             points->SetPoint(static_cast<vtkIdType>(j) * g.n[0] + i, g.origin.x() + g.h * i,
                              g.origin.y() + g.h * j, 0);
-    vtkNew<vtkCellArray> triangles;
+    vtkNew<vtkCellArray> whole, crossed;
     const double* v = values->GetPointer(0);
-    for (int j = 0; j + 1 < g.n[1]; ++j)
-        for (int i = 0; i + 1 < g.n[0]; ++i) {
+    for (int j = 0; j + 1 < g.n[1]; ++j) {
+        int run = -1; // first square of the current run of whole squares
+        for (int i = 0; i + 1 < g.n[0] + 1; ++i) {
             const vtkIdType a = static_cast<vtkIdType>(j) * g.n[0] + i, b = a + 1, c = a + g.n[0],
                             d = c + 1;
-            if (std::min({v[a], v[b], v[c], v[d]}) > 0) continue; // wholly outside
+            const bool inGrid = i + 1 < g.n[0];
+            const bool isWhole = inGrid && std::max({v[a], v[b], v[c], v[d]}) < 0;
+            if (isWhole) {
+                if (run < 0) run = i;
+                continue;
+            }
+            if (run >= 0) {
+                const vtkIdType a0 = static_cast<vtkIdType>(j) * g.n[0] + run, c0 = a0 + g.n[0];
+                const vtkIdType t1[3] = {a0, a, c}, t2[3] = {a0, c, c0};
+                whole->InsertNextCell(3, t1);
+                whole->InsertNextCell(3, t2);
+                run = -1;
+            }
+            if (!inGrid || std::min({v[a], v[b], v[c], v[d]}) > 0) continue; // wholly outside
             const vtkIdType t1[3] = {a, b, d}, t2[3] = {a, d, c};
-            triangles->InsertNextCell(3, t1);
-            triangles->InsertNextCell(3, t2);
+            crossed->InsertNextCell(3, t1);
+            crossed->InsertNextCell(3, t2);
         }
-    vtkNew<vtkPolyData> grid;
-    grid->SetPoints(points);
-    grid->SetPolys(triangles);
-    grid->GetPointData()->SetScalars(values);
+    }
+    vtkNew<vtkPolyData> boundary;
+    boundary->SetPoints(points);
+    boundary->SetPolys(crossed);
+    boundary->GetPointData()->SetScalars(values);
     vtkNew<vtkClipPolyData> clip;
-    clip->SetInputData(grid);
+    clip->SetInputData(boundary);
     clip->SetValue(0);
-    clip->InsideOutOn(); // keep potential < 0: the body
-    clip->Update();
+    clip->InsideOutOn(); // keep potential <= 0: the body
+    vtkNew<vtkPolyData> interior;
+    interior->SetPoints(points);
+    interior->SetPolys(whole);
+    vtkNew<vtkAppendPolyData> append;
+    append->AddInputData(interior);
+    append->AddInputConnection(clip->GetOutputPort());
+    // Only the grid points the triangles use, each once.
+    vtkNew<vtkCleanPolyData> clean;
+    clean->SetInputConnection(append->GetOutputPort());
+    clean->SetTolerance(0);
+    clean->Update();
     auto out = vtkSmartPointer<vtkPolyData>::New();
-    out->ShallowCopy(clip->GetOutput());
+    out->ShallowCopy(clean->GetOutput());
     out->GetPointData()->SetScalars(nullptr);
     return out;
 }
@@ -176,11 +208,21 @@ BodyGeometry contourSet(const kernel::Set& set, int dims, const Eigen::AlignedBo
         vtkNew<vtkFlyingEdges3D> surface;
         surface->SetInputData(data);
         surface->SetValue(0, 0);
-        surface->ComputeNormalsOn();
+        surface->ComputeNormalsOff();
         surface->ComputeScalarsOff();
-        surface->Update();
+        // Four fifths of the triangles go (quadric error: vertices stay on the surface to a
+        // fraction of a cell), so the body costs llvmpipe little per frame; normals from the
+        // mesh, split at the creases where a bite meets the ball.
+        vtkNew<vtkQuadricDecimation> fewer;
+        fewer->SetInputConnection(surface->GetOutputPort());
+        fewer->SetTargetReduction(0.8);
+        vtkNew<vtkPolyDataNormals> normals;
+        normals->SetInputConnection(fewer->GetOutputPort());
+        normals->SetFeatureAngle(50);
+        normals->SplittingOn();
+        normals->Update();
         geometry.surface = vtkSmartPointer<vtkPolyData>::New();
-        geometry.surface->ShallowCopy(surface->GetOutput());
+        geometry.surface->ShallowCopy(normals->GetOutput());
         geometry.outline = sections3d(geometry.surface, box.center());
     }
     return geometry;

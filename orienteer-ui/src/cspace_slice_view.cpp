@@ -147,6 +147,9 @@ void CSpaceSliceView::valuesAt(QPoint pixel, double& u, double& v) const {
 
 void CSpaceSliceView::draw() {
     if (!canClassify()) {
+        // The message does not depend on the configuration: drawn once a size.
+        if (image().size() == size() && messageShown_) return;
+        messageShown_ = true;
         QImage image(size(), QImage::Format_RGB32);
         image.fill(QColor(210, 210, 210));
         QPainter painter(&image);
@@ -160,6 +163,7 @@ void CSpaceSliceView::draw() {
         setImage(image);
         return;
     }
+    messageShown_ = false;
     QImage grid(static_cast<int>(nu_), static_cast<int>(nv_), QImage::Format_RGB32);
     const QRgb colours[3] = {colour(mm::Classification::Safe).rgb(),
                              colour(mm::Classification::Prohibited).rgb(),
@@ -229,6 +233,7 @@ void CSpaceSliceView::refreshSurface() {
 
 void CSpaceSliceView::redrawSurface() {
     if (!surface_) return;
+    messageShown_ = false;
     QImage image = surface_->render(size());
     QPainter painter(&image);
     painter.setPen(QColor(0, 0, 0));

@@ -7,6 +7,7 @@
 
 #include "orienteer/kernel/tape.hpp"
 
+#include <QFontMetrics>
 #include <QPainter>
 
 #include <vtkActor.h>
@@ -464,10 +465,18 @@ QImage CSpaceSurface::render(QSize size) {
     QImage image = renderer_->render().convertToFormat(QImage::Format_RGB32);
     QPainter painter(&image);
     painter.setPen(QColor(0, 0, 0));
+    const QFontMetrics metrics = painter.fontMetrics();
     for (int k = 0; k < 3; ++k) {
         Eigen::Vector3d end = Eigen::Vector3d::Zero();
         end[k] = 1.04;
-        painter.drawText(project(end), QString::fromStdString(names_[static_cast<std::size_t>(k)]));
+        const QString name = QString::fromStdString(names_[static_cast<std::size_t>(k)]);
+        // Kept inside the image, whatever the camera.
+        QRect box = metrics.boundingRect(name);
+        const QPointF at = project(end);
+        box.moveTo(static_cast<int>(at.x()), static_cast<int>(at.y()) - box.height());
+        box.moveLeft(std::clamp(box.left(), 2, std::max(2, image.width() - box.width() - 2)));
+        box.moveTop(std::clamp(box.top(), 2, std::max(2, image.height() - box.height() - 2)));
+        painter.drawText(box, Qt::AlignLeft | Qt::AlignTop, name);
     }
     painter.end();
     return image;

@@ -5,9 +5,9 @@
 // body's kernel set (mapmakers/body_sets.hpp) sampled on a regular grid: potential < 0 is the
 // body, the zero level set its boundary, linearly interpolated between grid points.
 //
-// 2-D sampled bodies are the filled region (the grid's triangles clipped to potential ≤ 0) at
-// z = 0 and its boundary lines; 3-D ones the zero isosurface (flying edges, with normals) and
-// three cross-sections through the centre of the body's box as outlines.
+// 2-D sampled bodies are the filled region (the grid's squares clipped to potential ≤ 0) at
+// z = 0 and its boundary lines; 3-D ones the zero isosurface (flying edges, decimated, with
+// normals) and three cross-sections through the centre of the body's box as outlines.
 #include "orienteer/mapmakers/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene.hpp"
 
@@ -34,7 +34,7 @@ struct BodyGeometry {
 /// Grid points along the longest side of a sampled body's box (2-D, 3-D).
 struct SamplingResolution {
     int cells2d = 320;
-    int cells3d = 96;
+    int cells3d = 72;
 };
 
 /// The drawn geometry of obstacle `i` (clipped to the workspace box) and of a moving body in its

@@ -90,6 +90,7 @@ class CSpaceSliceView : public ImageView {
     mapmakers::Configuration plane_; ///< the configuration the grid was sampled through
     const void* sampledMap_ = nullptr;
     bool sampled_ = false;
+    bool messageShown_ = false; ///< the image is the "nothing to classify with" message
     std::unique_ptr<PreciseSliceRasteriser> raster_; ///< for the current map, when precise
     const void* rasterMap_ = nullptr;
     // 3-D mode.
