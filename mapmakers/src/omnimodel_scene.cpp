@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -118,6 +119,64 @@ Eigen::AlignedBox3d reach(const Scene& scene, const MovingRef& ref) {
     return out;
 }
 
+/// A planar link in one rewrite (thesis ch. 8 frame chain in closed form): frame i has angle
+/// φ_i = Σ revolute q_j (j ≤ i) and origin o_i = base + Σ R(φ_(j-1)) (next_(j-1) or the
+/// prismatic offset q_j e_axis), so the link set is B(R(−φ_i)(p − o_i)). The same set as
+/// rotating and translating link by link; its interval evaluation wraps the workspace box once
+/// instead of once per joint (nested interval rotations widen a box by up to √2 each, which
+/// left every C-cell of a six-link arm undecided). Over-estimation only costs contact.
+Set planarLinkSweep(const Set& body, const Manipulator& arm, std::size_t link) {
+    const auto xyz = worldAxes();
+    std::optional<Set> phi, c, s; // no rotation yet: the identity
+    Set ox = Set::constant(arm.base.x()), oy = Set::constant(arm.base.y());
+    const auto addRotated = [&](const Set& vx, const Set& vy) {
+        if (phi) {
+            ox = ox + (*c * vx - *s * vy);
+            oy = oy + (*s * vx + *c * vy);
+        } else {
+            ox = ox + vx;
+            oy = oy + vy;
+        }
+    };
+    for (std::size_t j = 0; j <= link; ++j) {
+        const Link& l = arm.links[j];
+        if (j > 0) {
+            const Eigen::Vector3d& n = arm.links[j - 1].next;
+            addRotated(Set::constant(n.x()), Set::constant(n.y()));
+        }
+        const Set q = Set::var(Dimension::named(arm.name + "." + l.name));
+        if (l.joint.type == JointType::Revolute) {
+            if (l.joint.axis != Axis::Z)
+                throw std::invalid_argument("2-D rotation must be about z");
+            phi = phi ? *phi + q : q;
+            c = cos(*phi);
+            s = sin(*phi);
+        } else {
+            if (l.joint.axis == Axis::Z)
+                throw std::invalid_argument("2-D prismatic joint " + arm.name + "." + l.name +
+                                            " must slide along x or y");
+            const Set zero = Set::constant(0);
+            l.joint.axis == Axis::X ? addRotated(q, zero) : addRotated(zero, q);
+        }
+    }
+    const Set dx = Set::var(xyz[0]) - ox, dy = Set::var(xyz[1]) - oy;
+    if (!phi) return kernel::substitute(body, {{xyz[0], dx}, {xyz[1], dy}});
+    return kernel::substitute(body, {{xyz[0], *c * dx + *s * dy}, {xyz[1], *c * dy - *s * dx}});
+}
+
+/// Whether the closed form is the tighter one for this link: two or more revolute joints on
+/// its chain and no prismatic one (one rotation, or a slide between rotations, keeps the nested
+/// sweep's exact R(q)ᵀR(q) = I for the offsets, which the closed form multiplies by interval
+/// cos² + sin²; measured on prismatic_arm.json: 95 % contact closed, 76 % nested at depth 4).
+bool closedFormIsTighter(const Manipulator& arm, std::size_t link) {
+    std::size_t revolute = 0;
+    for (std::size_t j = 0; j <= link; ++j) {
+        if (arm.links[j].joint.type == JointType::Prismatic) return false;
+        ++revolute;
+    }
+    return revolute >= 2;
+}
+
 } // namespace
 
 Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
@@ -137,6 +196,7 @@ Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
         return s;
     }
     const Manipulator& arm = scene.manipulators[ref.body];
+    if (dims == 2 && closedFormIsTighter(arm, ref.link)) return planarLinkSweep(s, arm, ref.link);
     // F_i = Trans(base) J_0 Trans(next_0) J_1 ... Trans(next_(i-1)) J_i, applied innermost first.
     for (std::size_t j = ref.link + 1; j-- > 0;) {
         const Link& l = arm.links[j];

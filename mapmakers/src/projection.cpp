@@ -127,16 +127,21 @@ class Engine {
     }
 
     CellPtr run() {
-        oneapi::tbb::task_arena arena(static_cast<int>(threads_));
         CellPtr result;
-        arena.execute([&] {
+        const auto build = [&] {
             if (opt_.method == ProjectionMethod::LCollDetBSD) buildPrediv();
             Box b = box_;
             if (opt_.method == ProjectionMethod::IsotropicBSD)
                 result = iso(root_, b, leaf(Kind::Safe), 0);
             else
                 result = divideC(root_, b, 0);
-        });
+        };
+        if (threads_ == 1) {
+            build(); // no arena: starting one costs more than a small map (thesis depth 3)
+        } else {
+            oneapi::tbb::task_arena arena(static_cast<int>(threads_));
+            arena.execute(build);
+        }
         report(1.0, true);
         return result;
     }
@@ -506,12 +511,17 @@ Resolution resolveResolution(const Omnimodel& om, const ProjectionOptions& optio
                                         std::to_string(kMaxDepth) + ", got " +
                                         std::to_string(options.workspaceDepth));
         r.workspaceDepth = options.workspaceDepth;
-    } else if (finestTranslate > 0 && extent > 0) {
-        r.workspaceDepth =
-            std::max(0, static_cast<int>(std::ceil(std::log2(extent / finestTranslate) - 1e-9)));
     } else {
-        r.workspaceDepth =
+        const int deepest =
             r.dofDepths.empty() ? depth : *std::max_element(r.dofDepths.begin(), r.dofDepths.end());
+        r.workspaceDepth = deepest;
+        if (finestTranslate > 0 && extent > 0) {
+            // §5.12.3: side = finest translational C side; at most one level below the deepest
+            // C depth, so a short translation (a prismatic joint, a nomad confined to a slot)
+            // does not demand a workspace grid far finer than the map can show.
+            const int t = static_cast<int>(std::ceil(std::log2(extent / finestTranslate) - 1e-9));
+            r.workspaceDepth = std::clamp(t, 0, deepest + 1);
+        }
     }
     r.workspaceSide = extent / std::ldexp(1.0, r.workspaceDepth);
     return r;

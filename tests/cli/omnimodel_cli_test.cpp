@@ -45,6 +45,15 @@ TEST_F(OmnimodelCli, MapInfoClassifyValidate) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("method: collDetBSD"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("leaves: "), std::string::npos) << r.out;
+    // Issue #7 stats: % contact by volume, leaf count, time, peak memory.
+    for (const char* key : {"contact_percent: ", "time_s: ", "peak_memory_mb: "})
+        EXPECT_NE(r.out.find(key), std::string::npos) << key << " missing from " << r.out;
+    const auto at = r.out.find("contact_percent: ");
+    if (at != std::string::npos) {
+        const double contact = std::stod(r.out.substr(at + 17));
+        EXPECT_GT(contact, 0.0); // the disc's boundary is a contact layer at any depth
+        EXPECT_LT(contact, 20.0);
+    }
     EXPECT_NE(r.out.find("dof: puck.x translate x [-8, 8]"), std::string::npos) << r.out;
 
     r = runProgram("cspace", {"classify", map, "--at", "x=0,y=0"});

@@ -10,7 +10,9 @@
 // Sweeps (kernel/sweep.hpp): a nomad's body set is swept by its rotate DOFs first (§5.3.2: the
 // rotation is about the body's reference point), then by its translate DOFs; a manipulator link
 // is swept outward along the frame chain of SPEC "Manipulators" (thesis ch. 8): joint i, then
-// the fixed offset next_(i-1), joint i-1, ... joint 0, base.
+// the fixed offset next_(i-1), joint i-1, ... joint 0, base. A planar link with two or more
+// revolute joints (and no prismatic one) on its chain is written in closed form instead,
+// B(R(−Σq)(p − o_i(q))): the same set, but interval evaluation wraps the box once, not per joint.
 #include "orienteer/mapmakers/scene.hpp"
 
 #include "orienteer/kernel/dimension.hpp"

@@ -59,7 +59,8 @@ struct ProjectionOptions {
     /// Per-DOF depth overrides (empty, or one per DOF with < 0 meaning `depth`).
     std::vector<int> dofDepths;
     /// Workspace depth; < 0 → the workspace resolution side equals the finest translational
-    /// C resolution side (§5.12.3), or the C depth when no DOF translates.
+    /// C resolution side (§5.12.3) but the depth is at most the deepest C depth + 1; the
+    /// deepest C depth when no DOF translates.
     int workspaceDepth = -1;
     unsigned threads = 0; ///< 0 → all cores
     /// Merge sibling cells of one kind (§5.5.2). isotropicBSD always merges (§5.9.1).
