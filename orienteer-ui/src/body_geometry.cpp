@@ -200,6 +200,7 @@ BodyGeometry contourSet(const kernel::Set& set, int dims, const Eigen::AlignedBo
         vtkNew<vtkFlyingEdges2D> edges;
         edges->SetInputData(data);
         edges->SetValue(0, 0);
+        edges->ComputeScalarsOff();
         edges->Update();
         geometry.outline = vtkSmartPointer<vtkPolyData>::New();
         geometry.outline->ShallowCopy(edges->GetOutput());

@@ -71,6 +71,7 @@ vtkSmartPointer<vtkPolyData> pieceOutlines(const std::vector<mm::ConvexPiece>& p
 
 vtkSmartPointer<vtkActor> outlineActor(const BodyGeometry& geometry, int dims, double lift) {
     vtkNew<vtkPolyDataMapper> mapper;
+    mapper->ScalarVisibilityOff(); // the actor's colour, whatever arrays the contour carries
     auto actor = vtkSmartPointer<vtkActor>::New();
     if (geometry.sampled) {
         // The sampled boundary lies at z = 0 (2-D): the actor lifts it above the bodies.

@@ -83,6 +83,7 @@ vtkSmartPointer<vtkPolyData> piecePolyData(const mapmakers::ConvexPiece& piece, 
 
 vtkSmartPointer<vtkActor> bodyActor(const BodyGeometry& geometry, int dims, const Colour& colour) {
     vtkNew<vtkPolyDataMapper> mapper;
+    mapper->ScalarVisibilityOff(); // the actor's colour, whatever arrays the contour carries
     if (geometry.sampled) {
         mapper->SetInputData(geometry.surface);
     } else {

@@ -5,6 +5,7 @@
 
 #include "orienteer/mapmakers/body_sets.hpp"
 #include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/ui/collision_highlight.hpp"
 #include "orienteer/ui/offscreen_renderer.hpp"
 #include "orienteer/ui/window_screenshot.hpp"
 #include "orienteer/ui/workspace_picture.hpp"
@@ -173,4 +174,40 @@ TEST(BodyGeometry, TheScreenshotOfTheBittenSphereShowsTheBite) {
     EXPECT_TRUE(near(colourAt(2.4, 1.2), WorkspacePicture::workspaceColour())) << "the bite";
     EXPECT_TRUE(near(colourAt(-2.5, -1.2), WorkspacePicture::workspaceColour())) << "the bite";
     EXPECT_TRUE(near(colourAt(-8, 8), WorkspacePicture::bodyColour(0)));
+}
+
+TEST(BodyGeometry, ASampledBodyIsOutlinedAlongItsBoundaryWhenItCollides) {
+    const mm::Scene scene = mm::loadScene(scenePath("bitten_sphere_2d.json"));
+    const int side = 500;
+    OffscreenRenderer r(QSize(side, side));
+    const SceneGeometry geometry = SceneGeometry::of(scene);
+    WorkspacePicture picture(scene, geometry, r.renderer());
+    CollisionHighlight highlight(scene, geometry, r.renderer());
+    picture.frame(QSize(side, side));
+    // FCL cannot check this scene: a report as a map-based checker would give it.
+    mm::CheckReport report;
+    report.classification = mm::Classification::Prohibited;
+    report.colliding.push_back({"ball", "bitten", mm::Classification::Prohibited, 0, 0.5});
+    const mm::Configuration q = mm::parseConfiguration(scene, "x=0,y=3.5");
+    picture.pose(q);
+    highlight.show(q, &report);
+    ASSERT_EQ(highlight.highlighted().size(), 2u);
+    const QImage image = r.render();
+    const Projection p{QRect(0, 0, side, side), 10};
+    const QColor red = CollisionHighlight::prohibitedColour();
+    auto redNear = [&](double x, double y) {
+        const QPoint c = p.at(x, y);
+        for (int dy = -2; dy <= 2; ++dy)
+            for (int dx = -2; dx <= 2; ++dx)
+                if (near(QColor(image.pixel(c + QPoint(dx, dy))), red, 8)) return true;
+        return false;
+    };
+    // The ball's rim, and the bite's edge on the obstacle (a circle of radius 0.6 about
+    // (2.4, 1.2)), are outlined; the middle of the obstacle is not.
+    EXPECT_TRUE(redNear(-3, 0));
+    EXPECT_TRUE(redNear(3, 0));
+    EXPECT_TRUE(redNear(0, 4.5)) << "the nomad disc at (0, 3.5)";
+    EXPECT_TRUE(redNear(2.4 - 0.6, 1.2));
+    EXPECT_FALSE(redNear(0, 0));
+    EXPECT_FALSE(redNear(2.4, 1.2)) << "the bite's centre is free, not outline";
 }
