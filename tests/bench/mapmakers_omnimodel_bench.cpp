@@ -1,27 +1,39 @@
-// Thesis Appendix B, Tables B.1–B.3: time of the five omnimodel projections against depth, with
-// the thesis's seconds (SG Onyx / Origin, 2000) beside ours, the speed-up, contact % and leaves.
+// Thesis Appendix B (Tables B.1–B.3) and Figures 5.20–5.29, 5.33–5.35 as tables: time, contact %
+// by volume and peak memory of the five omnimodel projections against depth, the thesis's
+// seconds (SG Onyx, 150 MHz R4400; B.3 on an SG Origin, 2000) beside ours with the speed-up.
 //
-//   mapmakers_omnimodel_bench [--reps N] [--full] [--threads N]
+//   mapmakers_omnimodel_bench [--reps N] [--threads N] [--max-seconds S] [--quick]
 //
-// --reps: runs per cell (median quoted; default 3). --full: also the cells expected to take
-// more than a minute here. --threads: threads for the table (default 1, as the thesis); the
-// 1 → 2 thread speed-up is measured on one row per table afterwards. Google Benchmark flags
-// (--benchmark_*) run the registered micro-benchmarks instead of/in addition to the table.
+// Every cell runs in a forked child (omnimodel built, then projected), which reports its time
+// (steady clock around project()), contact %, leaves, the map's node bytes and its peak
+// resident memory (VmHWM of /proc/self/status, the thesis's "max. resident set size", §5.12.2,
+// so it includes the process's baseline, printed once). Time is the median of --reps runs
+// (default 3; a cell slower than 5 s runs once). --threads: threads per projection (default 2,
+// every core here); the 1 → 2 thread speed-up is measured on the deepest row of each table.
+// --max-seconds: once a method's cell takes longer, its deeper cells are skipped (default 120).
+// --quick: depths up to 7 (2-D) and 5 (3-D) only. Google Benchmark flags (--benchmark_*) run the
+// registered micro-benchmarks instead.
 //
-// Cases: the thesis scenes of resources/scenes (medium_spheres_2d, big_spheres_2d,
-// medium_spheres_3d), built into omnimodels once per table; the workspace resolution is the
-// default (side = translational C side, §5.12.3).
+// Cases: the thesis scenes of resources/scenes. The workspace resolution is the default (side =
+// translational C side, §5.12.3). Figure 5.34's "3-D medium spheres with two translational
+// DOFs" is medium_spheres_3d with its z DOF pinned at 0.
 #include "orienteer/mapmakers/omnimodel.hpp"
 #include "orienteer/mapmakers/projection.hpp"
 #include "orienteer/mapmakers/scene_loader.hpp"
 
 #include <benchmark/benchmark.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,46 +41,8 @@ using namespace orienteer::mapmakers;
 
 namespace {
 
-Omnimodel sceneOmnimodel(const char* file) {
-    return Omnimodel::fromScene(
-        loadScene(std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + file));
-}
-
-struct Table {
-    const char* title;
-    const char* scene;                         ///< resources/scenes file
-    std::map<int, std::vector<double>> thesis; ///< depth → seconds per method (−1: not given)
-    int fastMaxDepth;                          ///< deeper rows only with --full
-};
-
-std::vector<Table> tables() {
-    return {
-        {"B.1 2-D medium spheres, 2 DOFs",
-         "medium_spheres_2d.json",
-         {{4, {1, 2, 4, 1, 2}},
-          {5, {8, 10, 15, 7, 10}},
-          {6, {38, 52, 62, 34, 164}},
-          {7, {181, 242, 225, 653, 124}},
-          {8, {808, 1032, 781, 424, -1}},
-          {9, {3634, 4781, 2727, 2553, 1501}}},
-         9},
-        {"B.2 2-D big spheres, 2 DOFs",
-         "big_spheres_2d.json",
-         {{3, {0, 1, 2, 1, 1}},
-          {4, {4, 6, 12, 8, 8}},
-          {5, {25, 34, 56, 34, 34}},
-          {6, {125, 177, 194, 671, 402}},
-          {7, {557, 773, 2378, 2611, 1449}},
-          {8, {2322, 3198, 7834, 10579, 4752}}},
-         8},
-        {"B.3 3-D medium spheres, 3 DOFs (thesis: SG Origin)",
-         "medium_spheres_3d.json",
-         {{3, {18, 23, 33, 11, 18}},
-          {4, {217, 322, 571, 225, 332}},
-          {5, {2286, 3960, 6287, 3011, 3431}},
-          {6, {23407, 40785, 57278, 32518, 30193}}},
-         5},
-    };
+Scene sceneFile(const char* file) {
+    return loadScene(std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + file);
 }
 
 const ProjectionMethod kMethods[5] = {ProjectionMethod::CollDetPoint, ProjectionMethod::CollDetBox,
@@ -76,86 +50,215 @@ const ProjectionMethod kMethods[5] = {ProjectionMethod::CollDetPoint, Projection
                                       ProjectionMethod::LCollDetBSD};
 
 struct Run {
-    double seconds;
-    double contact;
-    std::size_t leaves;
+    double seconds = 0;
+    double contact = 0; ///< % of the C-space volume
+    double leaves = 0;
+    double nodeKb = 0; ///< the map's nodes, kB
+    double peakMb = 0; ///< VmHWM of the child
+    bool ok = false;
 };
 
-Run timeOnce(const Omnimodel& om, ProjectionMethod m, int depth, unsigned threads) {
-    ProjectionOptions o;
-    o.method = m;
-    o.depth = depth;
-    o.threads = threads;
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto map = project(om, o);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return {s, 100.0 * map->volumeFraction(CellTree::Kind::Contact), map->leafCount()};
+double vmHwmMb() {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;
+    return 0;
 }
 
-Run median(const Omnimodel& om, ProjectionMethod m, int depth, unsigned threads, int reps) {
-    std::vector<Run> runs;
-    for (int i = 0; i < reps; ++i)
-        runs.push_back(timeOnce(om, m, depth, threads));
+/// One projection in a forked child (fresh peak memory, no thread pool shared with the parent).
+/// method nullopt: only build the omnimodel (the process baseline).
+Run runChild(const Scene& scene, std::optional<ProjectionMethod> m, int depth, unsigned threads) {
+    int fd[2];
+    if (pipe(fd) != 0) return {};
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fd[0]);
+        Run r;
+        const Omnimodel om = Omnimodel::fromScene(scene);
+        if (m) {
+            ProjectionOptions o;
+            o.method = *m;
+            o.depth = depth;
+            o.threads = threads;
+            const auto t0 = std::chrono::steady_clock::now();
+            const auto map = project(om, o);
+            r.seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            r.contact = 100.0 * map->volumeFraction(CellTree::Kind::Contact);
+            r.leaves = static_cast<double>(map->leafCount());
+            r.nodeKb = static_cast<double>(map->nodes().size() * sizeof(CellTree::Node)) / 1024;
+        }
+        r.peakMb = vmHwmMb();
+        r.ok = true;
+        const ssize_t n = write(fd[1], &r, sizeof r);
+        _exit(n == static_cast<ssize_t>(sizeof r) ? 0 : 1);
+    }
+    close(fd[1]);
+    Run r;
+    if (read(fd[0], &r, sizeof r) != static_cast<ssize_t>(sizeof r)) r.ok = false;
+    close(fd[0]);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return r;
+}
+
+Run median(const Scene& scene, ProjectionMethod m, int depth, unsigned threads, int reps) {
+    std::vector<Run> runs{runChild(scene, m, depth, threads)};
+    if (runs[0].seconds < 5)
+        for (int i = 1; i < reps; ++i)
+            runs.push_back(runChild(scene, m, depth, threads));
     std::sort(runs.begin(), runs.end(),
               [](const Run& a, const Run& b) { return a.seconds < b.seconds; });
     return runs[runs.size() / 2];
 }
 
-void printTables(int reps, bool full, unsigned threads) {
-    for (const Table& t : tables()) {
-        const Omnimodel om = sceneOmnimodel(t.scene);
-        std::printf("\nTable %s — median of %d, %u thread(s); cells: ours s (thesis s, speed-up)\n",
-                    t.title, reps, threads);
-        std::printf("%-5s", "depth");
-        for (ProjectionMethod m : kMethods)
-            std::printf(" | %-30s", std::string(methodName(m)).c_str());
-        std::printf(" | contact%% leaves(BSD)\n");
-        for (const auto& [depth, thesis] : t.thesis) {
-            if (depth > t.fastMaxDepth && !full) continue;
-            std::printf("%-5d", depth);
-            Run bsd{};
-            for (std::size_t i = 0; i < 5; ++i) {
-                const Run r = median(om, kMethods[i], depth, threads, reps);
-                if (kMethods[i] == ProjectionMethod::CollDetBSD) bsd = r;
-                char cell[64];
-                if (thesis[i] < 0)
-                    std::snprintf(cell, sizeof cell, "%.4f (  -  )", r.seconds);
-                else
-                    std::snprintf(cell, sizeof cell, "%.4f (%g, %.0fx)", r.seconds, thesis[i],
-                                  thesis[i] / std::max(r.seconds, 1e-9));
-                std::printf(" | %-30s", cell);
-                std::fflush(stdout);
-            }
-            std::printf(" | %.3f %zu\n", bsd.contact, bsd.leaves);
-        }
-    }
+struct Case {
+    const char* key;   ///< table / figure label
+    const char* title; ///< what it is
+    Scene scene;
+    int lo, hi;                                ///< depths
+    std::map<int, std::vector<double>> thesis; ///< depth → thesis seconds per method (−1: none)
+};
+
+std::vector<Case> cases(bool quick) {
+    Scene med3d2 = sceneFile("medium_spheres_3d.json");
+    for (Dof& d : med3d2.dofs)
+        if (d.fullName == "ball.z") d.lo = d.hi = 0;
+    const int hi2 = quick ? 7 : 9, hi3 = quick ? 5 : 6;
+    return {
+        {"B.1 / Fig. 5.23-5.26, 5.28, 5.33",
+         "2-D medium spheres, 2 DOFs",
+         sceneFile("medium_spheres_2d.json"),
+         3,
+         hi2,
+         {{4, {1, 2, 4, 1, 2}},
+          {5, {8, 10, 15, 7, 10}},
+          {6, {38, 52, 62, 34, 164}},
+          {7, {181, 242, 225, 653, 124}},
+          {8, {808, 1032, 781, 424, -1}},
+          {9, {3634, 4781, 2727, 2553, 1501}}}},
+        {"B.2 / Fig. 5.29",
+         "2-D big spheres, 2 DOFs",
+         sceneFile("big_spheres_2d.json"),
+         3,
+         hi2,
+         {{3, {0, 1, 2, 1, 1}},
+          {4, {4, 6, 12, 8, 8}},
+          {5, {25, 34, 56, 34, 34}},
+          {6, {125, 177, 194, 671, 402}},
+          {7, {557, 773, 2378, 2611, 1449}},
+          {8, {2322, 3198, 7834, 10579, 4752}}}},
+        {"B.3 / Fig. 5.35",
+         "3-D medium spheres, 3 translational DOFs (thesis: SG Origin)",
+         sceneFile("medium_spheres_3d.json"),
+         3,
+         hi3,
+         {{3, {18, 23, 33, 11, 18}},
+          {4, {217, 322, 571, 225, 332}},
+          {5, {2286, 3960, 6287, 3011, 3431}},
+          {6, {23407, 40785, 57278, 32518, 30193}}}},
+        {"Fig. 5.20-5.22",
+         "2-D gen-poly touch-latch, 2 DOFs",
+         sceneFile("touch_latch_2d.json"),
+         3,
+         hi2,
+         {}},
+        {"Fig. 5.27", "2-D small spheres, 2 DOFs", sceneFile("small_spheres_2d.json"), 3, hi2, {}},
+        {"Fig. 5.34",
+         "3-D medium spheres, 2 translational DOFs (z pinned at 0)",
+         med3d2,
+         3,
+         hi2,
+         {}},
+    };
 }
 
-void printThreadSpeedup(int reps) {
-    std::printf("\n1 → 2 threads (median of %d)\n", reps);
-    struct Row {
-        const char* name;
-        const char* scene;
-        int depth;
+void printCase(const Case& c, int reps, unsigned threads, double maxSeconds) {
+    const Run base = runChild(c.scene, std::nullopt, 0, threads);
+    std::printf("\n%s — %s; %u thread(s), time median of %d (1 when > 5 s); process baseline "
+                "%.1f MB\n",
+                c.key, c.title, threads, reps, base.peakMb);
+    std::map<int, std::vector<Run>> rows;
+    std::vector<bool> stopped(5, false);
+    for (int depth = c.lo; depth <= c.hi; ++depth) {
+        auto& row = rows[depth];
+        for (std::size_t i = 0; i < 5; ++i) {
+            row.push_back(stopped[i] ? Run{} : median(c.scene, kMethods[i], depth, threads, reps));
+            if (row.back().ok && row.back().seconds > maxSeconds) stopped[i] = true;
+        }
+    }
+    const auto header = [&](const char* what) {
+        std::printf("  %s\n  %-5s", what, "depth");
+        for (ProjectionMethod m : kMethods)
+            std::printf(" | %-24s", std::string(methodName(m)).c_str());
+        std::printf("\n");
     };
-    for (const Row& row : {Row{"B.1 medium 2-D", "medium_spheres_2d.json", 9},
-                           Row{"B.2 big 2-D", "big_spheres_2d.json", 8},
-                           Row{"B.3 medium 3-D", "medium_spheres_3d.json", 5}}) {
-        const Omnimodel om = sceneOmnimodel(row.scene);
+    header(c.thesis.empty() ? "time, s" : "time, s: ours (thesis s, thesis/ours)");
+    for (const auto& [depth, row] : rows) {
+        std::printf("  %-5d", depth);
+        const auto t = c.thesis.find(depth);
+        for (std::size_t i = 0; i < 5; ++i) {
+            char cell[64];
+            if (!row[i].ok)
+                std::snprintf(cell, sizeof cell, "skipped");
+            else if (t == c.thesis.end() || t->second[i] < 0)
+                std::snprintf(cell, sizeof cell, "%.4f", row[i].seconds);
+            else
+                std::snprintf(cell, sizeof cell, "%.4f (%g, %.0fx)", row[i].seconds, t->second[i],
+                              t->second[i] / std::max(row[i].seconds, 1e-9));
+            std::printf(" | %-24s", cell);
+        }
+        std::printf("\n");
+    }
+    header("contact % by volume");
+    for (const auto& [depth, row] : rows) {
+        std::printf("  %-5d", depth);
+        for (std::size_t i = 0; i < 5; ++i)
+            row[i].ok ? std::printf(" | %-24.4g", row[i].contact) : std::printf(" | %-24s", "-");
+        std::printf("\n");
+    }
+    header("peak memory, MB (VmHWM) / map nodes, kB / leaves");
+    for (const auto& [depth, row] : rows) {
+        std::printf("  %-5d", depth);
+        for (std::size_t i = 0; i < 5; ++i) {
+            char cell[64];
+            if (row[i].ok)
+                std::snprintf(cell, sizeof cell, "%.1f / %.1f / %.0f", row[i].peakMb, row[i].nodeKb,
+                              row[i].leaves);
+            else
+                std::snprintf(cell, sizeof cell, "-");
+            std::printf(" | %-24s", cell);
+        }
+        std::printf("\n");
+    }
+    std::fflush(stdout);
+}
+
+void printThreadSpeedup(const std::vector<Case>& cs, int reps) {
+    std::printf("\n1 -> 2 threads (median of %d; 1 when > 5 s)\n", reps);
+    for (const Case& c : cs) {
+        if (c.thesis.empty()) continue;
+        const int depth = c.hi - 1;
         for (ProjectionMethod m : kMethods) {
-            const double one = median(om, m, row.depth, 1, reps).seconds;
-            const double two = median(om, m, row.depth, 2, reps).seconds;
-            std::printf("%-16s depth %d %-13s 1 thread %.4f s, 2 threads %.4f s, speed-up %.2fx\n",
-                        row.name, row.depth, std::string(methodName(m)).c_str(), one, two,
-                        one / two);
+            const double one = median(c.scene, m, depth, 1, reps).seconds;
+            const double two = median(c.scene, m, depth, 2, reps).seconds;
+            std::printf("  %-16s depth %d %-13s 1 thread %.4f s, 2 threads %.4f s, speed-up "
+                        "%.2fx\n",
+                        c.key, depth, std::string(methodName(m)).c_str(), one, two, one / two);
+            std::fflush(stdout);
         }
     }
 }
 
 void BM_Project(benchmark::State& state, ProjectionMethod m, int depth) {
-    const Omnimodel om = sceneOmnimodel("medium_spheres_2d.json");
+    const Omnimodel om = Omnimodel::fromScene(sceneFile("medium_spheres_2d.json"));
+    ProjectionOptions o;
+    o.method = m;
+    o.depth = depth;
+    o.threads = 1;
     for (auto _ : state)
-        benchmark::DoNotOptimize(timeOnce(om, m, depth, 1));
+        benchmark::DoNotOptimize(project(om, o));
 }
 
 } // namespace
@@ -166,17 +269,21 @@ int main(int argc, char** argv) {
         gbench |= std::strncmp(argv[i], "--benchmark_", 12) == 0;
     benchmark::Initialize(&argc, argv);
     int reps = 3;
-    bool full = false;
-    unsigned threads = 1;
+    bool quick = false;
+    unsigned threads = 2;
+    double maxSeconds = 120;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--reps") && i + 1 < argc)
             reps = std::max(1, std::atoi(argv[++i]));
-        else if (!std::strcmp(argv[i], "--full"))
-            full = true;
+        else if (!std::strcmp(argv[i], "--quick"))
+            quick = true;
         else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
             threads = static_cast<unsigned>(std::max(1, std::atoi(argv[++i])));
+        else if (!std::strcmp(argv[i], "--max-seconds") && i + 1 < argc)
+            maxSeconds = std::atof(argv[++i]);
         else {
-            std::fprintf(stderr, "usage: %s [--reps N] [--full] [--threads N]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--reps N] [--threads N] [--max-seconds S] [--quick]\n",
+                         argv[0]);
             return 2;
         }
     }
@@ -190,7 +297,9 @@ int main(int argc, char** argv) {
         benchmark::Shutdown();
         return 0;
     }
-    printTables(reps, full, threads);
-    printThreadSpeedup(reps);
+    const std::vector<Case> cs = cases(quick);
+    for (const Case& c : cs)
+        printCase(c, reps, threads, maxSeconds);
+    printThreadSpeedup(cs, reps);
     return 0;
 }
