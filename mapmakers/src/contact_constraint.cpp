@@ -537,9 +537,14 @@ Set exactBoolean(std::span<const Set> sets, bool isUnion) {
         return haveConstant ? Set::constant(c) : (isUnion ? Set::none() : Set::all());
     Set m = isUnion ? Set::unite(varying) : Set::intersect(varying);
     if (!haveConstant) return m;
-    const Set k = Set::constant(c);
-    const Set spread = abs(m - k);
-    return Set::constant(0.5) * (isUnion ? m + k - spread : m + k + spread);
+    // min/max(m, k) = min/max(m − k, 0) + k: the booleans keep a zero-constant operand as a real
+    // min/max node, so values are kept (to rounding) and interval pruning can still decide the
+    // node. (The form 0.5·(m + k ± |m − k|) kept values too, but interval arithmetic loses the
+    // tie between m and |m − k|, so no box was ever small enough to prune above it.)
+    const Set zero = Set::constant(0.0);
+    const Set shifted = c == 0 ? m : m - Set::constant(c);
+    const Set bounded = isUnion ? (shifted | zero) : (shifted & zero);
+    return c == 0 ? bounded : bounded + Set::constant(c);
 }
 
 // Type C (§6.6) over an algebra: axis u = (R e) × o, both signs, as a signed distance.

@@ -8,6 +8,7 @@
 
 #include "query_tape.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <random>
@@ -92,8 +93,16 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
         eval_->dims.push_back(kernel::Dimension::named(d.fullName));
         eval_->range.push_back(d.hi - d.lo);
     }
-    eval_->prunable = detail::prunableForm(obstacle_);
-    eval_->tape = kernel::Tape::compile(eval_->prunable);
+    // Maps built now contain no 0.5·(X ± |X|) terms (exactBoolean emits min/max with 0); only
+    // maps saved before need the rewrite, and only a tape with an abs clause can hold one.
+    eval_->tape = kernel::Tape::compile(obstacle_);
+    eval_->prunable = obstacle_;
+    const auto clauses = eval_->tape.clauses();
+    if (std::any_of(clauses.begin(), clauses.end(),
+                    [](const kernel::Tape::Clause& c) { return c.op == kernel::Op::Abs; })) {
+        eval_->prunable = detail::prunableForm(obstacle_);
+        eval_->tape = kernel::Tape::compile(eval_->prunable);
+    }
     eval_->full = detail::QueryTape(eval_->tape, eval_->dims);
     eval_->cold = detail::ShortCircuit(eval_->tape, eval_->dims, tolerance_);
     if (eval_->cold.usable()) {
