@@ -276,7 +276,15 @@ void CSpaceSliceView::contextMenuEvent(QContextMenuEvent* event) {
             menu.addAction(QString::fromStdString("3-D surface with " + scene.dofs[w].fullName));
         a->setCheckable(true);
         a->setChecked(w_ == w);
-        connect(a, &QAction::triggered, this, [this, w] { setSurfaceDof(w); });
+        connect(a, &QAction::triggered, this, [this, w] {
+            try {
+                setSurfaceDof(w);
+            } catch (const std::exception& e) {
+                // No off-screen rendering: stay with (or go back to) the 2-D slice, and say why.
+                setSurfaceDof(std::nullopt);
+                setToolTip(QString("3-D surface unavailable: ") + e.what());
+            }
+        });
     }
     if (w_ && surface_) {
         menu.addSeparator();
