@@ -1,7 +1,8 @@
 // Precise maps of several nomads (thesis ch. 7) and manipulators (ch. 8) against the FCL
-// InterferenceChecker (posed geometry, independent of the kernel) on random configurations of
-// the library scenes: ≤ 0.1 % disagreement, every disagreement within 1e-6 of contact.
+// InterferenceChecker (posed geometry, independent of the kernel; validateMap) on 1e5 random
+// configurations of the library scenes: ≤ 0.1 % disagreement, every one within 1e-6 of contact.
 #include "orienteer/mapmakers/interference_checker.hpp"
+#include "orienteer/mapmakers/map_validation.hpp"
 #include "orienteer/mapmakers/precise_map.hpp"
 #include "orienteer/mapmakers/scene_loader.hpp"
 
@@ -12,7 +13,6 @@
 #include <cctype>
 #include <fstream>
 #include <random>
-#include <thread>
 
 using namespace orienteer::mapmakers;
 
@@ -20,60 +20,6 @@ namespace {
 
 std::string libraryPath(const std::string& file) {
     return std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + file;
-}
-
-struct Agreement {
-    std::size_t samples = 0, prohibited = 0, disagreements = 0, far = 0;
-    double worstGap = 0;
-    std::string firstFar;
-};
-
-Agreement compare(const Scene& scene, const PreciseMap& map, std::size_t n, unsigned seed) {
-    const InterferenceChecker checker(scene);
-    std::mt19937_64 rng(seed);
-    const std::size_t d = scene.dofs.size();
-    std::vector<double> flat(n * d);
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t k = 0; k < d; ++k)
-            flat[i * d + k] =
-                std::uniform_real_distribution<double>(scene.dofs[k].lo, scene.dofs[k].hi)(rng);
-    std::vector<Classification> answers(n);
-    map.classifyBatch(flat, answers);
-    // FCL is the slow side: the checker's queries are thread-safe, so split the samples.
-    std::vector<Classification> truth(n);
-    const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::thread> pool;
-    for (unsigned w = 0; w < workers; ++w)
-        pool.emplace_back([&, w] {
-            for (std::size_t i = w; i < n; i += workers) {
-                Configuration q;
-                q.values.assign(flat.begin() + i * d, flat.begin() + (i + 1) * d);
-                truth[i] = checker.classify(q);
-            }
-        });
-    for (auto& t : pool)
-        t.join();
-    Agreement a;
-    a.samples = n;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (truth[i] == Classification::Prohibited) ++a.prohibited;
-        if (truth[i] == answers[i]) continue;
-        Configuration q;
-        q.values.assign(flat.begin() + i * d, flat.begin() + (i + 1) * d);
-        ++a.disagreements;
-        const CheckReport r = checker.check(q);
-        const double gap =
-            truth[i] == Classification::Prohibited ? r.worst.penetration : r.worst.distance;
-        a.worstGap = std::max(a.worstGap, gap);
-        const bool near = truth[i] == Classification::Contact ||
-                          answers[i] == Classification::Contact || gap <= 1e-6;
-        if (!near && a.far++ == 0)
-            a.firstFar = "map " + std::string(toString(answers[i])) + ", FCL " +
-                         std::string(toString(truth[i])) + " at " + formatConfiguration(scene, q) +
-                         " (" + r.worst.a + " / " + r.worst.b + ", gap " + std::to_string(gap) +
-                         ")";
-    }
-    return a;
 }
 
 struct Case {
@@ -87,13 +33,18 @@ TEST_P(MultiBodyPrecise, AgreesWithPosedGeometryOnRandomConfigurations) {
     const Scene scene = loadScene(libraryPath(GetParam().file));
     const PreciseMap map = PreciseMap::build(scene);
     EXPECT_EQ(map.dofCount(), scene.dofs.size());
-    const Agreement a = compare(scene, map, GetParam().samples, 11);
+    ValidationOptions o;
+    o.samples = GetParam().samples;
+    o.seed = 11;
+    const ValidationReport r = validateMap(scene, map, InterferenceChecker(scene), o);
     // Both answers occur, so the comparison can fail either way.
-    EXPECT_GT(a.prohibited, a.samples / 100) << scene.name;
-    EXPECT_LT(a.prohibited, a.samples - a.samples / 100) << scene.name;
-    EXPECT_EQ(a.far, 0u) << scene.name << ": " << a.firstFar;
-    EXPECT_LE(a.disagreements, a.samples / 1000) << scene.name;
-    RecordProperty("disagreements", static_cast<int>(a.disagreements));
+    EXPECT_GT(r.prohibited, r.samples / 100) << scene.name;
+    EXPECT_LT(r.prohibited, r.samples - r.samples / 100) << scene.name;
+    EXPECT_EQ(r.wrong(), 0u) << scene.name << ": first "
+                             << (r.kept.empty() ? std::string("-")
+                                                : formatConfiguration(scene, r.kept.front().q));
+    EXPECT_LE(r.disagreements(), r.samples / 1000) << scene.name;
+    RecordProperty("disagreements", static_cast<int>(r.disagreements()));
 }
 
 INSTANTIATE_TEST_SUITE_P(
