@@ -27,7 +27,15 @@ QColor ClassificationIndicator::colour(mapmakers::Classification c) {
     return QColor(128, 128, 128);
 }
 
+void ClassificationIndicator::setUnknown() {
+    known_ = false;
+    setStyleSheet("QLabel { background-color: #808080; color: #ffffff; padding: 4px 12px; "
+                  "border-radius: 4px; }");
+    setText("unknown");
+}
+
 void ClassificationIndicator::setClassification(mapmakers::Classification c) {
+    known_ = true;
     classification_ = c;
     const QColor fill = colour(c);
     const QColor ink =

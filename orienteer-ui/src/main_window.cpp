@@ -516,7 +516,10 @@ void MainWindow::refresh() {
         source_->setText("no scene");
         return;
     }
-    indicator_->setClassification(model_->classification());
+    if (model_->classified())
+        indicator_->setClassification(model_->classification());
+    else
+        indicator_->setUnknown();
     source_->setText(q("classified by " + model_->classificationSource()));
     const auto& report = model_->report();
     view_->showConfiguration(model_->configuration(), report ? &*report : nullptr);

@@ -69,7 +69,9 @@ int runScreenshot(const OrienteerArgs& args, int argc, char** argv) {
     }
     if (!shot.image.save(QString::fromStdString(*args.screenshot), "PNG"))
         throw Failure{1, "cannot write '" + *args.screenshot + "'"};
-    std::cout << "classification: " << mm::toString(shot.classification) << "\n";
+    std::cout << "classification: "
+              << (shot.classified ? std::string(mm::toString(shot.classification)) : "unknown")
+              << "\n";
     return 0;
 }
 

@@ -46,6 +46,7 @@ WindowScreenshot screenshotMainWindow(const std::string& scenePath,
     QApplication::processEvents();
     WindowScreenshot shot;
     shot.classification = window.model()->classification();
+    shot.classified = window.model()->classified();
     shot.source = window.model()->classificationSource();
     if (window.size() == size) {
         shot.image = window.grab().toImage();

@@ -115,6 +115,20 @@ TEST(OrienteerScreenshot, ProhibitedAndContactConfigurations) {
     EXPECT_EQ(QImage(QString::fromStdString(dir.file("b.png"))).size(), QSize(200, 100));
 }
 
+TEST(OrienteerScreenshot, NothingToClassifyWithIsUnknownNeverSafe) {
+    // A ball minus balls has no convex pieces: no interference test, and no map given. The
+    // disc overlaps the obstacle here, so "safe" would be a lie.
+    const std::string scene =
+        std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/bitten_sphere_2d.json";
+    TempDir dir;
+    auto r = runProgram(
+        "orienteer",
+        {scene, "--at", "x=2.2,y=0.3", "--screenshot", dir.file("u.png"), "--size", "640x480"},
+        kNoDisplay);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "classification: unknown\n");
+}
+
 TEST(OrienteerScreenshot, BadInputExitsTwoWithTheReason) {
     TempDir dir;
     const std::string scene = dir.file("rectangles.json", kRectangles);

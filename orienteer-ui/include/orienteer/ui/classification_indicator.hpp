@@ -14,6 +14,10 @@ class ClassificationIndicator : public QLabel {
     explicit ClassificationIndicator(QWidget* parent = nullptr);
 
     void setClassification(mapmakers::Classification c);
+    /// Nothing can classify the configuration (no map, and the scene has shapes the direct
+    /// interference test cannot represent): grey "unknown" — never a guess of "safe".
+    void setUnknown();
+    bool known() const { return known_; }
     mapmakers::Classification classification() const { return classification_; }
 
     /// The fill colour of each classification (the widget's background).
@@ -21,6 +25,7 @@ class ClassificationIndicator : public QLabel {
 
   private:
     mapmakers::Classification classification_ = mapmakers::Classification::Safe;
+    bool known_ = true;
 };
 
 } // namespace orienteer::ui

@@ -44,6 +44,9 @@ class ConfigurationModel : public QObject {
     const mapmakers::Scene& scene() const { return scene_; }
     const mapmakers::Configuration& configuration() const { return q_; }
     mapmakers::Classification classification() const { return classification_; }
+    /// False when neither a map nor the direct interference test can classify (then
+    /// classification() means nothing).
+    bool classified() const { return map_ != nullptr || checker_ != nullptr; }
     /// The checker's report at the current configuration (which pairs collide); nullopt
     /// without a checker.
     const std::optional<mapmakers::CheckReport>& report() const { return report_; }

@@ -23,16 +23,18 @@ class ScreenshotInputError : public std::runtime_error {
 struct WindowScreenshot {
     QImage image;
     mapmakers::Classification classification = mapmakers::Classification::Safe;
-    std::string source; ///< what classified it ("map analytic", "direct interference test ...")
-    QRect workspace;    ///< where the workspace view is in the image
-    QRect indicator;    ///< where the classification indicator is (empty: not shown)
+    bool classified = true; ///< false: nothing could classify (printed as "unknown")
+    std::string source;     ///< what classified it ("map analytic", "direct interference test ...")
+    QRect workspace;        ///< where the workspace view is in the image
+    QRect indicator;        ///< where the classification indicator is (empty: not shown)
 };
 
 /// Opens the scene (and map) in a MainWindow that reads no settings, moves to `config` (act
 /// solid off: the configuration asked for is the one shown), lays the window out at `size`
 /// and grabs it. A size smaller than the window's controls allow gives the workspace view alone
-/// at that size (indicator then empty). Throws ScreenshotInputError for a bad scene, map or configuration (the
-/// message names the file or token); RenderError / PieceError / std::runtime_error otherwise.
+/// at that size (indicator then empty). Throws ScreenshotInputError for a bad scene, map or
+/// configuration (the message names the file or token); RenderError / PieceError /
+/// std::runtime_error otherwise.
 WindowScreenshot screenshotMainWindow(const std::string& scenePath,
                                       const std::optional<std::string>& mapPath,
                                       const std::string& config, QSize size);
