@@ -78,7 +78,12 @@ bool MapBuildJob::start(const mm::Scene& scene, const MapBuildRequest& request) 
             }
             post([map](MapBuildJob& j) {
                 j.running_ = false;
-                emit j.finished(map);
+                // Cancel pressed before the result reached the window wins, however fast the
+                // build was: the user asked for no new map.
+                if (j.cancel_)
+                    emit j.cancelled();
+                else
+                    emit j.finished(map);
             });
         } catch (const mm::ProjectionCancelled&) {
             post([](MapBuildJob& j) {

@@ -234,7 +234,7 @@ TEST(MainWindowFiles, APreciseBuildIsCancelledTooAndTheWindowCarriesOn) {
     MapBuildRequest analytic;
     analytic.method = "analytic";
     ASSERT_TRUE(window.startBuild(analytic));
-    // Cancelled before its first obstacle piece is done: it stops there, whatever the speed.
+    // Cancelled before the result reaches the window: no map, however fast the build was.
     QTest::mouseClick(window.findChild<QPushButton*>("cancelBuild"), Qt::LeftButton);
     ASSERT_TRUE(ended.wait(120000));
     EXPECT_EQ(ended.takeFirst().at(0).toString(), "cancelled");
