@@ -106,12 +106,6 @@ vtkSmartPointer<vtkActor> bodyActor(const BodyGeometry& geometry, int dims, cons
     return actor;
 }
 
-Colour colourOf(const mapmakers::Scene& scene, const mapmakers::MovingRef& ref) {
-    const std::size_t owner =
-        ref.owner == mapmakers::MovingRef::Owner::Nomad ? ref.body : scene.nomads.size() + ref.body;
-    return kBodyColours[owner % kBodyColours.size()];
-}
-
 } // namespace
 
 WorkspacePicture::WorkspacePicture(const mapmakers::Scene& scene, vtkRenderer* renderer)
@@ -155,10 +149,10 @@ WorkspacePicture::WorkspacePicture(const mapmakers::Scene& scene, const SceneGeo
         actor->SetPosition(0, 0, -layer);
         renderer_->AddActor(actor);
     }
-    const std::vector<mapmakers::MovingRef> refs = scene_.movingBodies();
-    for (std::size_t i = 0; i < refs.size(); ++i) {
-        const mapmakers::MovingRef& ref = refs[i];
-        auto actor = bodyActor(geometry.moving.at(i), dims, colourOf(scene_, ref));
+    // Each nomad and each link its own colour, in Scene::movingBodies() order.
+    const std::size_t movingCount = scene_.movingBodies().size();
+    for (std::size_t i = 0; i < movingCount; ++i) {
+        auto actor = bodyActor(geometry.moving.at(i), dims, kBodyColours[i % kBodyColours.size()]);
         renderer_->AddActor(actor);
         moving_.push_back(actor);
     }
@@ -174,8 +168,8 @@ QColor WorkspacePicture::workspaceColour() {
 QColor WorkspacePicture::obstacleColour() {
     return QColor::fromRgbF(kObstacle[0], kObstacle[1], kObstacle[2]);
 }
-QColor WorkspacePicture::bodyColour(std::size_t owner) {
-    const Colour& c = kBodyColours[owner % kBodyColours.size()];
+QColor WorkspacePicture::bodyColour(std::size_t index) {
+    const Colour& c = kBodyColours[index % kBodyColours.size()];
     return QColor::fromRgbF(c[0], c[1], c[2]);
 }
 

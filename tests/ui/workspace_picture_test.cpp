@@ -119,3 +119,26 @@ TEST(WorkspacePicture, ThreeDimensionalSceneShowsItsBodies) {
     EXPECT_NE(centre, WorkspacePicture::backgroundColour());
     EXPECT_TRUE(near(QColor(image.pixel(1, 1)), WorkspacePicture::backgroundColour()));
 }
+
+TEST(WorkspacePicture, EveryLinkHasItsOwnColour) {
+    // A two-link arm along +x from the origin: l0 covers x in [0, 1.2], l1 x in [1.2, 1.9].
+    const Scene scene = parseScene(R"({
+      "name": "arm",
+      "workspace": { "dims": 2, "box": [[-2, 2], [-2, 2]] },
+      "obstacles": [],
+      "nomads": [ { "name": "n", "shape": { "box": [[-0.2, 0.2], [-0.2, 0.2]] },
+                    "dofs": [ { "name": "y", "type": "translate", "axis": "y", "range": [-2, 2] } ] } ],
+      "manipulators": [ { "name": "arm", "base": [0, 0], "links": [
+        { "name": "l0", "shape": { "box": [[0, 1.2], [-0.1, 0.1]] }, "next": [1.2, 0],
+          "joint": { "type": "revolute", "axis": "z", "range": [-3, 3] } },
+        { "name": "l1", "shape": { "box": [[0, 0.7], [-0.1, 0.1]] }, "next": [0.7, 0],
+          "joint": { "type": "revolute", "axis": "z", "range": [-3, 3] } } ] } ]
+    })",
+                                   "arm.json");
+    const Projection p{400};
+    const QImage image = render2d(scene, "n.y=-1.5,arm.l0=0,arm.l1=0");
+    EXPECT_TRUE(near(at(image, p, 0, -1.5), WorkspacePicture::bodyColour(0)));
+    EXPECT_TRUE(near(at(image, p, 0.6, 0), WorkspacePicture::bodyColour(1)));
+    EXPECT_TRUE(near(at(image, p, 1.6, 0), WorkspacePicture::bodyColour(2)));
+    EXPECT_FALSE(near(WorkspacePicture::bodyColour(1), WorkspacePicture::bodyColour(2)));
+}

@@ -41,8 +41,9 @@ class WorkspacePicture {
     static QColor backgroundColour();
     static QColor workspaceColour();
     static QColor obstacleColour();
-    /// The colour of the `owner`-th nomad or manipulator (nomads first, file order).
-    static QColor bodyColour(std::size_t owner);
+    /// The colour of the `index`-th moving body (Scene::movingBodies(): nomads, then every
+    /// manipulator's links), so each nomad and each link has its own.
+    static QColor bodyColour(std::size_t index);
 
   private:
     mapmakers::Scene scene_;
