@@ -1,4 +1,5 @@
 #include "orienteer/kernel/interval.hpp"
+#include "orienteer/kernel/set.hpp" // ssqrtValue
 
 #include "rounding.hpp"
 
@@ -85,10 +86,6 @@ template <class F> Interval periodicRange(const Interval& a, double maxPhase, F 
     if (containsPhase(maxPhase)) hi = 1;
     if (containsPhase(maxPhase + std::numbers::pi)) lo = -1;
     return make(lo, hi);
-}
-
-double ssqrtValue(double x) {
-    return x < 0 ? -std::sqrt(-x) : std::sqrt(x);
 }
 
 } // namespace

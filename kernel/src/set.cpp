@@ -505,7 +505,7 @@ std::vector<Dimension> Set::dimensions() const {
 
 } // namespace orienteer::kernel
 
-namespace orienteer::kernel::detail {
+namespace orienteer::kernel {
 
 Set applyOp(Op op, const Set& a, const Set& b, unsigned exponent) {
     switch (op) {
@@ -536,9 +536,9 @@ Set applyOp(Op op, const Set& a, const Set& b, unsigned exponent) {
     case Op::Max:
         return a & b;
     default:
-        throw std::logic_error(std::string("applyOp: ") + opName(op) +
+        throw std::logic_error(std::string("applyOp: ") + detail::opName(op) +
                                " is a leaf, not an operator");
     }
 }
 
-} // namespace orienteer::kernel::detail
+} // namespace orienteer::kernel

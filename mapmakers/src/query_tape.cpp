@@ -35,37 +35,6 @@ const NodePtr* halfPattern(const NodePtr& n, bool& isMax) {
     return nullptr;
 }
 
-Set rebuild(Op op, const Set& a, const Set& b, unsigned exponent) {
-    switch (op) {
-    case Op::Neg:
-        return -a;
-    case Op::Abs:
-        return abs(a);
-    case Op::Sin:
-        return sin(a);
-    case Op::Cos:
-        return cos(a);
-    case Op::Sqrt:
-        return sqrt(a);
-    case Op::Ssqrt:
-        return ssqrt(a);
-    case Op::Pow:
-        return pow(a, exponent);
-    case Op::Add:
-        return a + b;
-    case Op::Sub:
-        return a - b;
-    case Op::Mul:
-        return a * b;
-    case Op::Div:
-        return a / b;
-    case Op::Min:
-        return a | b;
-    default:
-        return a & b;
-    }
-}
-
 } // namespace
 
 kernel::Set prunableForm(const kernel::Set& s) {
@@ -99,7 +68,7 @@ kernel::Set prunableForm(const kernel::Set& s) {
             const Set& a = done.at(n->a().get());
             const Set b = n->b() ? done.at(n->b().get()) : Set();
             if (a.node() != n->a() || (n->b() && b.node() != n->b()))
-                r = rebuild(n->op(), a, b, n->exponent());
+                r = kernel::applyOp(n->op(), a, b, n->exponent());
         }
         done.emplace(n.get(), r);
     }
@@ -137,22 +106,6 @@ enum Code : std::uint8_t {
     kMaxC,
     kCMax,
 };
-
-// Same as the kernel's (kernel/src/dag.hpp), so Pow and Ssqrt give the same bits.
-inline double powInt(double x, unsigned n) {
-    double result = 1;
-    bool negative = x < 0 && (n & 1u);
-    double base = x < 0 ? -x : x;
-    while (n) {
-        if (n & 1u) result *= base;
-        n >>= 1u;
-        if (n) base *= base;
-    }
-    return negative ? -result : result;
-}
-inline double ssqrtValue(double x) {
-    return x < 0 ? -std::sqrt(-x) : std::sqrt(x);
-}
 
 bool isBinary(Op op) {
     return op >= Op::Add;
@@ -325,10 +278,10 @@ void QueryTape::run(const double* q, double* s, std::size_t begin, std::size_t e
             v = std::sqrt(s[c.a]);
             break;
         case kSsqrt:
-            v = ssqrtValue(s[c.a]);
+            v = kernel::ssqrtValue(s[c.a]); // same bits as the kernel
             break;
         case kPow:
-            v = powInt(s[c.a], static_cast<unsigned>(c.imm));
+            v = kernel::powInt(s[c.a], static_cast<unsigned>(c.imm));
             break;
         case kAdd:
             v = s[c.a] + s[c.b];

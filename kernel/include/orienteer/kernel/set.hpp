@@ -132,4 +132,30 @@ class Set {
     NodePtr node_;
 };
 
+/// The set `op` makes of its children through the public factories (so hash-consing and the
+/// factories' simplifications apply): `b` is ignored by unary ops, `exponent` by all but Pow.
+/// The one place that maps an operator node back to its factory (DAG rewrites, deserialisation,
+/// tapes); leaves throw std::logic_error.
+Set applyOp(Op op, const Set& a, const Set& b, unsigned exponent);
+
+/// x^n by binary exponentiation in round-to-nearest: the value every point evaluator gives Pow.
+/// The interval pow rounds the same sequence of products outward, so by monotonicity of
+/// rounding its bounds contain this value.
+inline double powInt(double x, unsigned n) {
+    double result = 1;
+    bool negative = x < 0 && (n & 1u);
+    double base = x < 0 ? -x : x;
+    while (n) {
+        if (n & 1u) result *= base;
+        n >>= 1u;
+        if (n) base *= base;
+    }
+    return negative ? -result : result;
+}
+
+/// Signed square root, the value of Ssqrt: −√(−x) below 0.
+inline double ssqrtValue(double x) {
+    return x < 0 ? -__builtin_sqrt(-x) : __builtin_sqrt(x);
+}
+
 } // namespace orienteer::kernel
