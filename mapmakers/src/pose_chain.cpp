@@ -161,16 +161,7 @@ PoseChain PoseChain::link(const Manipulator& arm, const std::vector<Dof>& armDof
 }
 
 PoseChain PoseChain::inverse() const {
-    PoseChain r;
-    r.ranges_ = ranges_;
-    for (auto it = elements_.rbegin(); it != elements_.rend(); ++it) {
-        if (it->kind == ChainElement::Kind::Rotate) {
-            r.rotate(it->axis, -it->angle);
-        } else {
-            r.translate({-it->shift[0], -it->shift[1], -it->shift[2]});
-        }
-    }
-    return r;
+    return relative(*this, PoseChain()); // this⁻¹ · identity
 }
 
 PoseChain PoseChain::relative(const PoseChain& b, const PoseChain& a) {
@@ -193,18 +184,22 @@ PoseChain PoseChain::relative(const PoseChain& b, const PoseChain& a) {
     return r;
 }
 
+// Largest length of a translation element's shift over the ranges (a bound that holds in any
+// rotated frame).
+double PoseChain::shiftBound(const ChainElement& e) const {
+    double n2 = 0;
+    for (const LinearExpr& x : e.shift) {
+        const auto [lo, hi] = mapmakers::bounds(x, ranges_);
+        const double m = std::max(std::abs(lo), std::abs(hi));
+        n2 += m * m;
+    }
+    return std::sqrt(n2);
+}
+
 double PoseChain::maxTranslation() const {
     double s = 0;
     for (const ChainElement& e : elements_)
-        if (e.kind == ChainElement::Kind::Translate) {
-            double n2 = 0;
-            for (const LinearExpr& x : e.shift) {
-                const auto [lo, hi] = mapmakers::bounds(x, ranges_);
-                const double m = std::max(std::abs(lo), std::abs(hi));
-                n2 += m * m;
-            }
-            s += std::sqrt(n2);
-        }
+        if (e.kind == ChainElement::Kind::Translate) s += shiftBound(e);
     return s;
 }
 
@@ -224,13 +219,7 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> PoseChain::translationBounds() const
             }
             continue;
         }
-        double n2 = 0;
-        for (const LinearExpr& x : e.shift) {
-            const auto [l, h] = mapmakers::bounds(x, ranges_);
-            const double m = std::max(std::abs(l), std::abs(h));
-            n2 += m * m;
-        }
-        const double r = std::sqrt(n2);
+        const double r = shiftBound(e);
         lo -= Eigen::Vector3d::Constant(r);
         hi += Eigen::Vector3d::Constant(r);
     }

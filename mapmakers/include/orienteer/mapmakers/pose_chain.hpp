@@ -88,6 +88,7 @@ class PoseChain {
 
   private:
     void push(ChainElement e); ///< with merging of like neighbours and dropping identities
+    double shiftBound(const ChainElement& translation) const;
     std::vector<ChainElement> elements_;
     std::map<kernel::Dimension, std::pair<double, double>> ranges_;
 };
