@@ -1,6 +1,13 @@
-# Thin main()s: all behaviour lives in the libraries below.
+# The programs. The `cspace` command line is a small library of its own (one source file a
+# sub-command, src/cli_<name>.cpp) so that tests could drive it in-process; main()s stay thin.
+file(GLOB ORIENTEER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(orienteer_cli STATIC ${ORIENTEER_CLI_SOURCES})
+add_library(orienteer::cli ALIAS orienteer_cli)
+target_include_directories(orienteer_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(orienteer_cli PUBLIC orienteer::mapmakers PRIVATE orienteer_warnings)
+
 add_executable(cspace cspace_main.cpp)
-target_link_libraries(cspace PRIVATE orienteer::mapmakers orienteer_warnings)
+target_link_libraries(cspace PRIVATE orienteer::cli orienteer_warnings)
 
 if(ORIENTEER_BUILD_UI)
   add_executable(orienteer orienteer_main.cpp)

@@ -1,9 +1,9 @@
 // `cspace`: mapmaking, queries and validation (SPEC §3). All behaviour is in mapmakers/.
-#include "orienteer/mapmakers/cli.hpp"
+#include "orienteer/cli/cli.hpp"
 
 #include <iostream>
 
 int main(int argc, char** argv) {
-    return orienteer::mapmakers::runCspace(std::vector<std::string>(argv + 1, argv + argc),
-                                           std::cout, std::cerr);
+    return orienteer::cli::runCspace(std::vector<std::string>(argv + 1, argv + argc), std::cout,
+                                     std::cerr);
 }

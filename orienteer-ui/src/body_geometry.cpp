@@ -1,6 +1,6 @@
 #include "orienteer/ui/body_geometry.hpp"
 
-#include "orienteer/mapmakers/body_sets.hpp"
+#include "orienteer/mapmakers/scene/body_sets.hpp"
 
 #include "orienteer/kernel/tape.hpp"
 

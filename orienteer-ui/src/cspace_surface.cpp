@@ -3,7 +3,7 @@
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/offscreen_renderer.hpp"
 
-#include "orienteer/mapmakers/precise_map.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "orienteer/kernel/tape.hpp"
 

@@ -1,7 +1,7 @@
 #include "orienteer/ui/map_build_job.hpp"
 
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/projection.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include <QMetaObject>
 #include <QPointer>

@@ -1,8 +1,8 @@
 #include "orienteer/ui/orienteer_app.hpp"
 
 #include "orienteer/mapmakers/classification.hpp"
-#include "orienteer/mapmakers/convex_pieces.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/main_window.hpp"
 #include "orienteer/ui/orienteer_args.hpp"
 #include "orienteer/ui/window_screenshot.hpp"

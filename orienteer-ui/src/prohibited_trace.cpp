@@ -1,6 +1,6 @@
 #include "orienteer/ui/prohibited_trace.hpp"
 
-#include "orienteer/mapmakers/precise_map.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "orienteer/kernel/first_hit.hpp"
 #include "orienteer/kernel/point.hpp"

@@ -1,8 +1,8 @@
 #include "orienteer/ui/window_screenshot.hpp"
 
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/map_file.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/io/map_file.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/main_window.hpp"

@@ -2,8 +2,8 @@
 
 #include "orienteer/ui/body_geometry.hpp"
 
-#include "orienteer/mapmakers/convex_pieces.hpp"
-#include "orienteer/mapmakers/pose.hpp"
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
+#include "orienteer/mapmakers/scene/pose.hpp"
 
 #include <vtkActor.h>
 #include <vtkAppendPolyData.h>

@@ -9,9 +9,9 @@
 // Geometry follows the thesis's cases: convex bodies of 8 planes (octagons), non-convex bodies the
 // union of an octagon and a 4-plane rectangle. Nomads sit on a ring among four blocks; links are
 // 2 units long, the arm's base in the middle of four blocks that the first link can reach.
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -17,9 +17,9 @@
 // Cases: the thesis scenes of resources/scenes. The workspace resolution is the default (side =
 // translational C side, §5.12.3). Figure 5.34's "3-D medium spheres with two translational
 // DOFs" is medium_spheres_3d with its z DOF pinned at 0.
-#include "orienteer/mapmakers/omnimodel.hpp"
-#include "orienteer/mapmakers/projection.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 
 #include <benchmark/benchmark.h>
 

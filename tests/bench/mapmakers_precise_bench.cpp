@@ -10,9 +10,9 @@
 // configurations within ±1e-4 of each DOF range about points on the obstacle surface (found by
 // bisection), each after the previous one; drag us = median classify along a slider drag through
 // such a point (one DOF, steps of 1/2000 of its range).
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <nlohmann/json.hpp>
 

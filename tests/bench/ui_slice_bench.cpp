@@ -5,8 +5,8 @@
 //   view/...       the CSpaceSliceView at 512x512 after a theta change: rasterise + draw image,
 //   surface/...    the 3-DOF surface (Figure 6.7): 56^3 samples of the potential + contour.
 // The plane moves every iteration (theta or x steps through 8 values), so no slice is cached.
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 #include "orienteer/ui/cspace_surface.hpp"

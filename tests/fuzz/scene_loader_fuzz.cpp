@@ -3,10 +3,10 @@
 // initial configuration, poses and convex pieces, where degenerate geometry would surface.
 //
 //   build-fuzz/bin/scene_loader_fuzz -max_len=4096 -timeout=10 CORPUS_DIR resources/scenes
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/convex_pieces.hpp"
-#include "orienteer/mapmakers/pose.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
+#include "orienteer/mapmakers/scene/pose.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 
 #include <cstddef>
 #include <cstdint>

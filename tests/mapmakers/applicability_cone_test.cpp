@@ -2,7 +2,7 @@
 // unbounded polygon / corner) built with applicability conditions, against ground truth that
 // knows nothing of them: the same piece clipped to a box far beyond the nomad's reach, judged by
 // the numeric separating-axis oracle of tests/util/polytope_oracle.hpp on posed geometry.
-#include "orienteer/mapmakers/applicability_cone.hpp"
+#include "orienteer/mapmakers/precise/applicability_cone.hpp"
 
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/point.hpp"

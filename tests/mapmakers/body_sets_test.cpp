@@ -1,9 +1,9 @@
 // Bodies as kernel sets agree with the convex pieces the FCL checker is built from: at random
 // points of every bundled scene's bodies, set membership (potential sign) equals "inside some
 // piece" (points within 1e-7 of a piece boundary are skipped).
-#include "orienteer/mapmakers/body_sets.hpp"
-#include "orienteer/mapmakers/convex_pieces.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/body_sets.hpp"
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 
 #include "orienteer/kernel/evaluate.hpp"
 

@@ -1,8 +1,8 @@
 // Omnimodel maps through map files: round trip, header agreement, corrupt files refused.
-#include "orienteer/mapmakers/cell_tree_file.hpp"
-#include "orienteer/mapmakers/map_file.hpp"
-#include "orienteer/mapmakers/omnimodel.hpp"
-#include "orienteer/mapmakers/projection.hpp"
+#include "orienteer/mapmakers/io/cell_tree_file.hpp"
+#include "orienteer/mapmakers/io/map_file.hpp"
+#include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
 
 #include "orienteer/kernel/sweep.hpp"
 

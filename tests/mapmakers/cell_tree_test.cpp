@@ -1,5 +1,5 @@
 // CellTree: lookup, exact tracing across cells, merging, payload round trip and corrupt input.
-#include "orienteer/mapmakers/cell_tree.hpp"
+#include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
 
 #include <gtest/gtest.h>
 

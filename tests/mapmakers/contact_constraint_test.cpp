@@ -1,6 +1,6 @@
 // Contact constraints (thesis §6.2–6.6) of single convex pairs against a numeric
 // separating-axis oracle (tests/util/polytope_oracle.hpp) on many random configurations.
-#include "orienteer/mapmakers/contact_constraint.hpp"
+#include "orienteer/mapmakers/precise/contact_constraint.hpp"
 
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/point.hpp"

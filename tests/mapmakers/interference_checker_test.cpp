@@ -1,8 +1,8 @@
 // InterferenceChecker (the ground truth) against hand-computed cases: touching = contact,
 // overlap by 1e-3 = prohibited, separated by 1e-3 = safe; 2-D and 3-D, balls, non-convex
 // polygons, differences, manipulators.
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <gtest/gtest.h>
 

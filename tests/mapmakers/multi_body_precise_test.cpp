@@ -1,10 +1,10 @@
 // Precise maps of several nomads (thesis ch. 7) and manipulators (ch. 8) against the FCL
 // InterferenceChecker (posed geometry, independent of the kernel; validateMap) on 1e5 random
 // configurations of the library scenes: ≤ 0.1 % disagreement, every one within 1e-6 of contact.
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/map_validation.hpp"
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
+#include "orienteer/mapmakers/truth/map_validation.hpp"
 
 #include <gtest/gtest.h>
 

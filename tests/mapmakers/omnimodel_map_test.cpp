@@ -1,8 +1,8 @@
 // Omnimodel maps of scenes judged by the ground truth (InterferenceChecker, FCL): the
 // conservative methods give no wrong safe or prohibited answer, curved bodies included.
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/projection.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <gtest/gtest.h>
 

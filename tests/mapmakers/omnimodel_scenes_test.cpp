@@ -10,10 +10,10 @@
 // rotations, a window of two joints), every other DOF pinned to one value chosen so that the
 // free DOFs meet both safe and prohibited configurations. A slice is still the scene's own
 // omnimodel (every body swept, every SPEC pair), its pinned DOFs ranges of zero width.
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/projection.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Symbolic pose chains (pose_chain.hpp) against the numeric poses of pose.hpp (SPEC §1) on random
 // configurations of the library's multi-body scenes, and the "change of perspective" of thesis
 // §7.3/§8.3: a body seen from another is F_b⁻¹ F_a, with shared joints cancelled.
-#include "orienteer/mapmakers/pose.hpp"
-#include "orienteer/mapmakers/pose_chain.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/pose.hpp"
+#include "orienteer/mapmakers/scene/pose_chain.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 
 #include <gtest/gtest.h>
 

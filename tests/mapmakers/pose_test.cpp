@@ -1,7 +1,7 @@
 // Pose conventions of SPEC §1: a body point lands where the SPEC's formulas say, checked against
 // rotations built independently (explicit matrices) and a hand-computed arm.
-#include "orienteer/mapmakers/pose.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/pose.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // The precise (analytic) map of whole scenes against the FCL InterferenceChecker (SPEC §1
 // ground truth) on many random configurations, trace against dense sampling, map files.
-#include "orienteer/mapmakers/precise_map.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
 
-#include "orienteer/mapmakers/convex_pieces.hpp"
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/map_file.hpp"
-#include "orienteer/mapmakers/pose.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/io/map_file.hpp"
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
+#include "orienteer/mapmakers/scene/pose.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include "util/polytope_oracle.hpp"
 

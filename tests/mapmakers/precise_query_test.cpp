@@ -2,8 +2,8 @@
 // answers exactly what the unpruned tape of the built obstacle answers: the same potential bit
 // for bit and the same classification, for scattered queries, slider drags through the surface,
 // jitter about surface points, repeated queries, interleaved maps and several threads.
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/tape.hpp"

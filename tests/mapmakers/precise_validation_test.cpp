@@ -3,10 +3,10 @@
 // kernel) on 10^5 random configurations, as `cspace validate` judges it (map_validation.hpp):
 // at most 0.1 % disagreement, and every disagreement within 1e-6 of contact by the checker's
 // distance or penetration depth.
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/map_validation.hpp"
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
+#include "orienteer/mapmakers/truth/map_validation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The five omnimodel projections (thesis ch. 5) on hand-built omnimodels with analytic oracles:
 // discs (contact iff |c1 − c2| = r1 + r2) and a rotating, translating rectangle against a disc.
-#include "orienteer/mapmakers/cell_tree.hpp"
-#include "orienteer/mapmakers/omnimodel.hpp"
-#include "orienteer/mapmakers/projection.hpp"
+#include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
+#include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
 
 #include "orienteer/kernel/sweep.hpp"
 

@@ -1,8 +1,8 @@
 // Every bundled scene (resources/scenes) loads, and the ground truth can pose and test its
 // bodies: the initial configuration is collision-free (the UI opens on it).
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Act solid (thesis ch. 4, §9.6.1) against real maps of a thin wall: PreciseMap::build (ch. 6)
 // and an omnimodel cell tree (ch. 5). Ground truth is independent of both: the C-space
 // obstacle worked out by hand (thin_wall_scene.hpp) and the FCL interference test.
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/projection.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 
 #include "ui/thin_wall_scene.hpp"

@@ -3,8 +3,8 @@
 // is, in the workspace picture and in the headless screenshot of the main window.
 #include "orienteer/ui/body_geometry.hpp"
 
-#include "orienteer/mapmakers/body_sets.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/body_sets.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/collision_highlight.hpp"
 #include "orienteer/ui/offscreen_renderer.hpp"
 #include "orienteer/ui/window_screenshot.hpp"

@@ -1,8 +1,8 @@
 // Act solid and membership test (thesis ch. 4, §9.6.1) of ConfigurationModel, against a map
 // whose obstacle and trace are worked out analytically here: the C-space slab a ≤ x ≤ b of
 // the rectangles scene (a thin wall in slider.x), independent of every mapmaker.
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 
 #include <gtest/gtest.h>
@@ -23,6 +23,7 @@ class SlabMap : public mm::CSpaceMap {
     std::string method() const override { return "test-slab"; }
     std::size_t dofCount() const override { return dofs_; }
     bool conservative() const override { return true; }
+    mm::ContactMeaning contactMeaning() const override { return mm::ContactMeaning::Surface; }
     mm::Classification classify(std::span<const double> q) const override {
         const double x = q[0];
         if (x < a_ - tol_ || x > b_ + tol_) return mm::Classification::Safe;

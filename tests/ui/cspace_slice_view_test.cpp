@@ -1,8 +1,8 @@
 // The C-space slice view: the slice image agrees with the classification at the sample points
 // (direct interference test, or the map), the crosshair follows the configuration, and a click
 // moves there through the model — so act solid stops a click beyond a wall at the contact.
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 
@@ -29,6 +29,7 @@ class Wall : public mm::CSpaceMap {
     std::string method() const override { return "test-wall"; }
     std::size_t dofCount() const override { return 3; }
     bool conservative() const override { return true; }
+    mm::ContactMeaning contactMeaning() const override { return mm::ContactMeaning::Surface; }
     mm::Classification classify(std::span<const double> q) const override {
         if (q[0] < a_ - tol_ || q[0] > b_ + tol_) return mm::Classification::Safe;
         return q[0] > a_ + tol_ && q[0] < b_ - tol_ ? mm::Classification::Prohibited

@@ -4,9 +4,9 @@
 // where some orientation collides — with a marker at the current configuration.
 #include "orienteer/ui/cspace_surface.hpp"
 
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 

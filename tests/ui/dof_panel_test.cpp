@@ -3,8 +3,8 @@
 // rotations), absolute and relative-step modes with step buttons and step sizes, keyboard
 // nudging in either mode, and reset to the initial configuration — in the window also with act
 // solid on and a wall in the way.
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/dof_panel.hpp"
 #include "orienteer/ui/main_window.hpp"

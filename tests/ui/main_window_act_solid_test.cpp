@@ -2,8 +2,8 @@
 // user's slider, spin box and key nudges stop at the wall instead of jumping it, slide along
 // it and go round it; the panel and the indicator show where the bodies really are. Ground
 // truth: the hand-worked C-space obstacle of thin_wall_scene.hpp.
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/dof_panel.hpp"

@@ -3,7 +3,7 @@
 // recent scenes and view options survive a restart (QSettings in a temporary INI scope); the
 // status bar's Cancel stops a build and keeps the map the window had; every bad file ends in a
 // readable message that names it, and the window keeps what it showed.
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 #include "orienteer/ui/dof_panel.hpp"

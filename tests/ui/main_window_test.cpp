@@ -3,8 +3,8 @@
 // and can be cancelled; bad files leave the window as it was. Pixel positions are worked out
 // from the scene and WorkspacePicture::frame's documented framing (a parallel camera on the
 // workspace box centre, half-height 1.04 max(h/2, w/2/aspect)), independently of VTK.
-#include "orienteer/mapmakers/pose.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/pose.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/collision_highlight.hpp"
 #include "orienteer/ui/configuration_model.hpp"

@@ -3,9 +3,9 @@
 // any pair of DOFs, and most of the image is decided by whole blocks.
 #include "orienteer/ui/slice_raster.hpp"
 
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // space_mouse_mapping.hpp on resources scenes, the rates, dead zone, sensitivity, signs and
 // range clamping of a step, and the window driven by motion events (act solid respected).
 // The device itself (spacenavd) is absent here: the feature must then be simply off.
-#include "orienteer/mapmakers/precise_map.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/main_window.hpp"
 #include "orienteer/ui/space_mouse.hpp"

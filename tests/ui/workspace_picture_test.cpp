@@ -1,8 +1,8 @@
 // WorkspacePicture: the bodies of a scene appear where their SPEC §1 poses put them.
 #include "orienteer/ui/workspace_picture.hpp"
 
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/scene_loader.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/offscreen_renderer.hpp"
 
 #include <gtest/gtest.h>

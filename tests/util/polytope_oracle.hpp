@@ -4,7 +4,7 @@
 // derives face normals and edge directions from the posed geometry and measures signed
 // separation along each candidate axis. Used to cross-check constraint construction on pieces
 // built directly (no scene file); scene-level tests use the FCL InterferenceChecker.
-#include "orienteer/mapmakers/convex_pieces.hpp"
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
 
 #include <Eigen/Geometry>
 

@@ -35,6 +35,11 @@ struct MapStats {
     std::map<std::string, std::string> entries; ///< ordered name → printable value
 };
 
+/// What a map means by `contact` (docs/maps.md): precise maps answer contact on the C-space
+/// obstacle's surface (within their tolerance); approximate maps answer it for an undecided cell,
+/// which may hold safe and prohibited configurations alike.
+enum class ContactMeaning { Surface, Undecided };
+
 class CSpaceMap {
   public:
     virtual ~CSpaceMap() = default;
@@ -44,6 +49,7 @@ class CSpaceMap {
     virtual std::size_t dofCount() const = 0;
     /// Whether safe/prohibited answers are promises (all but collDetPoint, SPEC §2).
     virtual bool conservative() const = 0;
+    virtual ContactMeaning contactMeaning() const = 0;
 
     virtual Classification classify(std::span<const double> q) const = 0;
     /// The segment is traced exactly (to the map's tolerance), never by fixed-step sampling.

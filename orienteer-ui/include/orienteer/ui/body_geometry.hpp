@@ -8,8 +8,8 @@
 // 2-D sampled bodies are the filled region (the grid's squares clipped to potential ≤ 0) at
 // z = 0 and its boundary lines; 3-D ones the zero isosurface (flying edges, decimated, with
 // normals) and three cross-sections through the centre of the body's box as outlines.
-#include "orienteer/mapmakers/convex_pieces.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
 
 #include "orienteer/kernel/set.hpp"
 

@@ -4,9 +4,9 @@
 // outline is the boundary of its convex pieces — closed polygons in 2-D, the triangle mesh as a
 // wireframe in 3-D — or, for a sampled body (BodyGeometry), its contour lines / cross-sections,
 // posed like the body itself.
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <QColor>
 

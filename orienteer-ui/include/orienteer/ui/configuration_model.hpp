@@ -8,10 +8,10 @@
 // Classification source: the loaded map when there is one, otherwise the FCL interference test
 // of the scene (InterferenceChecker). Act solid needs an exact trace, so it needs a map.
 #include "orienteer/mapmakers/classification.hpp"
-#include "orienteer/mapmakers/configuration.hpp"
 #include "orienteer/mapmakers/cspace_map.hpp"
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/ui/prohibited_trace.hpp"
 
 #include <QObject>

@@ -15,7 +15,7 @@
 // a third w — as the contoured C-obstacle surface of thesis Figure 6.7 (CSpaceSurface), with a
 // marker at the current configuration; dragging then orbits the camera, the wheel zooms.
 #include "orienteer/mapmakers/classification.hpp"
-#include "orienteer/mapmakers/configuration.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/ui/image_view.hpp"
 
 #include <QPoint>

@@ -15,7 +15,7 @@
 // ball and three crosshair lines through it show the current configuration.
 #include "orienteer/mapmakers/classification.hpp"
 #include "orienteer/mapmakers/cspace_map.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <QColor>
 #include <QImage>

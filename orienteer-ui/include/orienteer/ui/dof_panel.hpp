@@ -7,8 +7,8 @@
 // step size). In both, the keyboard nudges: Up/Down pick the DOF row, Left/Right step it by the
 // step size (PageUp/PageDown by ten steps). The panel only *requests* moves (moveRequested); the
 // owner decides (act solid) and shows the outcome with setConfiguration().
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <QWidget>
 

@@ -11,7 +11,7 @@
 // panel's mode and steps, the C-space slice axes, the SpaceMouse sensitivity. They are written when
 // the window closes and read when it opens (the slice axes and DOF options when a scene opens).
 #include "orienteer/mapmakers/cspace_map.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
 #include "orienteer/ui/map_build_job.hpp"
 #include "orienteer/ui/space_mouse_mapping.hpp"
 

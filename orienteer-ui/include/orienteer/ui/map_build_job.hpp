@@ -5,7 +5,7 @@
 // the thread that owns the job; cancel() stops an omnimodel build promptly, a precise build after
 // its current obstacle piece.
 #include "orienteer/mapmakers/cspace_map.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <QObject>
 #include <QString>

@@ -13,7 +13,7 @@
 // their own sampleSlice.
 #include "orienteer/mapmakers/classification.hpp"
 #include "orienteer/mapmakers/cspace_map.hpp"
-#include "orienteer/mapmakers/precise_map.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "orienteer/kernel/tape.hpp"
 

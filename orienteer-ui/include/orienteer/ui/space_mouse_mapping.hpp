@@ -8,8 +8,8 @@
 // size a second for a translation, 90° a second for a rotation. Deflections under
 // kSpaceMouseDeadZone of full scale count as none (a released cap never drifts).
 // spacenavd's frame: x right, y up, z into the screen; rotations about those axes.
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <array>
 #include <cstddef>

@@ -5,8 +5,8 @@
 // (curved differences) are contours of their sampled kernel sets (BodyGeometry). 2-D scenes are
 // seen from +z with a parallel camera and flat colours; 3-D scenes from an oblique perspective,
 // lit.
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <QColor>
 #include <QSize>

@@ -3,9 +3,9 @@
 // off-screen by VTK (DESIGN.md "Rendering") at the widget's size and shown 1:1. 2-D scenes are
 // seen top-down (drag pans, wheel zooms); 3-D scenes through an orbiting camera (drag orbits,
 // wheel zooms). Bodies that collide are outlined (CollisionHighlight).
-#include "orienteer/mapmakers/configuration.hpp"
-#include "orienteer/mapmakers/interference_checker.hpp"
-#include "orienteer/mapmakers/scene.hpp"
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/ui/image_view.hpp"
 
 #include <QPoint>

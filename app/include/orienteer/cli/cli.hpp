@@ -1,0 +1,19 @@
+#pragma once
+// The `cspace` command line (SPEC §3). Lives in the library, not in app/, so the CLI tests can
+// drive it in-process as well as through the executable.
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace orienteer::cli {
+
+/// Exit statuses of SPEC §3.
+enum ExitStatus : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
+
+/// Runs `cspace args...` (args excludes the program name). Never throws.
+int runCspace(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// The full `cspace --help` text.
+std::string cspaceHelp();
+
+} // namespace orienteer::cli

@@ -1,0 +1,80 @@
+#include "orienteer/cli/cli.hpp"
+
+#include "orienteer/cli/cli_commands.hpp"
+
+#include <exception>
+#include <map>
+
+namespace orienteer::cli {
+
+std::string cspaceHelp() {
+    return R"(cspace - configuration-space maps of rigid bodies (Orienteer)
+
+Usage:
+  cspace map SCENE -o MAP [--method NAME] [--depth N] [--workspace-depth N] [--threads N]
+      Build the C-space map of SCENE and write it atomically to MAP.
+      Methods: analytic (precise, polytopes only), collDetPoint, collDetBox, collDetBSD,
+      isotropicBSD, L-collDetBSD (approximate, any geometry).
+  cspace classify MAP --at CONFIG | --batch CONFIGS.csv
+      Print safe, prohibited or contact for each configuration, one word a line.
+  cspace trace MAP --from CONFIG --to CONFIG
+      Print "t=<t> <classification>" for the first non-safe point of the straight segment,
+      or "t=1 safe" when the whole segment is safe.
+  cspace validate SCENE MAP [--samples N] [--seed S]
+      Compare the map with direct interference tests at random configurations.
+  cspace check SCENE --at CONFIG | --batch CONFIGS.csv
+      Pose the bodies and test them for interference directly (the ground truth).
+  cspace info SCENE|MAP
+      Describe a scene (bodies, DOFs, C-space dimension) or a map (method, size, statistics).
+  cspace --help
+      This text.
+
+CONFIG is a comma-separated list of DOF=value, e.g. "slider.x=1.5,slider.y=0,slider.theta=0.3";
+a DOF's full name is body.dof, the bare name is accepted where unambiguous. CONFIGS.csv has a
+header row of DOF names, then one configuration a line.
+
+Exit status: 0 success, 2 bad input (the message names the file, key or line), 1 other failure.
+)";
+}
+
+namespace {
+
+using Command = int (*)(const Args&, std::ostream&, std::ostream&);
+
+const std::map<std::string, Command>& commands() {
+    static const std::map<std::string, Command> table = {
+        {"map", runMap},           {"classify", runClassify}, {"trace", runTrace},
+        {"validate", runValidate}, {"check", runCheck},       {"info", runInfo},
+    };
+    return table;
+}
+
+} // namespace
+
+int runCspace(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    if (args.empty()) {
+        err << cspaceHelp();
+        return kExitBadInput;
+    }
+    const std::string& command = args.front();
+    if (command == "--help" || command == "-h" || command == "help") {
+        out << cspaceHelp();
+        return kExitOk;
+    }
+    const auto it = commands().find(command);
+    if (it == commands().end()) {
+        err << "cspace: unknown command '" << command << "' (try cspace --help)\n";
+        return kExitBadInput;
+    }
+    try {
+        return it->second(Args(args.begin() + 1, args.end()), out, err);
+    } catch (const CliError& e) {
+        err << "cspace " << command << ": " << e.what() << "\n";
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        err << "cspace " << command << ": " << e.what() << "\n";
+        return kExitFailure;
+    }
+}
+
+} // namespace orienteer::cli

@@ -1,0 +1,36 @@
+// `cspace trace MAP --from CONFIG --to CONFIG` (SPEC §3): the first non-safe point of the
+// straight segment, exact to the map's tolerance (kernel first hit, no fixed steps).
+#include "orienteer/cli/cli.hpp"
+#include "orienteer/cli/cli_commands.hpp"
+#include "orienteer/cli/cli_support.hpp"
+
+#include "cli_map_support.hpp"
+
+#include <iomanip>
+
+namespace orienteer::cli {
+
+namespace {
+const char* kUsage = "cspace trace MAP --from CONFIG --to CONFIG";
+}
+
+int runTrace(const Args& args, std::ostream& out, std::ostream&) {
+    const ParsedArgs p = parseArgs(args, {"--from", "--to"}, {}, kUsage);
+    if (p.positional.size() != 1)
+        throw CliError(std::string("expected one MAP (usage: ") + kUsage + ")");
+    if (!p.has("--from") || !p.has("--to"))
+        throw CliError(std::string("--from and --to are required (usage: ") + kUsage + ")");
+    const LoadedMap m = loadMapArg(p.positional.front());
+    const Configuration a = parseConfigArg(m.dofScene, *p.get("--from"), "--from");
+    const Configuration b = parseConfigArg(m.dofScene, *p.get("--to"), "--to");
+    TraceResult r;
+    try {
+        r = m.map->trace(a.values, b.values);
+    } catch (const std::out_of_range& e) {
+        throw CliError(std::string("configuration out of range: ") + e.what());
+    }
+    out << "t=" << std::setprecision(12) << r.t << " " << toString(r.classification) << "\n";
+    return kExitOk;
+}
+
+} // namespace orienteer::cli

@@ -1,0 +1,76 @@
+#pragma once
+// Map files (SPEC §2), shared by every map kind: a self-describing text header, then a
+// method-specific binary payload.
+//
+//   orienteer-map <format version>\n
+//   scene-hash <16 hex digits>\n          (Scene::contentHash of the scene it maps)
+//   method <name>\n                       ("analytic", "collDetBox", ...)
+//   param <key>=<value>\n ...             (method parameters, e.g. tolerance)
+//   dof <full name> <translate|rotate> <x|y|z> <lo> <hi>\n ...   (SPEC order)
+//   payload <byte count> <FNV-1a 64 of the payload, 16 hex digits>\n
+//   <payload bytes>
+//
+// Numbers are written with 17 significant digits (round trip). Writing is atomic: a temporary
+// file in the same directory, flushed and fsync'ed, then renamed over the target, so a reader
+// never sees a half-written map. Reading refuses, with a MapFileError naming the file: a file
+// that is not a map, a newer format version, a truncated header or payload, trailing bytes, a
+// payload whose checksum differs (corruption), and — when the caller gives the scene's hash —
+// a map of another scene.
+#include "orienteer/mapmakers/cspace_map.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace orienteer::mapmakers {
+
+class MapFileError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kMapFormatVersion = 1;
+
+struct MapFileHeader {
+    int version = kMapFormatVersion;
+    std::string sceneHash;
+    std::string method;
+    std::vector<std::pair<std::string, std::string>> parameters; ///< in file order
+    std::vector<Dof>
+        dofs; ///< name/fullName (bare name = text after the last '.'), type, axis, range
+    std::optional<std::string> parameter(const std::string& key) const;
+};
+
+struct MapFileContents {
+    MapFileHeader header;
+    std::string payload;
+};
+
+/// FNV-1a 64-bit hash of the bytes.
+std::uint64_t fnv1a64(const std::string& bytes);
+
+/// Writes atomically (see above). Throws MapFileError naming the file on I/O failure.
+void writeMapFile(const std::string& path, const MapFileHeader& header, const std::string& payload);
+
+/// Reads and checks a map file. `expectedSceneHash`, when given, must match the header's.
+MapFileContents readMapFile(const std::string& path,
+                            const std::optional<std::string>& expectedSceneHash = std::nullopt);
+/// Only the header (payload length and checksum still verified).
+MapFileHeader readMapHeader(const std::string& path);
+
+/// Loads any map kind this build knows, by the header's method ("analytic" → PreciseMap).
+/// Throws MapFileError (unknown method included).
+std::unique_ptr<CSpaceMap>
+loadMap(const std::string& path,
+        const std::optional<std::string>& expectedSceneHash = std::nullopt);
+
+/// The lines `cspace info MAP` prints: method, DOFs, dimension, parameters and the map kind's
+/// own statistics (for analytic maps: set-tree nodes, flats, build time).
+std::vector<std::string> describeMap(const std::string& path);
+
+} // namespace orienteer::mapmakers

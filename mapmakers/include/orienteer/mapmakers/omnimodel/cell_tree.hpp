@@ -1,0 +1,82 @@
+#pragma once
+// An approximate C-space map (thesis ch. 5): a binary division of the C-space box into cells,
+// each Safe, Prohibited or Contact. The omnimodel projections (projection.hpp) build it; a grid
+// (collDetPoint, collDetBox) is the complete tree to the resolution depth.
+//
+// Cells are closed boxes. A conservative map promises that every configuration of a Safe cell
+// is safe and every configuration of a Prohibited cell prohibited, boundaries included, so a
+// point on a split plane may be looked up on either side (classify takes the upper side).
+//
+// Storage: nodes in preorder; a split node's lower child follows it, `upper` indexes the upper
+// child. Splits are at the stored coordinate `at` in DOF `dof` (index into the DOF list).
+// Immutable after construction; every const member is safe to call from many threads.
+#include "orienteer/mapmakers/classification.hpp"
+#include "orienteer/mapmakers/cspace_map.hpp"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace orienteer::mapmakers {
+
+class CellTree : public CSpaceMap {
+  public:
+    enum class Kind : std::uint8_t { Safe, Prohibited, Contact, Split };
+    struct Node {
+        Kind kind = Kind::Safe;
+        std::uint32_t dof = 0;   ///< Split: the DOF divided
+        std::uint32_t upper = 0; ///< Split: index of the upper child (lower child is this + 1)
+        double at = 0;           ///< Split: the dividing coordinate
+        bool operator==(const Node&) const = default;
+    };
+    struct DofRange {
+        std::string name; ///< full DOF name
+        double lo = 0, hi = 0;
+        bool operator==(const DofRange&) const = default;
+    };
+
+    /// Throws std::invalid_argument when the nodes are not a well-formed preorder tree whose
+    /// splits lie inside their cells.
+    CellTree(std::string method, bool conservative, std::vector<DofRange> dofs,
+             std::vector<Node> nodes, MapStats extraStats = {});
+
+    std::string method() const override { return method_; }
+    std::size_t dofCount() const override { return dofs_.size(); }
+    bool conservative() const override { return conservative_; }
+    ContactMeaning contactMeaning() const override { return ContactMeaning::Undecided; }
+    Classification classify(std::span<const double> q) const override;
+    /// Walks the cells the segment crosses in order (exact segment–box intersections) and
+    /// returns the entry parameter of the first non-safe cell.
+    TraceResult trace(std::span<const double> from, std::span<const double> to) const override;
+    MapStats stats() const override;
+
+    const std::vector<DofRange>& dofs() const { return dofs_; }
+    const std::vector<Node>& nodes() const { return nodes_; }
+    std::size_t leafCount() const;
+    /// Fraction of the C-space volume in cells of kind k (0..1).
+    double volumeFraction(Kind k) const;
+    /// Sibling leaves of the same kind merged, bottom-up (thesis §5.5.2).
+    CellTree merged() const;
+    /// Same cells (structure, splits and kinds) and DOFs.
+    bool sameCells(const CellTree& other) const {
+        return dofs_ == other.dofs_ && nodes_ == other.nodes_;
+    }
+
+    /// Method-specific payload for a map file: DOF ranges, nodes, stats. Little-endian binary.
+    std::string serialize() const;
+    /// Inverse of serialize(). Throws std::runtime_error naming what is malformed.
+    static CellTree deserialize(std::string_view payload, std::string method, bool conservative);
+
+    /// Kind → Classification (Split is not a classification).
+    static Classification toClassification(Kind k);
+
+  private:
+    std::string method_;
+    bool conservative_;
+    std::vector<DofRange> dofs_;
+    std::vector<Node> nodes_;
+    MapStats extra_;
+};
+
+} // namespace orienteer::mapmakers

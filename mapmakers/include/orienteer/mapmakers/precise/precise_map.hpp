@@ -1,0 +1,108 @@
+#pragma once
+// The precise (analytic) C-space map of thesis ch. 6–8: the C-space obstacle of a scene's moving
+// bodies (nomads, manipulator links) as a kernel set over all the scene's DOF dimensions.
+// classify is point membership, trace the kernel's exact segment first hit.
+//
+// Construction (§6.7, §7.3, §8.3): every obstacle is split into convex pieces clipped to the
+// workspace box, every moving body into convex pieces; for each of SPEC §1's collision pairs the
+// obstacle is the union over piece pairs of the convex-pair obstacles of contact_constraint.hpp,
+// with one body fixed and the other posed relative to it (pose_chain.hpp), and the map is the
+// union over the pairs — the product-space embedding of ch. 7. Pairs that cannot meet for any
+// configuration in the DOF ranges (reach boxes apart) are left out.
+//
+// Thread safety: const members may be called concurrently; each thread keeps its own cache of
+// an interval-pruned tape for the C-space box around its last query.
+#include "orienteer/mapmakers/cspace_map.hpp"
+#include "orienteer/mapmakers/io/map_file.hpp"
+#include "orienteer/mapmakers/precise/contact_constraint.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
+
+#include "orienteer/kernel/set.hpp"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace orienteer::mapmakers {
+
+/// The scene cannot be mapped analytically (curved body, nothing moving). The
+/// message names the body and, for curved shapes, the methods that can map it.
+class PreciseMapError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+struct PreciseBuildOptions {
+    /// |potential| ≤ tolerance is contact; ≤ 0 selects 1e-9 × Scene::size().
+    double tolerance = 0;
+    ContactOptions contact;
+    /// Called after each collision pair of bodies (SPEC §1) with (pairs done, pairs total).
+    std::function<void(std::size_t, std::size_t)> progress;
+};
+
+/// What the construction produced, for `cspace info` and the Table 6.1–6.4 checks.
+struct PreciseBuildInfo {
+    ContactCounts counts;
+    std::size_t obstaclePieces = 0;
+    std::size_t nomadPieces = 0; ///< pieces of every moving body (nomads and links)
+    std::size_t bodyPairs = 0;  ///< pairs of moving bodies (ch. 7 nomad–nomad, ch. 8 link–link)
+    std::size_t piecePairs = 0; ///< pairs in the union
+    std::size_t piecePairsCulled = 0; ///< pairs that cannot meet in the DOF ranges
+    double buildSeconds = 0;
+};
+
+class PreciseMap final : public CSpaceMap {
+  public:
+    /// `obstacle` is over Dimension::named(dof.fullName) of `dofs`.
+    PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double tolerance,
+               PreciseBuildInfo info = {});
+    ~PreciseMap() override;
+    PreciseMap(PreciseMap&&) noexcept;
+    PreciseMap& operator=(PreciseMap&&) noexcept;
+
+    /// Thesis ch. 6 for one nomad, ch. 7 for several, ch. 8 for manipulators: the union over
+    /// SPEC §1's collision pairs. Throws PreciseMapError (curved body, nothing moving).
+    static PreciseMap build(const Scene& scene, const PreciseBuildOptions& options = {});
+
+    /// Writes the map file (map_file.hpp; payload = kernel::writeSet of the obstacle).
+    void save(const std::string& path, const std::string& sceneHash) const;
+    /// Reads a map file written by save(); MapFileError naming the file when it is not one.
+    static PreciseMap load(const std::string& path,
+                           const std::optional<std::string>& expectedSceneHash = std::nullopt);
+    static PreciseMap fromContents(const MapFileContents& contents, const std::string& path);
+
+    std::string method() const override { return "analytic"; }
+    std::size_t dofCount() const override { return dofs_.size(); }
+    bool conservative() const override { return true; }
+    ContactMeaning contactMeaning() const override { return ContactMeaning::Surface; }
+
+    /// Throws std::out_of_range for a configuration outside the DOF ranges (or of wrong size).
+    Classification classify(std::span<const double> q) const override;
+    TraceResult trace(std::span<const double> from, std::span<const double> to) const override;
+    void classifyBatch(std::span<const double> configs,
+                       std::span<Classification> out) const override;
+    MapStats stats() const override;
+
+    /// The obstacle's potential at q (negative inside; minus the penetration depth there).
+    double potential(std::span<const double> q) const;
+    const kernel::Set& obstacle() const { return obstacle_; }
+    const std::vector<Dof>& dofs() const { return dofs_; }
+    double tolerance() const { return tolerance_; }
+    const PreciseBuildInfo& buildInfo() const { return info_; }
+
+  private:
+    struct Evaluators;
+    void checkRange(std::span<const double> q) const;
+    Classification fromPotential(double v) const;
+
+    std::vector<Dof> dofs_;
+    kernel::Set obstacle_;
+    double tolerance_;
+    PreciseBuildInfo info_;
+    std::unique_ptr<Evaluators> eval_;
+};
+
+} // namespace orienteer::mapmakers

@@ -1,0 +1,47 @@
+#pragma once
+// A point of the C-space: one value per DOF of Scene::dofs, in SPEC order.
+#include "orienteer/mapmakers/scene/scene.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace orienteer::mapmakers {
+
+/// Bad configuration text or values: unknown / ambiguous names, malformed numbers, out of range.
+class ConfigError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+struct Configuration {
+    std::vector<double> values;
+    double operator[](std::size_t i) const { return values[i]; }
+    double& operator[](std::size_t i) { return values[i]; }
+    std::size_t size() const { return values.size(); }
+    bool operator==(const Configuration&) const = default;
+};
+
+enum class MissingDofs { Error, UseInitial };
+
+/// The scene's initial configuration (SPEC §1: a missing value is 0 clamped into the range).
+Configuration initialConfiguration(const Scene& scene);
+
+/// Parses "slider.x=1.5,y=0,slider.theta=0.3" (full names, or bare names where unambiguous;
+/// spaces around tokens allowed). Throws ConfigError naming the offending token for unknown or
+/// ambiguous names, a DOF given twice, malformed numbers, values outside the DOF's range, and
+/// (with MissingDofs::Error) DOFs not given.
+Configuration parseConfiguration(const Scene& scene, std::string_view text,
+                                 MissingDofs missing = MissingDofs::Error);
+
+/// Parses one number in full (no trailing garbage, finite). Throws ConfigError naming `what`.
+double parseNumber(std::string_view text, const std::string& what);
+
+/// Throws ConfigError when a value is outside its DOF's range (or the size is wrong).
+void checkInRange(const Scene& scene, const Configuration& q);
+
+/// "slider.x=1.5,slider.y=0,..." with full names and round-trip precision.
+std::string formatConfiguration(const Scene& scene, const Configuration& q);
+
+} // namespace orienteer::mapmakers

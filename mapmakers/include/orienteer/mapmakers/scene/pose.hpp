@@ -1,0 +1,38 @@
+#pragma once
+// World poses of the moving bodies at a configuration (SPEC §1) and the collision pairs of SPEC
+// §1 "Collisions". 2-D scenes are embedded in 3-D with z = 0.
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/scene.hpp"
+
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace orienteer::mapmakers {
+
+/// Nomad pose: p_world = t + R p_body, t = Σ q_i e_axis(i) over translate DOFs,
+/// R = R_1(q_1) ... R_k(q_k) over rotate DOFs in listed order. `values` are the nomad's own DOF
+/// values in its dofs order.
+Eigen::Isometry3d nomadPose(const Nomad& nomad, const double* values);
+
+/// Link frames F_0 = Trans(base) J_0(q_0), F_i = F_(i-1) Trans(next_(i-1)) J_i(q_i), revolute
+/// J = R_axis(q), prismatic J = Trans(q e_axis). `values` has one value per link.
+std::vector<Eigen::Isometry3d> linkPoses(const Manipulator& arm, const double* values);
+
+/// The pose of every moving body (order of Scene::movingBodies()) at q.
+std::vector<Eigen::Isometry3d> movingPoses(const Scene& scene, const Configuration& q);
+
+/// One pair to test. `a` is a moving body (index into movingBodies()); `b` is either an obstacle
+/// (index into Scene::obstacles) or another moving body.
+struct CollisionPair {
+    std::size_t a = 0;
+    bool bIsObstacle = true;
+    std::size_t b = 0;
+};
+
+/// SPEC §1 pairs: every moving body vs every obstacle; moving bodies of different
+/// nomads/manipulators; links of one manipulator as its self_collision says (non_adjacent:
+/// |i − j| ≥ 2).
+std::vector<CollisionPair> collisionPairs(const Scene& scene);
+
+} // namespace orienteer::mapmakers

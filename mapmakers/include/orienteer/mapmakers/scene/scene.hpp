@@ -1,0 +1,111 @@
+#pragma once
+// The scene model of SPEC §1: workspace, obstacles, nomads with DOFs, manipulators with joints.
+// Produced by loadScene()/parseScene() (scene_loader.hpp) and immutable afterwards; safe to share
+// between threads.
+#include "orienteer/mapmakers/scene/shape.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace orienteer::mapmakers {
+
+/// A fixed body (obstacle). Its shape is in world coordinates; the solid that collides is
+/// shape ∩ workspace box (SPEC §1), see body_sets.hpp.
+struct Body {
+    std::string name;
+    Shape shape;
+};
+
+enum class DofType { Translate, Rotate };
+
+/// One degree of freedom of the C-space. For a manipulator link the DOF is the link's joint:
+/// revolute → Rotate, prismatic → Translate; its name is the link's name.
+struct Dof {
+    std::string name;     ///< bare name ("x", "l1")
+    std::string fullName; ///< "body.dof" ("slider.x", "arm.l1")
+    DofType type = DofType::Translate;
+    Axis axis = Axis::X;
+    double lo = 0, hi = 0; ///< range, lo ≤ hi
+    bool contains(double v) const { return v >= lo && v <= hi; }
+};
+
+struct Nomad {
+    std::string name;
+    Shape shape; ///< in the nomad's frame
+    std::vector<Dof> dofs;
+    std::vector<double> initial; ///< one value per dof (missing in the file: 0 clamped)
+};
+
+enum class JointType { Revolute, Prismatic };
+
+struct Joint {
+    JointType type = JointType::Revolute;
+    Axis axis = Axis::Z;
+    double lo = 0, hi = 0;
+};
+
+struct Link {
+    std::string name;
+    Shape shape;                                    ///< in the link's frame F_i
+    Eigen::Vector3d next = Eigen::Vector3d::Zero(); ///< offset of the next joint in F_i
+    Joint joint;
+};
+
+enum class SelfCollision { All, NonAdjacent, None };
+
+struct Manipulator {
+    std::string name;
+    Eigen::Vector3d base = Eigen::Vector3d::Zero();
+    std::vector<Link> links;
+    SelfCollision selfCollision = SelfCollision::NonAdjacent;
+    std::vector<double> initial; ///< one value per link (optional "initial" object; 0 clamped)
+};
+
+/// Where a DOF of the C-space comes from.
+struct DofRef {
+    enum class Owner { Nomad, Manipulator } owner = Owner::Nomad;
+    std::size_t body = 0;  ///< index into Scene::nomads or Scene::manipulators
+    std::size_t index = 0; ///< index into the nomad's dofs or the manipulator's links
+};
+
+/// A moving body: a nomad, or one link of a manipulator.
+struct MovingRef {
+    enum class Owner { Nomad, Manipulator } owner = Owner::Nomad;
+    std::size_t body = 0;
+    std::size_t link = 0; ///< link index for manipulators, 0 for nomads
+};
+
+struct Scene {
+    std::string name;
+    int dims = 2;                                                                     ///< 2 or 3
+    Eigen::Vector3d boxLo = Eigen::Vector3d::Zero(), boxHi = Eigen::Vector3d::Zero(); ///< workspace
+    std::vector<Body> obstacles;
+    std::vector<Nomad> nomads;
+    std::vector<Manipulator> manipulators;
+    nlohmann::json mapmaker = nlohmann::json::object(); ///< the "mapmaker" settings, as given
+    std::string path;        ///< file it was loaded from ("" when parsed from text)
+    std::string contentHash; ///< 16 hex digits, FNV-1a 64 of the canonical (sorted, compact) JSON
+
+    /// Every DOF in SPEC order: nomads first (their dofs in file order), then manipulators
+    /// (their links in order). Built by the loader.
+    std::vector<Dof> dofs;
+    std::vector<DofRef> dofRefs; ///< parallel to dofs
+
+    std::size_t dimension() const { return dofs.size(); }
+    /// Index of a DOF by full name, or by bare name when only one DOF has it.
+    /// Throws ConfigError for an unknown or ambiguous name.
+    std::size_t dofIndex(const std::string& name) const;
+    /// Every moving body: nomads in order, then each manipulator's links in order.
+    std::vector<MovingRef> movingBodies() const;
+    /// Name of a moving body: the nomad's name, or "arm.l1" for a link.
+    std::string movingName(const MovingRef& ref) const;
+    const Shape& movingShape(const MovingRef& ref) const;
+    /// Largest extent of the workspace box (the scene's length scale).
+    double size() const;
+};
+
+} // namespace orienteer::mapmakers

@@ -1,0 +1,259 @@
+// Scene → omnimodel (thesis §5.3, ch. 8 frame chain) and the `cspace map` hook for the
+// omnimodel methods. Kept apart from omnimodel.cpp so hand-built omnimodels need no scene code.
+#include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
+
+#include "orienteer/mapmakers/scene/body_sets.hpp"
+#include "orienteer/mapmakers/scene/pose.hpp"
+
+#include "orienteer/kernel/slice.hpp"
+#include "orienteer/kernel/sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+namespace orienteer::mapmakers {
+
+namespace {
+
+using kernel::Dimension;
+using kernel::Set;
+
+kernel::Axis kernelAxis(Axis a) {
+    switch (a) {
+    case Axis::X:
+        return kernel::Axis::X;
+    case Axis::Y:
+        return kernel::Axis::Y;
+    case Axis::Z:
+        return kernel::Axis::Z;
+    }
+    return kernel::Axis::Z;
+}
+
+std::array<Dimension, 3> worldAxes() {
+    const FrameDims w = FrameDims::world();
+    return w.axes;
+}
+
+/// The body rotated about the origin by R_axis(q[angle]).
+Set rotateBy(const Set& s, int dims, Axis axis, Dimension angle) {
+    const auto xyz = worldAxes();
+    if (dims == 2) {
+        if (axis != Axis::Z) throw std::invalid_argument("2-D rotation must be about z");
+        return kernel::sweepRotatePlane(s, xyz[0], xyz[1], angle);
+    }
+    return kernel::sweepRotateAxes(s, xyz, {kernel::AxisRotation{kernelAxis(axis), angle}});
+}
+
+/// The body moved by the fixed vector v: S(p) = B(p − v).
+Set translateFixed(const Set& s, int dims, const Eigen::Vector3d& v) {
+    const auto xyz = worldAxes();
+    std::vector<std::pair<Dimension, Set>> subs;
+    for (int k = 0; k < dims; ++k)
+        if (v[k] != 0.0) subs.emplace_back(xyz[k], Set::var(xyz[k]) - Set::constant(v[k]));
+    return subs.empty() ? s : kernel::substitute(s, subs);
+}
+
+/// Radius of the smallest origin-centred ball holding the body's bounding box.
+double boundingRadius(const Shape& shape, int dims) {
+    const Eigen::AlignedBox3d b = shape.bounds(dims);
+    double r = 0;
+    for (int c = 0; c < 8; ++c) {
+        Eigen::Vector3d p;
+        for (int k = 0; k < 3; ++k)
+            p[k] = (c >> k) & 1 ? b.max()[k] : b.min()[k];
+        if (dims == 2) p.z() = 0;
+        r = std::max(r, p.norm());
+    }
+    return r;
+}
+
+/// A world box that contains the body at every configuration of its DOF ranges.
+Eigen::AlignedBox3d reach(const Scene& scene, const MovingRef& ref) {
+    const int dims = scene.dims;
+    Eigen::AlignedBox3d out;
+    if (ref.owner == MovingRef::Owner::Nomad) {
+        const Nomad& n = scene.nomads[ref.body];
+        Eigen::Vector3d tlo = Eigen::Vector3d::Zero(), thi = Eigen::Vector3d::Zero();
+        bool rotates = false;
+        for (const Dof& d : n.dofs) {
+            if (d.type == DofType::Rotate) {
+                rotates = true;
+                continue;
+            }
+            const int k = static_cast<int>(d.axis);
+            tlo[k] += d.lo;
+            thi[k] += d.hi;
+        }
+        Eigen::Vector3d blo, bhi;
+        if (rotates) {
+            const double r = boundingRadius(n.shape, dims);
+            blo = Eigen::Vector3d::Constant(-r);
+            bhi = Eigen::Vector3d::Constant(r);
+        } else {
+            const Eigen::AlignedBox3d b = n.shape.bounds(dims);
+            blo = b.min();
+            bhi = b.max();
+        }
+        out = Eigen::AlignedBox3d(tlo + blo, thi + bhi);
+    } else {
+        const Manipulator& arm = scene.manipulators[ref.body];
+        double r = boundingRadius(arm.links[ref.link].shape, dims);
+        for (std::size_t j = 0; j <= ref.link; ++j) {
+            const Link& l = arm.links[j];
+            if (j < ref.link) r += l.next.norm();
+            if (l.joint.type == JointType::Prismatic)
+                r += std::max(std::abs(l.joint.lo), std::abs(l.joint.hi));
+        }
+        out = Eigen::AlignedBox3d(arm.base - Eigen::Vector3d::Constant(r),
+                                  arm.base + Eigen::Vector3d::Constant(r));
+    }
+    if (dims == 2) {
+        out.min().z() = 0;
+        out.max().z() = 0;
+    }
+    return out;
+}
+
+/// A planar link in one rewrite (thesis ch. 8 frame chain in closed form): frame i has angle
+/// φ_i = Σ revolute q_j (j ≤ i) and origin o_i = base + Σ R(φ_(j-1)) (next_(j-1) or the
+/// prismatic offset q_j e_axis), so the link set is B(R(−φ_i)(p − o_i)). The same set as
+/// rotating and translating link by link; its interval evaluation wraps the workspace box once
+/// instead of once per joint (nested interval rotations widen a box by up to √2 each, which
+/// left every C-cell of a six-link arm undecided). Over-estimation only costs contact.
+Set planarLinkSweep(const Set& body, const Manipulator& arm, std::size_t link) {
+    const auto xyz = worldAxes();
+    std::optional<Set> phi, c, s; // no rotation yet: the identity
+    Set ox = Set::constant(arm.base.x()), oy = Set::constant(arm.base.y());
+    const auto addRotated = [&](const Set& vx, const Set& vy) {
+        if (phi) {
+            ox = ox + (*c * vx - *s * vy);
+            oy = oy + (*s * vx + *c * vy);
+        } else {
+            ox = ox + vx;
+            oy = oy + vy;
+        }
+    };
+    for (std::size_t j = 0; j <= link; ++j) {
+        const Link& l = arm.links[j];
+        if (j > 0) {
+            const Eigen::Vector3d& n = arm.links[j - 1].next;
+            addRotated(Set::constant(n.x()), Set::constant(n.y()));
+        }
+        const Set q = Set::var(Dimension::named(arm.name + "." + l.name));
+        if (l.joint.type == JointType::Revolute) {
+            if (l.joint.axis != Axis::Z)
+                throw std::invalid_argument("2-D rotation must be about z");
+            phi = phi ? *phi + q : q;
+            c = cos(*phi);
+            s = sin(*phi);
+        } else {
+            if (l.joint.axis == Axis::Z)
+                throw std::invalid_argument("2-D prismatic joint " + arm.name + "." + l.name +
+                                            " must slide along x or y");
+            const Set zero = Set::constant(0);
+            l.joint.axis == Axis::X ? addRotated(q, zero) : addRotated(zero, q);
+        }
+    }
+    const Set dx = Set::var(xyz[0]) - ox, dy = Set::var(xyz[1]) - oy;
+    if (!phi) return kernel::substitute(body, {{xyz[0], dx}, {xyz[1], dy}});
+    return kernel::substitute(body, {{xyz[0], *c * dx + *s * dy}, {xyz[1], *c * dy - *s * dx}});
+}
+
+/// Whether the closed form is the tighter one for this link: two or more revolute joints on
+/// its chain and no prismatic one (one rotation, or a slide between rotations, keeps the nested
+/// sweep's exact R(q)ᵀR(q) = I for the offsets, which the closed form multiplies by interval
+/// cos² + sin²; measured on prismatic_arm.json: 95 % contact closed, 76 % nested at depth 4).
+bool closedFormIsTighter(const Manipulator& arm, std::size_t link) {
+    std::size_t revolute = 0;
+    for (std::size_t j = 0; j <= link; ++j) {
+        if (arm.links[j].joint.type == JointType::Prismatic) return false;
+        ++revolute;
+    }
+    return revolute >= 2;
+}
+
+} // namespace
+
+Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
+    const int dims = scene.dims;
+    const auto xyz = worldAxes();
+    Set s = movingSet(scene, ref, FrameDims::world());
+    if (ref.owner == MovingRef::Owner::Nomad) {
+        const Nomad& n = scene.nomads[ref.body];
+        // R = R_1 ... R_k: sweeping by R_k first, then R_(k-1), ..., gives B(R_kᵀ ... R_1ᵀ p).
+        for (auto it = n.dofs.rbegin(); it != n.dofs.rend(); ++it)
+            if (it->type == DofType::Rotate)
+                s = rotateBy(s, dims, it->axis, Dimension::named(it->fullName));
+        for (const Dof& d : n.dofs)
+            if (d.type == DofType::Translate)
+                s = kernel::sweepTranslate(s, xyz[static_cast<int>(d.axis)],
+                                           Dimension::named(d.fullName));
+        return s;
+    }
+    const Manipulator& arm = scene.manipulators[ref.body];
+    if (dims == 2 && closedFormIsTighter(arm, ref.link)) return planarLinkSweep(s, arm, ref.link);
+    // F_i = Trans(base) J_0 Trans(next_0) J_1 ... Trans(next_(i-1)) J_i, applied innermost first.
+    for (std::size_t j = ref.link + 1; j-- > 0;) {
+        const Link& l = arm.links[j];
+        const Dimension q = Dimension::named(arm.name + "." + l.name);
+        if (l.joint.type == JointType::Revolute)
+            s = rotateBy(s, dims, l.joint.axis, q);
+        else
+            s = kernel::sweepTranslate(s, xyz[static_cast<int>(l.joint.axis)], q);
+        s = translateFixed(s, dims, j > 0 ? Eigen::Vector3d(arm.links[j - 1].next) : arm.base);
+    }
+    return s;
+}
+
+Omnimodel Omnimodel::fromScene(const Scene& scene) {
+    const int dims = scene.dims;
+    const auto xyz = worldAxes();
+    std::vector<Dimension> ws(xyz.begin(), xyz.begin() + dims);
+
+    const std::vector<MovingRef> moving = scene.movingBodies();
+    std::vector<Set> swept;
+    swept.reserve(moving.size());
+    for (const MovingRef& m : moving)
+        swept.push_back(sweptMovingSet(scene, m));
+    std::vector<Set> obstacles;
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
+        obstacles.push_back(obstacleSet(scene, i, FrameDims::world()));
+
+    Eigen::AlignedBox3d wsBox(scene.boxLo, scene.boxHi);
+    std::vector<Set> pieces;
+    for (const CollisionPair& pair : collisionPairs(scene)) {
+        if (pair.bIsObstacle) {
+            pieces.push_back(swept[pair.a] & obstacles[pair.b]);
+        } else {
+            pieces.push_back(swept[pair.a] & swept[pair.b]);
+            wsBox.extend(reach(scene, moving[pair.a]));
+            wsBox.extend(reach(scene, moving[pair.b]));
+        }
+    }
+
+    kernel::Box box;
+    for (int k = 0; k < dims; ++k)
+        box.set(ws[k], kernel::Interval(wsBox.min()[k], wsBox.max()[k]));
+    std::vector<OmniDof> dofs;
+    for (const Dof& d : scene.dofs)
+        dofs.push_back(OmniDof{d.fullName, Dimension::named(d.fullName), d.type, d.lo, d.hi});
+    return Omnimodel(std::move(ws), std::move(box), std::move(dofs), Set::unite(pieces));
+}
+
+std::unique_ptr<CellTree> buildOmnimodelMap(const Scene& scene, std::string_view method,
+                                            ProjectionOptions options) {
+    const auto m = projectionMethodFromName(method);
+    if (!m)
+        throw std::invalid_argument("unknown omnimodel method '" + std::string(method) +
+                                    "' (expected one of collDetPoint, collDetBox, collDetBSD, "
+                                    "isotropicBSD, L-collDetBSD)");
+    options.method = *m;
+    return project(Omnimodel::fromScene(scene), options);
+}
+
+} // namespace orienteer::mapmakers

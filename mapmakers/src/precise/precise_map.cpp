@@ -1,0 +1,379 @@
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+
+#include "orienteer/kernel/evaluate.hpp"
+#include "orienteer/kernel/first_hit.hpp"
+#include "orienteer/kernel/point.hpp"
+#include "orienteer/kernel/serialize.hpp"
+#include "orienteer/kernel/tape.hpp"
+
+#include "query_tape.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace orienteer::mapmakers {
+
+namespace {
+
+std::string formatDouble(double v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+}
+
+} // namespace
+
+// Query state (thesis §3.2.10 pruning, used as a per-thread cache):
+//
+// The obstacle is evaluated through prunableForm (query_tape.hpp: the same values bit for bit,
+// in a form whose min/max nodes interval pruning can resolve). Each thread keeps a stack of
+// nested C-space boxes around its recent queries, each with the tape pruned to it
+// (PruneMode::Exact: values — so the contact tolerance too — are unchanged inside the box) from
+// the level above, and evaluates a query on the deepest level whose box contains it.
+//
+// Box sizes follow the queries' motion: per DOF the thread tracks the step size m (the last step,
+// or half the previous m if larger). Level k's half-width is range / (16 · 4^k) for a DOF that
+// moves and range / (16 · 4^6) for one that has not moved (a slider drag moves one DOF: the box is
+// long in that DOF only, and thin boxes prune well). A level is pruned around a query only when
+// every DOF's step m is at most a quarter of its half-width (the next queries are likely to land
+// inside, so pruning — some 30 evaluations of the parent tape — pays), and the box reaches
+// further ahead in DOFs that keep moving one way. Scattered (cold) queries never prune.
+struct PreciseMap::Evaluators {
+    std::vector<kernel::Dimension> dims;
+    kernel::Set prunable; ///< detail::prunableForm(obstacle)
+    kernel::Tape tape;    ///< of prunable
+    detail::QueryTape full;
+    detail::ShortCircuit cold; ///< classify without a cached level
+    bool useCold = false;      ///< when it runs less than half the tape on typical queries
+    std::vector<double> range; ///< hi − lo per DOF (level k half-width: range / (16 · 4^k))
+    std::uint64_t id = 0;
+};
+
+namespace {
+std::atomic<std::uint64_t> nextMapId{1};
+
+constexpr std::size_t kLevels = 6; // half-widths 1/64 … 1/65536 of each range
+
+struct Level {
+    std::vector<double> lo, hi;
+    kernel::Interval range; ///< of the potential over the box
+    kernel::Tape tape;
+    detail::QueryTape code;
+};
+
+struct ThreadCache {
+    std::uint64_t mapId = 0;
+    std::vector<Level> levels; ///< levels[1..depth] are valid, nested
+    std::size_t depth = 0;
+    std::vector<double> previous; ///< last query
+    std::vector<double> step;     ///< per DOF: recent step size m (see above)
+    std::vector<int> direction;   ///< per DOF: signed run of steps the same way
+    std::vector<int> still;       ///< per DOF: queries without change (up to 2)
+    std::vector<double> half;     ///< scratch: half-widths of a new level
+    std::vector<double> slots;
+    kernel::IntervalEvaluator interval;
+    kernel::BatchEvaluator batch;
+};
+thread_local ThreadCache cache;
+
+double nominalHalfWidth(double range, std::size_t level) {
+    return std::max(range / (16.0 * static_cast<double>(1u << (2 * level))), 1e-12);
+}
+} // namespace
+
+PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double tolerance,
+                       PreciseBuildInfo info)
+    : dofs_(std::move(dofs)), obstacle_(std::move(obstacle)), tolerance_(tolerance),
+      info_(std::move(info)), eval_(std::make_unique<Evaluators>()) {
+    for (const Dof& d : dofs_) {
+        eval_->dims.push_back(kernel::Dimension::named(d.fullName));
+        eval_->range.push_back(d.hi - d.lo);
+    }
+    // Maps built now contain no 0.5·(X ± |X|) terms (exactBoolean emits min/max with 0); only
+    // maps saved before need the rewrite, and only a tape with an abs clause can hold one.
+    eval_->tape = kernel::Tape::compile(obstacle_);
+    eval_->prunable = obstacle_;
+    const auto clauses = eval_->tape.clauses();
+    if (std::any_of(clauses.begin(), clauses.end(),
+                    [](const kernel::Tape::Clause& c) { return c.op == kernel::Op::Abs; })) {
+        eval_->prunable = detail::prunableForm(obstacle_);
+        eval_->tape = kernel::Tape::compile(eval_->prunable);
+    }
+    eval_->full = detail::QueryTape(eval_->tape, eval_->dims);
+    eval_->cold = detail::ShortCircuit(eval_->tape, eval_->dims, tolerance_);
+    if (eval_->cold.usable()) {
+        // Deterministic sample of the work it saves (clauses run, not time).
+        std::mt19937 rng(1);
+        std::vector<double> q(dofs_.size()), slots;
+        std::size_t work = 0, runs = 32;
+        for (std::size_t r = 0; r < runs; ++r) {
+            for (std::size_t i = 0; i < q.size(); ++i)
+                q[i] = std::uniform_real_distribution<double>(dofs_[i].lo, dofs_[i].hi)(rng);
+            std::size_t w = eval_->full.size();
+            if (eval_->cold.classify(q.data(), slots, &w) < 0) w = 2 * eval_->full.size();
+            work += w;
+        }
+        eval_->useCold = 2 * work < runs * eval_->full.size();
+    }
+    eval_->id = nextMapId++;
+}
+
+PreciseMap::~PreciseMap() = default;
+PreciseMap::PreciseMap(PreciseMap&&) noexcept = default;
+PreciseMap& PreciseMap::operator=(PreciseMap&&) noexcept = default;
+
+void PreciseMap::checkRange(std::span<const double> q) const {
+    if (q.size() != dofs_.size())
+        throw std::out_of_range("configuration has " + std::to_string(q.size()) +
+                                " values, the map has " + std::to_string(dofs_.size()) + " DOFs");
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (!(q[i] >= dofs_[i].lo && q[i] <= dofs_[i].hi))
+            throw std::out_of_range(dofs_[i].fullName + "=" + formatDouble(q[i]) +
+                                    " is outside its range [" + formatDouble(dofs_[i].lo) + ", " +
+                                    formatDouble(dofs_[i].hi) + "]");
+}
+
+Classification PreciseMap::fromPotential(double v) const {
+    if (std::abs(v) <= tolerance_) return Classification::Contact;
+    return v < 0 ? Classification::Prohibited : Classification::Safe;
+}
+
+namespace {
+// The deepest cached level containing q, after descending one level when the queries' motion
+// allows (see above); null when no pruned level holds q (use the full tape).
+const Level* cachedLevel(ThreadCache& c, std::span<const double> q, const std::vector<Dof>& dofs,
+                         const std::vector<kernel::Dimension>& dims,
+                         const std::vector<double>& range, const kernel::Tape& full,
+                         std::uint64_t mapId) {
+    const std::size_t n = q.size();
+    if (c.mapId != mapId || c.previous.size() != n) {
+        c.mapId = mapId;
+        c.depth = 0;
+        c.levels.assign(kLevels + 1, Level{});
+        c.previous.assign(q.begin(), q.end());
+        c.step.assign(n, 0.0);
+        c.direction.assign(n, 0);
+        c.still.assign(n, 0);
+        return nullptr;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const double delta = q[i] - c.previous[i];
+        c.step[i] = std::max(std::abs(delta), 0.5 * c.step[i]);
+        c.still[i] = delta == 0 ? std::min(c.still[i] + 1, 2) : 0;
+        // Signed count of consecutive steps the same way (a step of 0 changes nothing).
+        const int sign = delta > 0 ? 1 : delta < 0 ? -1 : 0;
+        int& run = c.direction[i];
+        if (sign != 0)
+            run = run != 0 && (run > 0) == (sign > 0) ? std::clamp(run + sign, -8, 8) : sign;
+    }
+    c.previous.assign(q.begin(), q.end());
+    auto inside = [&](const Level& l) {
+        for (std::size_t i = 0; i < n; ++i)
+            if (!(q[i] >= l.lo[i] && q[i] <= l.hi[i])) return false;
+        return true;
+    };
+    while (c.depth > 0 && !inside(c.levels[c.depth]))
+        --c.depth;
+    if (c.depth < kLevels) {
+        const std::size_t k = c.depth + 1;
+        const Level* parent = c.depth > 0 ? &c.levels[c.depth] : nullptr;
+        bool worth = true, smaller = parent == nullptr;
+        std::vector<double>& half = c.half;
+        half.resize(n);
+        for (std::size_t i = 0; worth && i < n; ++i) {
+            // A DOF unchanged over the last two queries counts as fixed.
+            const bool fixed = c.still[i] >= 2;
+            half[i] = nominalHalfWidth(range[i], fixed ? kLevels : k);
+            worth = fixed || c.step[i] <= 0.25 * half[i];
+            if (parent) smaller = smaller || 2 * half[i] < parent->hi[i] - parent->lo[i];
+        }
+        if (worth && smaller) {
+            Level& l = c.levels[k];
+            l.lo.resize(n);
+            l.hi.resize(n);
+            kernel::Box box;
+            for (std::size_t i = 0; i < n; ++i) {
+                // A DOF that made its last two steps one way gets 3/4 of its box ahead of q.
+                const int run = c.direction[i];
+                const int dir = run >= 2 ? 1 : run <= -2 ? -1 : 0;
+                const double centre = q[i] + 0.5 * half[i] * dir;
+                l.lo[i] = std::max(parent ? parent->lo[i] : dofs[i].lo, centre - half[i]);
+                l.hi[i] = std::min(parent ? parent->hi[i] : dofs[i].hi, centre + half[i]);
+                box.set(dims[i], kernel::Interval(l.lo[i], l.hi[i]));
+            }
+            auto [r, t] = c.interval.evalAndPrune(parent ? parent->tape : full, box,
+                                                  kernel::PruneMode::Exact);
+            l.range = r;
+            l.tape = std::move(t);
+            l.code = detail::QueryTape(l.tape, dims);
+            c.depth = k;
+        }
+    }
+    return c.depth > 0 ? &c.levels[c.depth] : nullptr;
+}
+} // namespace
+
+double PreciseMap::potential(std::span<const double> q) const {
+    checkRange(q);
+    ThreadCache& c = cache;
+    const Level* l = cachedLevel(c, q, dofs_, eval_->dims, eval_->range, eval_->tape, eval_->id);
+    return (l ? l->code : eval_->full).eval(q.data(), c.slots);
+}
+
+Classification PreciseMap::classify(std::span<const double> q) const {
+    checkRange(q);
+    ThreadCache& c = cache;
+    const Level* l = cachedLevel(c, q, dofs_, eval_->dims, eval_->range, eval_->tape, eval_->id);
+    // A box whose whole range is beyond the tolerance has one answer everywhere (the range
+    // encloses every point value, rounding included).
+    if (l && !l->range.isEmpty()) {
+        if (l->range.lo() > tolerance_) return Classification::Safe;
+        if (l->range.hi() < -tolerance_) return Classification::Prohibited;
+    }
+    if (!l && eval_->useCold) {
+        // Cold: evaluate the terms until the min/max skeleton decides (query_tape.hpp).
+        const int k = eval_->cold.classify(q.data(), c.slots);
+        if (k >= 0)
+            return k == 0   ? Classification::Prohibited
+                   : k == 1 ? Classification::Contact
+                            : Classification::Safe;
+    }
+    return fromPotential((l ? l->code : eval_->full).eval(q.data(), c.slots));
+}
+
+void PreciseMap::classifyBatch(std::span<const double> configs,
+                               std::span<Classification> out) const {
+    const std::size_t n = dofs_.size();
+    if (configs.size() != out.size() * n)
+        throw std::invalid_argument("classifyBatch: configs must hold out.size() configurations");
+    for (std::size_t i = 0; i < out.size(); ++i)
+        checkRange(configs.subspan(i * n, n));
+    // Structure of arrays: one column per DOF, indexed by Dimension::index().
+    std::uint32_t maxIndex = 0;
+    for (auto d : eval_->dims)
+        maxIndex = std::max(maxIndex, d.index());
+    const std::size_t block = 4096;
+    std::vector<std::vector<double>> columns(n, std::vector<double>(block));
+    std::vector<const double*> coords(maxIndex + 1, nullptr);
+    for (std::size_t k = 0; k < n; ++k)
+        coords[eval_->dims[k].index()] = columns[k].data();
+    std::vector<double> values(block);
+    for (std::size_t start = 0; start < out.size(); start += block) {
+        const std::size_t count = std::min(block, out.size() - start);
+        for (std::size_t i = 0; i < count; ++i)
+            for (std::size_t k = 0; k < n; ++k)
+                columns[k][i] = configs[(start + i) * n + k];
+        cache.batch.eval(eval_->tape, coords, count, values.data());
+        for (std::size_t i = 0; i < count; ++i)
+            out[start + i] = fromPotential(values[i]);
+    }
+}
+
+TraceResult PreciseMap::trace(std::span<const double> from, std::span<const double> to) const {
+    checkRange(from);
+    checkRange(to);
+    kernel::Point a, b;
+    double length2 = 0;
+    for (std::size_t i = 0; i < from.size(); ++i) {
+        a.set(eval_->dims[i], from[i]);
+        b.set(eval_->dims[i], to[i]);
+        length2 += (to[i] - from[i]) * (to[i] - from[i]);
+    }
+    kernel::FirstHitOptions o;
+    // Exact to the map's tolerance in C-space distance along the segment.
+    o.tolerance = length2 > 0 ? std::max(tolerance_ / std::sqrt(length2), 1e-15) : 1.0;
+    o.surfaceTolerance = tolerance_;
+    const auto hit = kernel::firstHit(eval_->prunable, a, b, o);
+    if (!hit) return {1.0, Classification::Safe};
+    TraceResult r;
+    r.t = std::min(1.0, hit->t);
+    r.classification = hit->membership == kernel::Membership::Solid ? Classification::Prohibited
+                                                                    : Classification::Contact;
+    return r;
+}
+
+void PreciseMap::save(const std::string& path, const std::string& sceneHash) const {
+    MapFileHeader h;
+    h.sceneHash = sceneHash;
+    h.method = method();
+    h.dofs = dofs_;
+    h.parameters = {{"tolerance", formatDouble(tolerance_)},
+                    {"build-seconds", formatDouble(info_.buildSeconds)},
+                    {"piece-pairs", std::to_string(info_.piecePairs)},
+                    {"piece-pairs-culled", std::to_string(info_.piecePairsCulled)},
+                    {"type-a-terms", std::to_string(info_.counts.typeA)},
+                    {"type-b-terms", std::to_string(info_.counts.typeB)},
+                    {"type-c-axes", std::to_string(info_.counts.typeC)},
+                    {"parallel-edge-pairs-dropped", std::to_string(info_.counts.parallelDropped)}};
+    std::ostringstream payload;
+    kernel::writeSet(payload, obstacle_);
+    writeMapFile(path, h, payload.str());
+}
+
+PreciseMap PreciseMap::load(const std::string& path,
+                            const std::optional<std::string>& expectedSceneHash) {
+    return fromContents(readMapFile(path, expectedSceneHash), path);
+}
+
+PreciseMap PreciseMap::fromContents(const MapFileContents& c, const std::string& path) {
+    if (c.header.method != "analytic")
+        throw MapFileError(path + ": a map of method '" + c.header.method + "', not analytic");
+    auto number = [&](const std::string& key, double fallback) {
+        const auto v = c.header.parameter(key);
+        if (!v) return fallback;
+        try {
+            return std::stod(*v);
+        } catch (const std::exception&) {
+            throw MapFileError(path + ": parameter " + key + " is not a number: '" + *v + "'");
+        }
+    };
+    const double tolerance = number("tolerance", -1);
+    if (!(tolerance >= 0)) throw MapFileError(path + ": analytic map without a valid tolerance");
+    PreciseBuildInfo info;
+    info.buildSeconds = number("build-seconds", 0);
+    info.piecePairs = static_cast<std::size_t>(number("piece-pairs", 0));
+    info.piecePairsCulled = static_cast<std::size_t>(number("piece-pairs-culled", 0));
+    std::istringstream in(c.payload);
+    kernel::Set set;
+    try {
+        set = kernel::readSet(in);
+    } catch (const kernel::FormatError& e) {
+        throw MapFileError(path + ": corrupt map payload: " + e.what());
+    }
+    for (auto d : set.dimensions()) {
+        const std::string name = d.name();
+        bool known = false;
+        for (const Dof& dof : c.header.dofs)
+            known = known || dof.fullName == name;
+        if (!known)
+            throw MapFileError(path + ": corrupt map: the obstacle uses dimension '" + name +
+                               "', which is not one of the map's DOFs");
+    }
+    return PreciseMap(c.header.dofs, set, tolerance, info);
+}
+
+MapStats PreciseMap::stats() const {
+    MapStats s;
+    s.entries["method"] = method();
+    s.entries["dimension"] = std::to_string(dofs_.size());
+    std::string names;
+    for (const Dof& d : dofs_)
+        names += (names.empty() ? "" : " ") + d.fullName + "[" + formatDouble(d.lo) + "," +
+                 formatDouble(d.hi) + "]";
+    s.entries["dofs"] = names;
+    s.entries["nodes"] = std::to_string(obstacle_.nodeCount());
+    s.entries["flats"] = std::to_string(obstacle_.flatCount());
+    s.entries["tolerance"] = formatDouble(tolerance_);
+    s.entries["tape clauses"] = std::to_string(eval_->tape.size());
+    if (info_.buildSeconds > 0) s.entries["build time"] = formatDouble(info_.buildSeconds) + " s";
+    if (info_.piecePairs > 0)
+        s.entries["piece pairs"] = std::to_string(info_.piecePairs) + " (" +
+                                   std::to_string(info_.piecePairsCulled) + " culled)";
+    return s;
+}
+
+} // namespace orienteer::mapmakers

@@ -1,0 +1,158 @@
+// PreciseMap::build: the construction of thesis ch. 6 (one nomad) — and ch. 7/8 (several nomads,
+// manipulators) — as a union over convex piece pairs of contact-constraint obstacles.
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
+#include "orienteer/mapmakers/scene/pose.hpp"
+#include "orienteer/mapmakers/scene/pose_chain.hpp"
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <memory>
+
+namespace orienteer::mapmakers {
+
+namespace {
+
+const char* kCurvedMethods = "collDetBox, collDetBSD, isotropicBSD, L-collDetBSD or collDetPoint";
+
+void refuseCurved(const Shape& shape, const std::string& what) {
+    if (!shape.isCurved()) return;
+    throw PreciseMapError(what +
+                          " has a curved shape (ball): the analytic mapmaker maps polytopes "
+                          "only; map this scene with " +
+                          kCurvedMethods);
+}
+
+// Radius about the body origin of a nomad piece (orientation independent).
+double radius(const ConvexPiece& p) {
+    double r = 0;
+    for (const auto& v : p.vertices)
+        r = std::max(r, v.norm());
+    return r;
+}
+
+Eigen::AlignedBox3d bounds(const ConvexPiece& p) {
+    Eigen::AlignedBox3d b;
+    for (const auto& v : p.vertices)
+        b.extend(v);
+    return b;
+}
+
+} // namespace
+
+namespace {
+
+// One moving body of the scene: its world pose chain and convex pieces with the boxes they can
+// reach over the DOF ranges.
+struct MovingBody {
+    std::string name;
+    PoseChain chain;
+    std::vector<ConvexPiece> pieces;
+    std::vector<Eigen::AlignedBox3d> reach;
+};
+
+std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance) {
+    std::vector<MovingBody> out;
+    std::vector<std::vector<Dof>> armDofs(scene.manipulators.size());
+    for (std::size_t i = 0; i < scene.dofs.size(); ++i)
+        if (scene.dofRefs[i].owner == DofRef::Owner::Manipulator)
+            armDofs[scene.dofRefs[i].body].push_back(scene.dofs[i]);
+    for (const MovingRef& ref : scene.movingBodies()) {
+        MovingBody b;
+        b.name = scene.movingName(ref);
+        refuseCurved(scene.movingShape(ref),
+                     (ref.owner == MovingRef::Owner::Nomad ? "nomad '" : "link '") + b.name + "'");
+        b.chain = ref.owner == MovingRef::Owner::Nomad
+                      ? PoseChain::nomad(scene.nomads[ref.body].dofs)
+                      : PoseChain::link(scene.manipulators[ref.body], armDofs[ref.body], ref.link);
+        b.pieces = movingPieces(scene, ref);
+        const auto [tLo, tHi] = b.chain.translationBounds();
+        for (const ConvexPiece& p : b.pieces) {
+            const double r = radius(p) + 2 * tolerance;
+            Eigen::AlignedBox3d reach(tLo - Eigen::Vector3d::Constant(r),
+                                      tHi + Eigen::Vector3d::Constant(r));
+            if (scene.dims == 2) {
+                reach.min().z() = -1;
+                reach.max().z() = 1;
+            }
+            b.reach.push_back(reach);
+        }
+        out.push_back(std::move(b));
+    }
+    return out;
+}
+
+} // namespace
+
+PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    if (scene.nomads.empty() && scene.manipulators.empty())
+        throw PreciseMapError("scene '" + scene.name +
+                              "' has no nomad and no manipulator: there is nothing to map");
+    for (const Body& b : scene.obstacles)
+        refuseCurved(b.shape, "obstacle '" + b.name + "'");
+    const double tolerance = options.tolerance > 0 ? options.tolerance : 1e-9 * scene.size();
+    const std::vector<MovingBody> bodies = movingBodies(scene, tolerance);
+
+    PreciseBuildInfo info;
+    for (const MovingBody& b : bodies)
+        info.nomadPieces += b.pieces.size();
+    std::vector<std::vector<ConvexPiece>> obstacles;
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+        obstacles.push_back(obstaclePieces(scene, i));
+        info.obstaclePieces += obstacles.back().size();
+    }
+
+    // SPEC §1's pairs: body–obstacle with the obstacle fixed in the world (ch. 6); body–body with
+    // body b fixed and body a moving relative to it (ch. 7 nomads, ch. 8 links): the product
+    // space's obstacle is the union over all of them.
+    const auto collisionList = collisionPairs(scene);
+    std::vector<kernel::Set> pairs;
+    std::vector<std::unique_ptr<PairObstacleBuilder>> worldBuilders(bodies.size());
+    std::size_t done = 0;
+    for (const CollisionPair& cp : collisionList) {
+        const MovingBody& a = bodies[cp.a];
+        if (cp.bIsObstacle) {
+            // One algebra per body against the world, shared by every obstacle piece.
+            auto& slot = worldBuilders[cp.a];
+            if (!slot)
+                slot = std::make_unique<PairObstacleBuilder>(RelativeMotion{scene.dims, a.chain},
+                                                             options.contact);
+            const PairObstacleBuilder& builder = *slot;
+            for (const ConvexPiece& op : obstacles[cp.b]) {
+                const Eigen::AlignedBox3d ob = bounds(op);
+                for (std::size_t k = 0; k < a.pieces.size(); ++k) {
+                    if (!a.reach[k].intersects(ob)) {
+                        ++info.piecePairsCulled;
+                        continue;
+                    }
+                    pairs.push_back(builder.obstacle(op, a.pieces[k], &info.counts));
+                    ++info.piecePairs;
+                }
+            }
+        } else {
+            const MovingBody& b = bodies[cp.b];
+            const PairObstacleBuilder builder(
+                RelativeMotion{scene.dims, PoseChain::relative(b.chain, a.chain)}, options.contact);
+            ++info.bodyPairs;
+            for (std::size_t k = 0; k < a.pieces.size(); ++k)
+                for (std::size_t l = 0; l < b.pieces.size(); ++l) {
+                    if (!a.reach[k].intersects(b.reach[l])) {
+                        ++info.piecePairsCulled;
+                        continue;
+                    }
+                    pairs.push_back(builder.obstacle(b.pieces[l], a.pieces[k], &info.counts));
+                    ++info.piecePairs;
+                }
+        }
+        ++done;
+        if (options.progress) options.progress(done, collisionList.size());
+    }
+    info.buildSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return PreciseMap(scene.dofs, exactUnion(pairs), tolerance, info);
+}
+
+} // namespace orienteer::mapmakers

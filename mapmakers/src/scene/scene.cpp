@@ -1,0 +1,51 @@
+#include "orienteer/mapmakers/scene/scene.hpp"
+
+#include "orienteer/mapmakers/scene/configuration.hpp"
+
+namespace orienteer::mapmakers {
+
+std::size_t Scene::dofIndex(const std::string& name) const {
+    for (std::size_t i = 0; i < dofs.size(); ++i)
+        if (dofs[i].fullName == name) return i;
+    std::vector<std::size_t> bare;
+    for (std::size_t i = 0; i < dofs.size(); ++i)
+        if (dofs[i].name == name) bare.push_back(i);
+    if (bare.size() == 1) return bare.front();
+    if (bare.empty()) {
+        std::string known;
+        for (const auto& d : dofs)
+            known += (known.empty() ? "" : ", ") + d.fullName;
+        throw ConfigError("unknown DOF '" + name + "' (this scene has: " + known + ")");
+    }
+    std::string which;
+    for (std::size_t i : bare)
+        which += (which.empty() ? "" : " or ") + dofs[i].fullName;
+    throw ConfigError("ambiguous DOF name '" + name + "' (did you mean " + which + "?)");
+}
+
+std::vector<MovingRef> Scene::movingBodies() const {
+    std::vector<MovingRef> out;
+    for (std::size_t i = 0; i < nomads.size(); ++i)
+        out.push_back({MovingRef::Owner::Nomad, i, 0});
+    for (std::size_t i = 0; i < manipulators.size(); ++i)
+        for (std::size_t k = 0; k < manipulators[i].links.size(); ++k)
+            out.push_back({MovingRef::Owner::Manipulator, i, k});
+    return out;
+}
+
+std::string Scene::movingName(const MovingRef& ref) const {
+    if (ref.owner == MovingRef::Owner::Nomad) return nomads.at(ref.body).name;
+    const auto& m = manipulators.at(ref.body);
+    return m.name + "." + m.links.at(ref.link).name;
+}
+
+const Shape& Scene::movingShape(const MovingRef& ref) const {
+    if (ref.owner == MovingRef::Owner::Nomad) return nomads.at(ref.body).shape;
+    return manipulators.at(ref.body).links.at(ref.link).shape;
+}
+
+double Scene::size() const {
+    return (boxHi - boxLo).head(dims).maxCoeff();
+}
+
+} // namespace orienteer::mapmakers

@@ -1,0 +1,564 @@
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+
+#include "orienteer/mapmakers/scene/configuration.hpp"
+#include "orienteer/mapmakers/scene/geometry_2d.hpp"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace orienteer::mapmakers {
+
+namespace {
+
+using nlohmann::json;
+
+std::string describe(const json& j) {
+    std::string s = j.dump();
+    if (s.size() > 40) s = s.substr(0, 37) + "...";
+    return s;
+}
+
+constexpr long kMaxShapeDepth = 100;
+
+class Loader {
+  public:
+    explicit Loader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+        throw SceneError(file_ + ": " + (path.empty() ? std::string("(top level)") : path) + ": " +
+                         what);
+    }
+
+    // --- primitives -------------------------------------------------------------------------
+    void keys(const json& obj, const std::string& path, std::initializer_list<const char*> allowed,
+              std::initializer_list<const char*> required) const {
+        if (!obj.is_object()) fail(path, "expected an object, got " + describe(obj));
+        for (const auto& [key, value] : obj.items()) {
+            bool ok = false;
+            for (const char* a : allowed)
+                ok = ok || key == a;
+            if (!ok) {
+                std::string list;
+                for (const char* a : allowed)
+                    list += std::string(list.empty() ? "" : ", ") + a;
+                fail(join(path, key), "unknown key '" + key + "' (expected one of: " + list + ")");
+            }
+        }
+        for (const char* r : required)
+            if (!obj.contains(r)) fail(path, std::string("missing required key '") + r + "'");
+    }
+
+    static std::string join(const std::string& path, const std::string& key) {
+        return path.empty() ? key : path + "." + key;
+    }
+    static std::string index(const std::string& path, std::size_t i) {
+        return path + "[" + std::to_string(i) + "]";
+    }
+
+    double number(const json& j, const std::string& path) const {
+        if (!j.is_number()) fail(path, "expected a number, got " + describe(j));
+        const double v = j.get<double>();
+        if (!std::isfinite(v)) fail(path, "expected a finite number");
+        return v;
+    }
+
+    std::string name(const json& j, const std::string& path) const {
+        if (!j.is_string()) fail(path, "expected a name (string), got " + describe(j));
+        const std::string s = j.get<std::string>();
+        if (s.empty()) fail(path, "expected a non-empty name");
+        for (char c : s)
+            if (c == '.' || c == ',' || c == '=' || c == '"' ||
+                std::isspace(static_cast<unsigned char>(c)) || static_cast<unsigned char>(c) < 32)
+                fail(path, "name '" + s + "' may not contain '.', ',', '=', quotes or spaces");
+        return s;
+    }
+
+    const json& array(const json& j, const std::string& path, const std::string& what) const {
+        if (!j.is_array()) fail(path, "expected " + what + ", got " + describe(j));
+        return j;
+    }
+
+    Eigen::Vector3d vec(const json& j, const std::string& path, int dims) const {
+        const std::string what = "a list of " + std::to_string(dims) + " coordinates";
+        array(j, path, what);
+        if (static_cast<int>(j.size()) != dims)
+            fail(path, "expected " + what + ", got " + std::to_string(j.size()));
+        Eigen::Vector3d v = Eigen::Vector3d::Zero();
+        for (int k = 0; k < dims; ++k)
+            v[k] = number(j[k], index(path, k));
+        return v;
+    }
+
+    std::pair<double, double> range(const json& j, const std::string& path) const {
+        array(j, path, "[lo, hi]");
+        if (j.size() != 2) fail(path, "expected [lo, hi] (2 numbers), got " + describe(j));
+        const double lo = number(j[0], index(path, 0)), hi = number(j[1], index(path, 1));
+        if (!(lo < hi)) fail(path, "expected [lo, hi] with lo < hi, got " + describe(j));
+        return {lo, hi};
+    }
+
+    Axis axis(const json& j, const std::string& path, int dims) const {
+        if (j == "x") return Axis::X;
+        if (j == "y") return Axis::Y;
+        if (j == "z" && dims == 3) return Axis::Z;
+        if (j == "z") fail(path, "axis 'z' does not exist in a 2-D workspace (expected x or y)");
+        fail(path, std::string("expected an axis ") +
+                       (dims == 3 ? "\"x\", \"y\" or \"z\"" : "\"x\" or \"y\"") + ", got " +
+                       describe(j));
+    }
+
+    Axis rotationAxis(const json& j, const std::string& path, int dims) const {
+        if (dims == 2) {
+            if (j == "z") return Axis::Z;
+            fail(path, "a 2-D workspace rotates about z only, got " + describe(j));
+        }
+        return axis(j, path, 3);
+    }
+
+    // --- shapes -----------------------------------------------------------------------------
+    Shape shape(const json& j, const std::string& path, int dims) const {
+        // Every later stage recurses over the tree; a bound keeps hostile files from exhausting
+        // the stack.
+        if (std::count(path.begin(), path.end(), '.') > kMaxShapeDepth)
+            fail(path,
+                 "shape nested too deeply (at most " + std::to_string(kMaxShapeDepth) + " levels)");
+        if (!j.is_object() || j.size() != 1)
+            fail(path, "expected a shape: an object with exactly one of hull, box, polygon, "
+                       "halfspace, ball, union, intersection, difference, transform; got " +
+                           describe(j));
+        // j.begin() (not a structured binding of items().begin(), whose proxy is a temporary).
+        const std::string key = j.begin().key();
+        const json& value = j.begin().value();
+        const std::string p = join(path, key);
+        Shape s;
+        if (key == "hull") {
+            s.kind = Shape::Kind::Hull;
+            s.points = points(value, p, dims, dims + 1);
+            checkSpanning(s.points, p, dims);
+        } else if (key == "box") {
+            s.kind = Shape::Kind::Box;
+            array(value, p, "one [lo, hi] per axis");
+            if (static_cast<int>(value.size()) != dims)
+                fail(p, "expected " + std::to_string(dims) +
+                            " intervals [lo, hi] (one per axis), got " +
+                            std::to_string(value.size()));
+            for (int k = 0; k < dims; ++k) {
+                const std::string pk = index(p, k);
+                array(value[k], pk, "[lo, hi]");
+                if (value[k].size() != 2) fail(pk, "expected [lo, hi], got " + describe(value[k]));
+                s.lo[k] = number(value[k][0], index(pk, 0));
+                s.hi[k] = number(value[k][1], index(pk, 1));
+                if (s.lo[k] == s.hi[k]) fail(pk, "empty box: lo = hi (expected lo < hi)");
+                if (s.lo[k] > s.hi[k]) fail(pk, "inverted box: lo > hi (expected lo < hi)");
+            }
+        } else if (key == "polygon") {
+            s.kind = Shape::Kind::Polygon;
+            if (dims != 2)
+                fail(p, "polygon is a 2-D shape; use hull or a union in a 3-D workspace");
+            s.points = points(value, p, dims, 3);
+            if (const std::string why = simplePolygonProblem(s.points); !why.empty()) fail(p, why);
+        } else if (key == "halfspace") {
+            s.kind = Shape::Kind::Halfspace;
+            keys(value, p, {"normal", "offset"}, {"normal", "offset"});
+            const Eigen::Vector3d n = vec(value["normal"], join(p, "normal"), dims);
+            const double d = number(value["offset"], join(p, "offset"));
+            const double len = n.norm();
+            if (!(len > 0) || !std::isfinite(len))
+                fail(join(p, "normal"), "expected a non-zero normal");
+            s.normal = n / len;
+            s.offset = d / len;
+        } else if (key == "ball") {
+            s.kind = Shape::Kind::Ball;
+            keys(value, p, {"center", "radius"}, {"center", "radius"});
+            s.center = vec(value["center"], join(p, "center"), dims);
+            s.radius = number(value["radius"], join(p, "radius"));
+            if (!(s.radius > 0))
+                fail(join(p, "radius"),
+                     "expected a positive radius, got " + describe(value["radius"]));
+        } else if (key == "union" || key == "intersection") {
+            s.kind = key == "union" ? Shape::Kind::Union : Shape::Kind::Intersection;
+            array(value, p, "a non-empty list of shapes");
+            if (value.empty()) fail(p, "expected a non-empty list of shapes");
+            for (std::size_t i = 0; i < value.size(); ++i)
+                s.children.push_back(shape(value[i], index(p, i), dims));
+        } else if (key == "difference") {
+            s.kind = Shape::Kind::Difference;
+            array(value, p, "[a, b] (two shapes: a minus b)");
+            if (value.size() != 2)
+                fail(p, "expected [a, b] (two shapes: a minus b), got " +
+                            std::to_string(value.size()) + " shapes");
+            for (std::size_t i = 0; i < 2; ++i)
+                s.children.push_back(shape(value[i], index(p, i), dims));
+        } else if (key == "transform") {
+            s.kind = Shape::Kind::Transform;
+            keys(value, p, {"translate", "rotate", "shape"}, {"shape"});
+            if (value.contains("translate"))
+                s.translate = vec(value["translate"], join(p, "translate"), dims);
+            if (value.contains("rotate")) {
+                const std::string pr = join(p, "rotate");
+                array(value["rotate"], pr, "a list of {\"axis\", \"angle\"}");
+                for (std::size_t i = 0; i < value["rotate"].size(); ++i) {
+                    const std::string pi = index(pr, i);
+                    const json& r = value["rotate"][i];
+                    keys(r, pi, {"axis", "angle"}, {"axis", "angle"});
+                    s.rotate.push_back({rotationAxis(r["axis"], join(pi, "axis"), dims),
+                                        number(r["angle"], join(pi, "angle"))});
+                }
+            }
+            s.children.push_back(shape(value["shape"], join(p, "shape"), dims));
+        } else {
+            fail(p, "unknown shape kind '" + key +
+                        "' (expected hull, box, polygon, halfspace, ball, "
+                        "union, intersection, difference or transform)");
+        }
+        return s;
+    }
+
+    std::vector<Eigen::Vector3d> points(const json& j, const std::string& path, int dims,
+                                        std::size_t minCount) const {
+        array(j, path, "a list of points");
+        if (j.size() < minCount)
+            fail(path, "expected at least " + std::to_string(minCount) + " points, got " +
+                           std::to_string(j.size()));
+        std::vector<Eigen::Vector3d> pts;
+        for (std::size_t i = 0; i < j.size(); ++i)
+            pts.push_back(vec(j[i], index(path, i), dims));
+        return pts;
+    }
+
+    void checkSpanning(const std::vector<Eigen::Vector3d>& pts, const std::string& path,
+                       int dims) const {
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (const auto& q : pts)
+            mean += q;
+        mean /= static_cast<double>(pts.size());
+        Eigen::MatrixXd m(pts.size(), dims);
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            m.row(i) = (pts[i] - mean).head(dims).transpose();
+        const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+        if (!(sv[0] > 0) || sv[dims - 1] <= 1e-9 * sv[0])
+            fail(
+                path,
+                dims == 2
+                    ? "degenerate hull: the points are collinear (expected points spanning an area)"
+                    : "degenerate hull: the points are coplanar (expected points spanning a "
+                      "volume)");
+    }
+
+    // --- bodies -----------------------------------------------------------------------------
+    void checkUnique(const std::string& n, const std::string& path) {
+        if (!bodyNames_.insert(n).second) fail(path, "duplicate body name '" + n + "'");
+    }
+
+    Dof dof(const json& j, const std::string& path, int dims, const std::string& body) const {
+        keys(j, path, {"name", "type", "axis", "range"}, {"name", "type", "axis", "range"});
+        Dof d;
+        d.name = name(j["name"], join(path, "name"));
+        d.fullName = body + "." + d.name;
+        const json& type = j["type"];
+        if (type == "translate") {
+            d.type = DofType::Translate;
+            d.axis = axis(j["axis"], join(path, "axis"), dims);
+        } else if (type == "rotate") {
+            d.type = DofType::Rotate;
+            d.axis = rotationAxis(j["axis"], join(path, "axis"), dims);
+        } else {
+            fail(join(path, "type"), "expected \"translate\" or \"rotate\", got " + describe(type));
+        }
+        std::tie(d.lo, d.hi) = range(j["range"], join(path, "range"));
+        return d;
+    }
+
+    std::vector<double> initial(const json* j, const std::string& path,
+                                const std::vector<Dof>& dofs) const {
+        std::vector<double> values;
+        for (const auto& d : dofs)
+            values.push_back(std::clamp(0.0, d.lo, d.hi));
+        if (!j) return values;
+        if (!j->is_object())
+            fail(path, "expected an object of DOF name → value, got " + describe(*j));
+        for (const auto& item : j->items()) {
+            const std::string key = item.key();
+            const json& value = item.value();
+            const std::string pk = join(path, key);
+            auto it =
+                std::find_if(dofs.begin(), dofs.end(), [&](const Dof& d) { return d.name == key; });
+            if (it == dofs.end()) fail(pk, "unknown DOF '" + key + "' in initial");
+            const double v = number(value, pk);
+            if (!it->contains(v))
+                fail(pk, "initial value " + describe(value) + " outside the range [" + fmt(it->lo) +
+                             ", " + fmt(it->hi) + "]");
+            values[static_cast<std::size_t>(it - dofs.begin())] = v;
+        }
+        return values;
+    }
+
+    static std::string fmt(double v) {
+        std::ostringstream s;
+        s << v;
+        return s.str();
+    }
+
+    void checkBounded(const Shape& s, const std::string& path, int dims) const {
+        if (!s.isBounded(dims))
+            fail(path, "unbounded moving body: a halfspace not bounded by an intersection "
+                       "(moving bodies must be bounded)");
+    }
+
+    Scene scene(const json& root) {
+        keys(
+            root, "",
+            {"name", "description", "workspace", "obstacles", "nomads", "manipulators", "mapmaker"},
+            {"workspace"});
+        Scene sc;
+        if (root.contains("name")) {
+            if (!root["name"].is_string() || root["name"].get<std::string>().empty())
+                fail("name", "expected a non-empty string, got " + describe(root["name"]));
+            sc.name = root["name"].get<std::string>();
+        }
+        if (root.contains("description") && !root["description"].is_string())
+            fail("description", "expected a string");
+
+        const json& ws = root["workspace"];
+        keys(ws, "workspace", {"dims", "box"}, {"dims", "box"});
+        if (!ws["dims"].is_number_integer() || (ws["dims"] != 2 && ws["dims"] != 3))
+            fail("workspace.dims", "expected 2 or 3, got " + describe(ws["dims"]));
+        const int dims = sc.dims = ws["dims"].get<int>();
+        array(ws["box"], "workspace.box", "one [lo, hi] per axis");
+        if (static_cast<int>(ws["box"].size()) != dims)
+            fail("workspace.box", "expected " + std::to_string(dims) +
+                                      " intervals [lo, hi] (one per axis), got " +
+                                      std::to_string(ws["box"].size()));
+        for (int k = 0; k < dims; ++k)
+            std::tie(sc.boxLo[k], sc.boxHi[k]) = range(ws["box"][k], index("workspace.box", k));
+
+        if (root.contains("obstacles")) {
+            array(root["obstacles"], "obstacles", "a list of obstacles");
+            for (std::size_t i = 0; i < root["obstacles"].size(); ++i) {
+                const std::string p = index("obstacles", i);
+                const json& o = root["obstacles"][i];
+                keys(o, p, {"name", "shape"}, {"name", "shape"});
+                Body b{name(o["name"], join(p, "name")), shape(o["shape"], join(p, "shape"), dims)};
+                checkUnique(b.name, join(p, "name"));
+                sc.obstacles.push_back(std::move(b));
+            }
+        }
+        if (root.contains("nomads")) {
+            array(root["nomads"], "nomads", "a list of nomads");
+            for (std::size_t i = 0; i < root["nomads"].size(); ++i) {
+                const std::string p = index("nomads", i);
+                const json& o = root["nomads"][i];
+                keys(o, p, {"name", "shape", "dofs", "initial"}, {"name", "shape", "dofs"});
+                Nomad n;
+                n.name = name(o["name"], join(p, "name"));
+                checkUnique(n.name, join(p, "name"));
+                n.shape = shape(o["shape"], join(p, "shape"), dims);
+                checkBounded(n.shape, join(p, "shape"), dims);
+                array(o["dofs"], join(p, "dofs"), "a list of DOFs");
+                for (std::size_t k = 0; k < o["dofs"].size(); ++k) {
+                    const std::string pk = index(join(p, "dofs"), k);
+                    Dof d = dof(o["dofs"][k], pk, dims, n.name);
+                    for (const auto& e : n.dofs)
+                        if (e.name == d.name)
+                            fail(join(pk, "name"), "duplicate DOF name '" + d.name + "'");
+                    n.dofs.push_back(std::move(d));
+                }
+                n.initial = initial(o.contains("initial") ? &o["initial"] : nullptr,
+                                    join(p, "initial"), n.dofs);
+                sc.nomads.push_back(std::move(n));
+            }
+        }
+        if (root.contains("manipulators")) {
+            array(root["manipulators"], "manipulators", "a list of manipulators");
+            for (std::size_t i = 0; i < root["manipulators"].size(); ++i) {
+                const std::string p = index("manipulators", i);
+                const json& o = root["manipulators"][i];
+                keys(o, p, {"name", "base", "links", "self_collision", "initial"},
+                     {"name", "links"});
+                Manipulator m;
+                m.name = name(o["name"], join(p, "name"));
+                checkUnique(m.name, join(p, "name"));
+                if (o.contains("base")) m.base = vec(o["base"], join(p, "base"), dims);
+                if (o.contains("self_collision")) {
+                    const json& sc2 = o["self_collision"];
+                    if (sc2 == "all")
+                        m.selfCollision = SelfCollision::All;
+                    else if (sc2 == "non_adjacent")
+                        m.selfCollision = SelfCollision::NonAdjacent;
+                    else if (sc2 == "none")
+                        m.selfCollision = SelfCollision::None;
+                    else
+                        fail(join(p, "self_collision"),
+                             "expected \"all\", \"non_adjacent\" or \"none\", got " +
+                                 describe(sc2));
+                }
+                const std::string pl = join(p, "links");
+                array(o["links"], pl, "a non-empty list of links");
+                if (o["links"].empty()) fail(pl, "expected a non-empty list of links");
+                std::vector<Dof> linkDofs;
+                for (std::size_t k = 0; k < o["links"].size(); ++k) {
+                    const std::string pk = index(pl, k);
+                    const json& l = o["links"][k];
+                    keys(l, pk, {"name", "shape", "next", "joint"}, {"name", "shape", "joint"});
+                    Link link;
+                    link.name = name(l["name"], join(pk, "name"));
+                    for (const auto& e : m.links)
+                        if (e.name == link.name)
+                            fail(join(pk, "name"), "duplicate link name '" + link.name + "'");
+                    link.shape = shape(l["shape"], join(pk, "shape"), dims);
+                    checkBounded(link.shape, join(pk, "shape"), dims);
+                    if (l.contains("next")) link.next = vec(l["next"], join(pk, "next"), dims);
+                    const std::string pj = join(pk, "joint");
+                    const json& jt = l["joint"];
+                    keys(jt, pj, {"type", "axis", "range"}, {"type", "axis", "range"});
+                    if (jt["type"] == "revolute") {
+                        link.joint.type = JointType::Revolute;
+                        link.joint.axis = rotationAxis(jt["axis"], join(pj, "axis"), dims);
+                    } else if (jt["type"] == "prismatic") {
+                        link.joint.type = JointType::Prismatic;
+                        link.joint.axis = axis(jt["axis"], join(pj, "axis"), dims);
+                    } else {
+                        fail(join(pj, "type"),
+                             "expected \"revolute\" or \"prismatic\", got " + describe(jt["type"]));
+                    }
+                    std::tie(link.joint.lo, link.joint.hi) = range(jt["range"], join(pj, "range"));
+                    Dof d;
+                    d.name = link.name;
+                    d.fullName = m.name + "." + link.name;
+                    d.type = link.joint.type == JointType::Revolute ? DofType::Rotate
+                                                                    : DofType::Translate;
+                    d.axis = link.joint.axis;
+                    d.lo = link.joint.lo;
+                    d.hi = link.joint.hi;
+                    linkDofs.push_back(d);
+                    m.links.push_back(std::move(link));
+                }
+                m.initial = initial(o.contains("initial") ? &o["initial"] : nullptr,
+                                    join(p, "initial"), linkDofs);
+                sc.manipulators.push_back(std::move(m));
+            }
+        }
+        if (root.contains("mapmaker")) {
+            if (!root["mapmaker"].is_object())
+                fail("mapmaker",
+                     "expected an object of settings, got " + describe(root["mapmaker"]));
+            sc.mapmaker = root["mapmaker"];
+        }
+        for (std::size_t i = 0; i < sc.nomads.size(); ++i)
+            for (std::size_t k = 0; k < sc.nomads[i].dofs.size(); ++k) {
+                sc.dofs.push_back(sc.nomads[i].dofs[k]);
+                sc.dofRefs.push_back({DofRef::Owner::Nomad, i, k});
+            }
+        for (std::size_t i = 0; i < sc.manipulators.size(); ++i) {
+            const auto& m = sc.manipulators[i];
+            for (std::size_t k = 0; k < m.links.size(); ++k) {
+                const auto& l = m.links[k];
+                Dof d{l.name,
+                      m.name + "." + l.name,
+                      l.joint.type == JointType::Revolute ? DofType::Rotate : DofType::Translate,
+                      l.joint.axis,
+                      l.joint.lo,
+                      l.joint.hi};
+                sc.dofs.push_back(d);
+                sc.dofRefs.push_back({DofRef::Owner::Manipulator, i, k});
+            }
+        }
+        return sc;
+    }
+
+  private:
+    std::string file_;
+    std::set<std::string> bodyNames_;
+};
+
+std::string fnv1a64(const std::string& s) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (unsigned char c : s) {
+        h ^= c;
+        h *= 0x100000001b3ull;
+    }
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t byte) {
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            col = 1;
+        } else {
+            ++col;
+        }
+    }
+    return {line, col};
+}
+
+} // namespace
+
+Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
+    json root;
+    // Duplicate keys would silently keep the last value; refuse them like unknown keys.
+    std::vector<std::set<std::string>> seen;
+    std::vector<std::string> dupKey;
+    auto callback = [&](int, json::parse_event_t event, json& parsed) {
+        if (event == json::parse_event_t::object_start) {
+            seen.emplace_back();
+        } else if (event == json::parse_event_t::object_end) {
+            if (!seen.empty()) seen.pop_back();
+        } else if (event == json::parse_event_t::key && !seen.empty() && dupKey.empty()) {
+            const std::string k = parsed.get<std::string>();
+            if (!seen.back().insert(k).second) dupKey.push_back(k);
+        }
+        return true;
+    };
+    try {
+        root = json::parse(jsonText, callback);
+    } catch (const json::parse_error& e) {
+        const auto [line, col] = lineColumn(jsonText, e.byte == 0 ? 0 : e.byte - 1);
+        std::string what = e.what();
+        if (auto pos = what.find("syntax error"); pos != std::string::npos) what = what.substr(pos);
+        throw SceneError(sourceName + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                         ": not valid JSON: " + what);
+    } catch (const json::exception& e) {
+        std::string what = e.what();
+        if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
+        throw SceneError(sourceName + ": not valid JSON: " + what);
+    }
+    if (!dupKey.empty())
+        throw SceneError(sourceName + ": duplicate key '" + dupKey.front() +
+                         "' (each key may appear once per object)");
+    Loader loader(sourceName);
+    Scene scene = loader.scene(root);
+    scene.contentHash = fnv1a64(root.dump());
+    if (scene.name.empty()) {
+        std::string stem = sourceName;
+        if (auto slash = stem.find_last_of('/'); slash != std::string::npos)
+            stem = stem.substr(slash + 1);
+        if (auto dot = stem.find_last_of('.'); dot != std::string::npos && dot > 0)
+            stem = stem.substr(0, dot);
+        scene.name = stem.empty() ? "scene" : stem;
+    }
+    return scene;
+}
+
+Scene loadScene(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SceneError(path + ": cannot open the scene file");
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    if (in.bad()) throw SceneError(path + ": cannot read the scene file");
+    Scene scene = parseScene(buf.str(), path);
+    scene.path = path;
+    return scene;
+}
+
+} // namespace orienteer::mapmakers
