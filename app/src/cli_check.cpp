@@ -58,6 +58,10 @@ int runCheck(const Args& args, std::ostream& out, std::ostream& err) {
     const bool report = p.has("--report");
     for (const auto& q : configs)
         print(out, *checker, q, report);
+    // On stderr: stdout stays one word a configuration.
+    if (const std::size_t d = checker->solverDisagreements())
+        err << "cspace check: GJK solver disagreements: " << d
+            << " cell pairs, decided by the separating-axis test\n";
     return kExitOk;
 }
 

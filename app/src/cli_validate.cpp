@@ -60,6 +60,9 @@ int runValidate(const Args& args, std::ostream& out, std::ostream& err) {
     out << "near contact (within " << band << "): " << r.nearContact << ", largest FCL gap "
         << r.largestNearGap << "\n";
     out << "wrong safe: " << r.wrongSafe << ", wrong prohibited: " << r.wrongProhibited << "\n";
+    if (const std::size_t d = checker->solverDisagreements())
+        out << "GJK solver disagreements: " << d
+            << " cell pairs, decided by the separating-axis test\n";
     out << "result: " << (r.wrong() == 0 ? "valid" : "INVALID") << "\n";
     return m.map->conservative() && (r.wrongSafe + r.wrongProhibited) > 0 ? kExitFailure : kExitOk;
 }

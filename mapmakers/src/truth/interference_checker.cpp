@@ -1,7 +1,8 @@
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 
-#include "orienteer/mapmakers/scene/convex_pieces.hpp"
-#include "orienteer/mapmakers/scene/pose.hpp"
+#include "body_cells.hpp"
+#include "body_poses.hpp"
+#include "orienteer/mapmakers/truth/separating_axis.hpp"
 
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -9,6 +10,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <atomic>
 #include <limits>
 #include <optional>
 
@@ -16,51 +18,50 @@ namespace orienteer::mapmakers {
 
 namespace {
 
-// One convex piece as an FCL geometry in its body's frame, with a bounding sphere for culling.
-struct FclPiece {
-    ConvexPiece piece;
-    std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    /// The piece eroded by half the tolerance (halfspaces moved inwards, radius reduced); null
-    /// when nothing is left. Two pieces' overlap is thicker than the tolerance (contains a ball
-    /// of diameter > tolerance) iff their eroded forms meet.
-    std::shared_ptr<fcl::CollisionGeometryd> eroded;
-    Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); ///< piece frame in the body frame
+using truth::ConvexCell;
+
+// One cell with its FCL geometry (in the body's frame, placed by `local`), the same for the cell
+// eroded by half the tolerance, and a bounding sphere for culling.
+struct CellGeometry {
+    ConvexCell cell;
+    /// Two cells' overlap is thicker than the tolerance (contains a ball of that diameter) iff
+    /// their eroded forms meet. Empty when nothing is left of the cell.
+    std::optional<ConvexCell> eroded;
+    std::shared_ptr<fcl::CollisionGeometryd> geometry, erodedGeometry;
+    Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); ///< FCL frame in the body frame
     Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();  ///< in the body frame
     double sphereRadius = 0;
 };
 
-struct FclBody {
+struct BodyGeometry {
     std::string name;
-    std::vector<FclPiece> pieces;
+    std::vector<CellGeometry> cells;
+    Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero(); ///< bounds every cell's sphere
+    double sphereRadius = 0;
 };
 
-// 2-D pieces are prisms over z ∈ [−h, h], the same h for every body, so the distance of two
-// prisms is the planar distance of their sections and they overlap iff the sections do.
-FclPiece makeGeometry(const ConvexPiece& piece, int dims, double halfHeight) {
-    FclPiece out;
-    if (piece.isBall) {
-        if (dims == 3)
-            out.geometry = std::make_shared<fcl::Sphered>(piece.radius);
-        else
-            out.geometry = std::make_shared<fcl::Cylinderd>(piece.radius, 2 * halfHeight);
-        out.local.translation() = piece.center;
-        out.sphereCenter = piece.center;
-        out.sphereRadius = dims == 3 ? piece.radius : std::hypot(piece.radius, halfHeight);
-        return out;
+// 2-D cells are prisms over z ∈ [−h, h], the same h for every body, so the distance of two
+// prisms is the planar distance of their sections and they overlap iff the sections do. A ball
+// is centred in its FCL frame, which `local` then places at the ball's centre.
+std::shared_ptr<fcl::CollisionGeometryd> fclGeometry(const ConvexCell& cell, int dims,
+                                                     double halfHeight) {
+    if (cell.isBall) {
+        if (dims == 3) return std::make_shared<fcl::Sphered>(cell.radius);
+        return std::make_shared<fcl::Cylinderd>(cell.radius, 2 * halfHeight);
     }
     auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
     auto faces = std::make_shared<std::vector<int>>();
     int faceCount = 0;
     if (dims == 2) {
-        const int n = static_cast<int>(piece.vertices.size()); // counter-clockwise
-        for (const auto& v : piece.vertices)
+        const int n = static_cast<int>(cell.vertices.size()); // counter-clockwise
+        for (const auto& v : cell.vertices)
             vertices->emplace_back(v.x(), v.y(), -halfHeight);
-        for (const auto& v : piece.vertices)
+        for (const auto& v : cell.vertices)
             vertices->emplace_back(v.x(), v.y(), halfHeight);
-        faces->push_back(n);
+        faces->push_back(n); // bottom, outward is −z
         for (int i = n - 1; i >= 0; --i)
             faces->push_back(i);
-        faces->push_back(n);
+        faces->push_back(n); // top
         for (int i = 0; i < n; ++i)
             faces->push_back(n + i);
         for (int i = 0; i < n; ++i) {
@@ -69,47 +70,68 @@ FclPiece makeGeometry(const ConvexPiece& piece, int dims, double halfHeight) {
         }
         faceCount = n + 2;
     } else {
-        for (const auto& v : piece.vertices)
-            vertices->push_back(v);
-        for (const auto& t : piece.triangles)
+        vertices->assign(cell.vertices.begin(), cell.vertices.end());
+        for (const auto& t : cell.triangles)
             faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-        faceCount = static_cast<int>(piece.triangles.size());
+        faceCount = static_cast<int>(cell.triangles.size());
     }
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (const auto& v : *vertices)
-        c += v;
-    c /= static_cast<double>(vertices->size());
-    double r = 0;
-    for (const auto& v : *vertices)
-        r = std::max(r, (v - c).norm());
+    return std::make_shared<fcl::Convexd>(vertices, faceCount, faces);
+}
+
+CellGeometry makeCell(ConvexCell cell, int dims, double halfHeight, double tolerance) {
+    CellGeometry out;
+    out.geometry = fclGeometry(cell, dims, halfHeight);
+    out.eroded = truth::erodedCell(cell, dims, tolerance / 2);
+    if (out.eroded) out.erodedGeometry = fclGeometry(*out.eroded, dims, halfHeight);
+    if (cell.isBall) out.local.translation() = cell.center;
+    auto [c, r] = truth::boundingSphere(cell);
     out.sphereCenter = c;
-    out.sphereRadius = r;
-    out.geometry = std::make_shared<fcl::Convexd>(vertices, faceCount, faces);
+    out.sphereRadius = r; // 2-D: the planar circle, as every prism spans the same z interval
+    out.cell = std::move(cell);
     return out;
 }
 
-// The piece with every point within `depth` of its boundary removed; nullopt when empty.
-std::optional<ConvexPiece> erode(const ConvexPiece& piece, int dims, double depth) {
-    ConvexPiece e = piece;
-    if (piece.isBall) {
-        if (piece.radius <= depth) return std::nullopt;
-        e.radius -= depth;
-        return e;
+BodyGeometry makeBody(const std::string& name, std::vector<ConvexCell> cells, int dims,
+                      double halfHeight, double tolerance) {
+    BodyGeometry body;
+    body.name = name;
+    for (auto& c : cells)
+        body.cells.push_back(makeCell(std::move(c), dims, halfHeight, tolerance));
+    if (body.cells.empty()) return body;
+    Eigen::AlignedBox3d box;
+    for (const auto& c : body.cells) {
+        box.extend(c.sphereCenter + Eigen::Vector3d::Constant(c.sphereRadius));
+        box.extend(c.sphereCenter - Eigen::Vector3d::Constant(c.sphereRadius));
     }
-    for (auto& h : e.halfspaces)
-        h.offset += depth;
-    e.vertices.clear();
-    e.triangles.clear();
-    if (!finishPolytope(e, dims)) return std::nullopt;
-    return e;
+    body.sphereCenter = box.center();
+    for (const auto& c : body.cells)
+        body.sphereRadius = std::max(body.sphereRadius,
+                                     (c.sphereCenter - body.sphereCenter).norm() + c.sphereRadius);
+    return body;
 }
 
-FclPiece makePiece(const ConvexPiece& piece, int dims, double halfHeight, double tolerance) {
-    FclPiece out = makeGeometry(piece, dims, halfHeight);
-    out.piece = piece;
-    if (auto e = erode(piece, dims, tolerance / 2))
-        out.eroded = makeGeometry(*e, dims, halfHeight).geometry;
-    return out;
+// `tolerance`: FCL's own GJK reports shapes as colliding when they are within it of touching
+// (default 1e-6, which would swamp the checker's tolerance near contact).
+bool collide(fcl::GJKSolverType solver, double tolerance, const fcl::CollisionGeometryd& a,
+             const fcl::Transform3d& ta, const fcl::CollisionGeometryd& b,
+             const fcl::Transform3d& tb) {
+    fcl::CollisionRequestd request; // boolean GJK: no contacts, so no EPA
+    request.gjk_solver_type = solver;
+    request.gjk_tolerance = tolerance;
+    fcl::CollisionResultd result;
+    fcl::collide(&a, ta, &b, tb, request, result);
+    return result.isCollision();
+}
+
+double distance(fcl::GJKSolverType solver, const fcl::CollisionGeometryd& a,
+                const fcl::Transform3d& ta, const fcl::CollisionGeometryd& b,
+                const fcl::Transform3d& tb) {
+    fcl::DistanceRequestd request; // unsigned GJK distance: no EPA
+    request.gjk_solver_type = solver;
+    request.distance_tolerance = 1e-12;
+    fcl::DistanceResultd result;
+    fcl::distance(&a, ta, &b, tb, request, result);
+    return std::max(0.0, result.min_distance);
 }
 
 } // namespace
@@ -117,51 +139,71 @@ FclPiece makePiece(const ConvexPiece& piece, int dims, double halfHeight, double
 struct InterferenceChecker::Impl {
     Scene scene; ///< a copy: the checker does not depend on the caller's scene
     double tolerance = 0;
-    std::vector<FclBody> obstacles;
-    std::vector<FclBody> moving;
-    std::vector<CollisionPair> pairs;
-
+    double gjkTolerance = 0; ///< GJK's own convergence tolerance, far below `tolerance`
     int dims = 2;
     double halfHeight = 1;
+    std::vector<BodyGeometry> obstacles;
+    std::vector<BodyGeometry> moving;
+    std::vector<truth::BodyPair> pairs;
+    mutable std::atomic<std::size_t> disagreements{0};
 
-    // Overlap of two (eroded) pieces: both of FCL's GJK solvers must report it. Each alone is
-    // wrong on some inputs: libccd reports collisions of convex prisms that are clearly apart
-    // (e.g. 0.2 apart in housing_catch_2d at catch=(3.3339,-5.6633,2.5581)), while FCL's own
-    // solver reports pieces that only touch as colliding. Their errors do not coincide on any
-    // case seen, and a true overlap deeper than the erosion is reported by both.
-    static bool meet(const fcl::CollisionGeometryd& a, const fcl::Transform3d& ta,
-                     const fcl::CollisionGeometryd& b, const fcl::Transform3d& tb) {
-        for (auto solver : {fcl::GST_LIBCCD, fcl::GST_INDEP}) {
-            fcl::CollisionRequestd request; // boolean GJK: no contacts, so no EPA
-            request.gjk_solver_type = solver;
-            fcl::CollisionResultd result;
-            fcl::collide(&a, ta, &b, tb, request, result);
-            if (!result.isCollision()) return false;
+    struct CellResult {
+        bool prohibited = false;
+        double distance = 0; ///< ≥ 0; 0 when overlapping
+    };
+
+    // One cell pair. Whether the eroded cells meet is asked of FCL's own GJK solver and of
+    // libccd's; each alone is wrong on some inputs. On the bundled scenes FCL's own solver missed
+    // overlaps 0.14 deep that libccd and the separating-axis test both see, libccd called cells
+    // 1e-8 apart meeting, and FCL's own distance put cells 2e-8 apart at 0.08. libccd's GJK
+    // distance of the whole cells, when above the tolerance, is its answer "apart". Where the two
+    // disagree the separating-axis test decides, and the disagreement is counted; a contact
+    // (distance within the tolerance) is confirmed by the other solver's distance likewise.
+    CellResult decide(const CellGeometry& a, const Eigen::Isometry3d& ta, const CellGeometry& b,
+                      const Eigen::Isometry3d& tb, std::size_t& disputes) const {
+        const fcl::Transform3d fa(ta * a.local), fb(tb * b.local);
+        const bool erodable = a.erodedGeometry && b.erodedGeometry;
+        auto exactMeet = [&] {
+            ++disputes;
+            return truth::exactGap(*a.eroded, ta, *b.eroded, tb, dims) < 0;
+        };
+        bool settled = !erodable; // whether the eroded cells meet is decided (and they do not)
+        bool indep = false;
+        if (erodable) {
+            indep =
+                collide(fcl::GST_INDEP, gjkTolerance, *a.erodedGeometry, fa, *b.erodedGeometry, fb);
+            if (indep) {
+                if (collide(fcl::GST_LIBCCD, gjkTolerance, *a.erodedGeometry, fa, *b.erodedGeometry,
+                            fb) ||
+                    exactMeet())
+                    return {true, 0};
+                settled = true;
+            }
         }
-        return true;
+        double d = distance(fcl::GST_LIBCCD, *a.geometry, fa, *b.geometry, fb);
+        if (d > tolerance) return {false, d}; // both solvers: the eroded cells do not meet
+        if (!settled &&
+            collide(fcl::GST_LIBCCD, gjkTolerance, *a.erodedGeometry, fa, *b.erodedGeometry, fb) &&
+            exactMeet())
+            return {true, 0};
+        if (distance(fcl::GST_INDEP, *a.geometry, fa, *b.geometry, fb) > tolerance) {
+            ++disputes;
+            d = std::max(0.0, truth::exactGap(a.cell, ta, b.cell, tb, dims));
+        }
+        return {false, d};
     }
 
-    // Largest δ such that the two pieces eroded by δ still meet (the radius of the largest ball
-    // inside both), by bisection; only for reports.
-    double overlapDepth(const FclPiece& a, const fcl::Transform3d& ta, const FclPiece& b,
-                        const fcl::Transform3d& tb) const {
-        double lo = tolerance / 2, hi = tolerance / 2;
-        for (const ConvexPiece* p : {&a.piece, &b.piece}) {
-            if (p->isBall) {
-                hi = std::max(hi, p->radius);
-                continue;
-            }
-            for (const auto& u : p->vertices)
-                for (const auto& v : p->vertices)
-                    hi = std::max(hi, (u - v).norm());
-        }
+    // Largest δ such that the two cells eroded by δ still meet (the radius of the largest ball
+    // inside both), by bisection on the exact test; only for reports.
+    double overlapDepth(const CellGeometry& a, const Eigen::Isometry3d& ta, const CellGeometry& b,
+                        const Eigen::Isometry3d& tb) const {
+        double lo = tolerance / 2;
+        double hi = std::max(lo, std::min(a.sphereRadius, b.sphereRadius));
         for (int i = 0; i < 40 && hi - lo > 1e-12 * hi; ++i) {
             const double mid = 0.5 * (lo + hi);
-            const auto ea = erode(a.piece, dims, mid), eb = erode(b.piece, dims, mid);
-            // Erosion keeps a ball's centre, so the eroded pieces share the pieces' frames.
-            const bool still = ea && eb &&
-                               meet(*makeGeometry(*ea, dims, halfHeight).geometry, ta,
-                                    *makeGeometry(*eb, dims, halfHeight).geometry, tb);
+            const auto ea = truth::erodedCell(a.cell, dims, mid);
+            const auto eb = truth::erodedCell(b.cell, dims, mid);
+            const bool still = ea && eb && truth::exactGap(*ea, ta, *eb, tb, dims) < 0;
             (still ? lo : hi) = mid;
         }
         return lo;
@@ -169,112 +211,115 @@ struct InterferenceChecker::Impl {
 
     struct PairResult {
         bool prohibited = false;
-        double distance =
-            std::numeric_limits<double>::infinity(); ///< ≥ 0; 0 when touching/overlapping
-        double depth = 0;                            ///< prohibited: overlap depth
+        double distance = std::numeric_limits<double>::infinity(); ///< 0 when overlapping
+        double depth = 0;                                          ///< prohibited: overlap depth
     };
 
-    PairResult pairResult(const FclBody& a, const Eigen::Isometry3d& ta, const FclBody& b,
-                          const Eigen::Isometry3d& tb, bool full) const {
+    PairResult pairResult(const BodyGeometry& a, const Eigen::Isometry3d& ta, const BodyGeometry& b,
+                          const Eigen::Isometry3d& tb, bool full, std::size_t& disputes) const {
         PairResult r;
-        fcl::DistanceRequestd request; // unsigned GJK distance: no EPA
-        request.gjk_solver_type = fcl::GST_LIBCCD;
-        request.distance_tolerance = 1e-12;
-        for (const auto& pa : a.pieces) {
-            const Eigen::Vector3d ca = ta * pa.sphereCenter;
-            const fcl::Transform3d fa(ta * pa.local);
-            for (const auto& pb : b.pieces) {
+        const double bodyGap =
+            (ta * a.sphereCenter - tb * b.sphereCenter).norm() - a.sphereRadius - b.sphereRadius;
+        if (!full && bodyGap > 2 * tolerance) { // a lower bound: the pair is safe
+            r.distance = bodyGap;
+            return r;
+        }
+        const Eigen::Isometry3d bInA = ta.inverse() * tb;
+        for (const auto& ca : a.cells) {
+            const Eigen::Vector3d centre = ta * ca.sphereCenter;
+            for (const auto& cb : b.cells) {
                 const double gap =
-                    (ca - tb * pb.sphereCenter).norm() - pa.sphereRadius - pb.sphereRadius;
-                if (!full && gap > 2 * tolerance) { // a lower bound: this piece pair is safe
+                    (centre - tb * cb.sphereCenter).norm() - ca.sphereRadius - cb.sphereRadius;
+                if (!full && gap > 2 * tolerance) {
                     r.distance = std::min(r.distance, gap);
                     continue;
                 }
-                const fcl::Transform3d fb(tb * pb.local);
-                if (pa.eroded && pb.eroded && meet(*pa.eroded, fa, *pb.eroded, fb)) {
+                // Exact and cheaper than GJK: a facet plane with the other cell beyond it.
+                if (!full && truth::apartByFacets(ca.cell, cb.cell, bInA, 2 * tolerance)) {
+                    r.distance = std::min(r.distance, 2 * tolerance);
+                    continue;
+                }
+                const CellResult c = decide(ca, ta, cb, tb, disputes);
+                if (c.prohibited) {
                     r.prohibited = true;
                     r.distance = 0;
                     if (!full) return r;
-                    r.depth = std::max(r.depth, 2 * overlapDepth(pa, fa, pb, fb));
+                    r.depth = std::max(r.depth, 2 * overlapDepth(ca, ta, cb, tb));
                     continue;
                 }
-                fcl::DistanceResultd result;
-                fcl::distance(pa.geometry.get(), fa, pb.geometry.get(), fb, request, result);
-                r.distance = std::min(r.distance, std::max(0.0, result.min_distance));
+                r.distance = std::min(r.distance, c.distance);
             }
         }
         return r;
     }
 
     CheckReport run(const Configuration& q, bool full) const {
-        const auto poses = movingPoses(scene, q);
+        const std::vector<Eigen::Isometry3d> poses = truth::bodyPoses(scene, q);
         const Eigen::Isometry3d identity = Eigen::Isometry3d::Identity();
         CheckReport report;
         bool haveWorst = false;
         double worstKey = std::numeric_limits<double>::infinity();
         for (const auto& pair : pairs) {
-            const FclBody& a = moving[pair.a];
-            const FclBody& b = pair.bIsObstacle ? obstacles[pair.b] : moving[pair.b];
-            const Eigen::Isometry3d& tb = pair.bIsObstacle ? identity : poses[pair.b];
-            const PairResult res = pairResult(a, poses[pair.a], b, tb, full);
+            const BodyGeometry& a = moving[pair.a];
+            const BodyGeometry& b = pair.withObstacle ? obstacles[pair.b] : moving[pair.b];
+            const Eigen::Isometry3d& tb = pair.withObstacle ? identity : poses[pair.b];
+            const PairResult res =
+                pairResult(a, poses[pair.a], b, tb, full, report.solverDisagreements);
             PairReport pr;
             pr.a = a.name;
             pr.b = b.name;
-            double d = res.distance;
+            double key = res.distance;
             if (res.prohibited) {
                 pr.classification = Classification::Prohibited;
                 pr.penetration = res.depth;
-                d = -tolerance - res.depth;
-            } else if (res.distance <= tolerance) {
-                pr.classification = Classification::Contact;
-                pr.distance = res.distance;
+                key = -tolerance - res.depth;
             } else {
                 pr.distance = res.distance;
+                if (res.distance <= tolerance) pr.classification = Classification::Contact;
             }
             if (pr.classification != Classification::Safe) report.colliding.push_back(pr);
-            if (!haveWorst || d < worstKey) {
-                worstKey = d;
+            if (!haveWorst || key < worstKey) {
+                worstKey = key;
                 report.worst = pr;
                 haveWorst = true;
             }
             if (!full && pr.classification == Classification::Prohibited) break;
         }
         report.classification = report.worst.classification;
+        if (report.solverDisagreements > 0)
+            disagreements.fetch_add(report.solverDisagreements, std::memory_order_relaxed);
         return report;
     }
 };
 
 InterferenceChecker::InterferenceChecker(const Scene& scene, double tolerance)
     : impl_(std::make_unique<Impl>()) {
-    impl_->scene = scene;
-    impl_->tolerance = tolerance > 0 ? tolerance : 1e-9 * scene.size();
-    const double halfHeight = scene.size();
-    impl_->dims = scene.dims;
-    impl_->halfHeight = halfHeight;
-    auto convert = [&](const std::string& name, const std::vector<ConvexPiece>& pieces) {
-        FclBody body;
-        body.name = name;
-        for (const auto& p : pieces)
-            body.pieces.push_back(makePiece(p, scene.dims, halfHeight, impl_->tolerance));
-        return body;
-    };
+    Impl& m = *impl_;
+    m.scene = scene;
+    m.tolerance = tolerance > 0 ? tolerance : 1e-9 * scene.size();
+    m.gjkTolerance = 1e-3 * m.tolerance;
+    m.dims = scene.dims;
+    m.halfHeight = scene.size();
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+        const std::string& name = scene.obstacles[i].name;
         try {
-            impl_->obstacles.push_back(convert(scene.obstacles[i].name, obstaclePieces(scene, i)));
-        } catch (const PieceError& e) {
-            throw CheckerError("obstacle '" + scene.obstacles[i].name +
+            m.obstacles.push_back(
+                makeBody(name, truth::obstacleCells(scene, i), m.dims, m.halfHeight, m.tolerance));
+        } catch (const truth::CellError& e) {
+            throw CheckerError("obstacle '" + name +
                                "': not supported by the checker: " + e.what());
         }
     }
-    for (const auto& ref : scene.movingBodies()) {
-        const std::string name = scene.movingName(ref);
+    for (const auto& body : truth::movingBodiesOf(scene)) {
         try {
-            impl_->moving.push_back(convert(name, movingPieces(scene, ref)));
-        } catch (const PieceError& e) {
-            throw CheckerError("body '" + name + "': not supported by the checker: " + e.what());
+            m.moving.push_back(makeBody(body.name, truth::movingCells(*body.shape, m.dims), m.dims,
+                                        m.halfHeight, m.tolerance));
+        } catch (const truth::CellError& e) {
+            throw CheckerError("body '" + body.name +
+                               "': not supported by the checker: " + e.what());
         }
     }
-    impl_->pairs = collisionPairs(scene);
+    m.pairs = truth::bodyPairs(scene);
 }
 
 InterferenceChecker::~InterferenceChecker() = default;
@@ -291,6 +336,10 @@ CheckReport InterferenceChecker::check(const Configuration& q) const {
 
 double InterferenceChecker::tolerance() const {
     return impl_->tolerance;
+}
+
+std::size_t InterferenceChecker::solverDisagreements() const {
+    return impl_->disagreements.load(std::memory_order_relaxed);
 }
 
 } // namespace orienteer::mapmakers

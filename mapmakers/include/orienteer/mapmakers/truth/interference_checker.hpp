@@ -1,42 +1,22 @@
 #pragma once
-// Ground truth (SPEC §1 "Collisions", §3 `cspace check`): poses every body at a configuration
-// and tests the SPEC pairs with FCL, independently of the kernel. 2-D bodies become prisms
-// extruded over the same z interval, so 2-D overlap ⇔ prism overlap.
+// Ground truth (docs/scene-format.md "Collisions", `cspace check`): poses every body at a
+// configuration and tests every pair that may collide with FCL, independently of the kernel and
+// of the mapmakers. Its geometry is its own: each body decomposed into convex cells from the
+// scene's shapes (truth/convex_cell.hpp, src/truth/body_cells.*), its own poses and pair list
+// (src/truth/body_poses.*). 2-D cells become prisms over one z interval, so 2-D overlap ⇔ prism
+// overlap. PieceInterferenceChecker is the second opinion built on the mapmakers' pieces.
 //
-// Thread safety: classify() and the other queries are const and touch no shared mutable state
-// (every FCL object is built once in the constructor and only read), so one checker may be used
-// from many threads at once.
-#include "orienteer/mapmakers/classification.hpp"
+// Thread safety: classify() and the other queries are const; every FCL object is built once in
+// the constructor and only read, and the disagreement total is atomic, so one checker may be
+// used from many threads at once.
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
+#include "orienteer/mapmakers/truth/check_report.hpp"
 
+#include <cstddef>
 #include <memory>
-#include <stdexcept>
-#include <string>
-#include <vector>
 
 namespace orienteer::mapmakers {
-
-/// The scene has geometry the checker cannot represent (e.g. a difference with a curved shape).
-class CheckerError : public std::runtime_error {
-  public:
-    using std::runtime_error::runtime_error;
-};
-
-struct PairReport {
-    std::string a, b; ///< body names ("slider", "arm.l1", obstacle "block")
-    Classification classification = Classification::Safe;
-    double distance = 0;    ///< separation (≥ 0) when safe/contact
-    double penetration = 0; ///< penetration depth (≥ 0) when overlapping
-};
-
-struct CheckReport {
-    Classification classification = Classification::Safe;
-    /// The pair that decided it: the deepest overlap if prohibited, else a touching pair, else
-    /// the closest pair (empty names when the scene has no pairs).
-    PairReport worst;
-    std::vector<PairReport> colliding; ///< every non-safe pair
-};
 
 class InterferenceChecker {
   public:
@@ -47,14 +27,18 @@ class InterferenceChecker {
     InterferenceChecker& operator=(InterferenceChecker&&) noexcept;
 
     /// Prohibited: the interiors of some pair overlap by more than the tolerance (the overlap
-    /// contains a ball of that diameter; tested by GJK on the pieces eroded by tolerance/2, so
-    /// no EPA); contact: some pair is within the tolerance of touching (GJK distance); safe
-    /// otherwise. q must have
-    /// Scene::dimension() values.
+    /// contains a ball of that diameter: the cells eroded by tolerance/2 meet); contact: some
+    /// pair is within the tolerance of touching (GJK distance); safe otherwise. Whether eroded
+    /// cells meet is asked of both of FCL's GJK solvers (libccd and FCL's own); where they
+    /// disagree the separating-axis theorem on the two cells decides (never "no collision" by
+    /// default), and the disagreement is counted. q must have Scene::dimension() values.
     Classification classify(const Configuration& q) const;
     /// classify() plus which pairs and how far.
     CheckReport check(const Configuration& q) const;
     double tolerance() const;
+    /// Cell pairs on which the two GJK solvers disagreed, over every classify() and check() so
+    /// far.
+    std::size_t solverDisagreements() const;
 
   private:
     struct Impl;
