@@ -165,3 +165,28 @@ TYPED_TEST(TruthCases, ManipulatorSelfCollisionModes) {
     EXPECT_EQ(adj.classify(bent), Safe);
     EXPECT_EQ(all.classify(bent), Prohibited); // adjacent links still overlap at their joints
 }
+
+TEST(TruthDisagreements, TheRunningTotalIsTheSumOverQueries) {
+    // Configurations close to contact, where GJK solvers are least reliable: a small nomad
+    // slid along the top of a box in 1e-9 steps about touching.
+    const Scene s = spatial(R"({"box":[[-2,2],[-2,2],[-2,0]]})",
+                            R"({"hull":[[-1,-1,0],[1,-1,0],[0,1,0],[0,0,1.5]]})");
+    const InterferenceChecker c(s);
+    std::size_t sum = 0;
+    int prohibited = 0;
+    for (int i = -100; i <= 100; ++i) {
+        const Configuration q{{0.006 * i, -0.004 * i, 1e-9 * i, 0.02 * i}};
+        const CheckReport r = c.check(q);
+        sum += r.solverDisagreements;
+        prohibited += r.classification == Prohibited;
+        // Below z = 0 by more than the tolerance is an overlap, above it is clear.
+        const double z = 1e-9 * i, tol = c.tolerance();
+        if (z < -tol) {
+            EXPECT_EQ(r.classification, Prohibited) << i;
+        } else if (z > tol) {
+            EXPECT_EQ(r.classification, Safe) << i;
+        }
+    }
+    EXPECT_EQ(c.solverDisagreements(), sum);
+    EXPECT_GT(prohibited, 70);
+}
