@@ -109,7 +109,7 @@ int runInfo(const Args& args, std::ostream& out, std::ostream&) {
     for (const auto& d : scene.dofs)
         out << "  " << d.fullName << " " << dofTypeName(d.type) << " " << axisName(d.axis) << " ["
             << num(d.lo) << ", " << num(d.hi) << "]\n";
-    out << "mapmaker: " << scene.mapmaker.dump() << "\n";
+    out << "mapmaker: " << scene.mapmaker.json << "\n";
     return kExitOk;
 }
 

@@ -92,8 +92,8 @@ int runMap(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     std::string method = "analytic";
     if (auto m = p.get("--method"))
         method = *m;
-    else if (scene.mapmaker.contains("method") && scene.mapmaker["method"].is_string())
-        method = scene.mapmaker["method"].get<std::string>();
+    else if (scene.mapmaker.method)
+        method = *scene.mapmaker.method;
     if (isOmnimodelMethod(method)) {
         if (p.get("--tolerance")) throw CliError("--tolerance applies to the analytic method only");
         return buildOmnimodel(scene, method, p, *output, out, err);

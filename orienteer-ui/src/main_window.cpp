@@ -463,7 +463,7 @@ void MainWindow::buildMapDialog() {
     auto* method = new QComboBox(&dialog);
     for (const std::string& m : MapBuildJob::methods())
         method->addItem(q(m));
-    const std::string wanted = model_->scene().mapmaker.value("method", std::string());
+    const std::string wanted = model_->scene().mapmaker.method.value_or("");
     if (const int i = method->findText(q(wanted)); i >= 0) method->setCurrentIndex(i);
     form->addRow("Method", method);
     auto* depth = new QSpinBox(&dialog);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -65,7 +67,7 @@ TEST(SceneLoader, SpecExampleRoundTrip) {
     EXPECT_EQ(s.dofs[2].axis, Axis::Z);
     EXPECT_DOUBLE_EQ(s.dofs[2].hi, 3.14159265);
     EXPECT_EQ(initialConfiguration(s).values, (std::vector<double>{-5, 0, 0}));
-    EXPECT_EQ(s.mapmaker["method"], "analytic");
+    EXPECT_EQ(s.mapmaker.method, "analytic");
     EXPECT_EQ(s.contentHash.size(), 16u);
 }
 

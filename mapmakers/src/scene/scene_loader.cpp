@@ -4,6 +4,7 @@
 #include "orienteer/mapmakers/scene/geometry_2d.hpp"
 
 #include <Eigen/SVD>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -449,7 +450,10 @@ class Loader {
             if (!root["mapmaker"].is_object())
                 fail("mapmaker",
                      "expected an object of settings, got " + describe(root["mapmaker"]));
-            sc.mapmaker = root["mapmaker"];
+            const json& settings = root["mapmaker"];
+            sc.mapmaker.json = settings.dump();
+            if (settings.contains("method") && settings["method"].is_string())
+                sc.mapmaker.method = settings["method"].get<std::string>();
         }
         for (std::size_t i = 0; i < sc.nomads.size(); ++i)
             for (std::size_t k = 0; k < sc.nomads[i].dofs.size(); ++k) {

@@ -4,8 +4,6 @@
 // between threads.
 #include "orienteer/mapmakers/scene/shape.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -79,6 +77,13 @@ struct MovingRef {
     std::size_t link = 0; ///< link index for manipulators, 0 for nomads
 };
 
+/// The scene's "mapmaker" settings (docs/scene-format.md), as given. Plain strings, so that the
+/// JSON library stays inside the loader and whoever includes scene.hpp does not compile it.
+struct MapmakerSettings {
+    std::optional<std::string> method; ///< "method" when it is given as a string
+    std::string json = "{}";           ///< the whole object, compact JSON (for `cspace info`)
+};
+
 struct Scene {
     std::string name;
     int dims = 2;                                                                     ///< 2 or 3
@@ -86,7 +91,7 @@ struct Scene {
     std::vector<Body> obstacles;
     std::vector<Nomad> nomads;
     std::vector<Manipulator> manipulators;
-    nlohmann::json mapmaker = nlohmann::json::object(); ///< the "mapmaker" settings, as given
+    MapmakerSettings mapmaker;
     std::string path;        ///< file it was loaded from ("" when parsed from text)
     std::string contentHash; ///< 16 hex digits, FNV-1a 64 of the canonical (sorted, compact) JSON
 
