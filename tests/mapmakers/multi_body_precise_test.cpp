@@ -12,6 +12,7 @@
 
 #include <cctype>
 #include <fstream>
+#include <ostream>
 #include <random>
 
 using namespace orienteer::mapmakers;
@@ -26,6 +27,11 @@ struct Case {
     const char* file;
     std::size_t samples;
 };
+
+// Readable in test listings and failures (gtest would print the struct's bytes).
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << c.file << " (" << c.samples << " samples)";
+}
 
 class MultiBodyPrecise : public ::testing::TestWithParam<Case> {};
 
