@@ -7,10 +7,11 @@ target_include_directories(orienteer_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(orienteer_cli PUBLIC orienteer::mapmakers PRIVATE orienteer_warnings)
 
 add_executable(cspace cspace_main.cpp)
-target_link_libraries(cspace PRIVATE orienteer::cli orienteer_warnings)
+# The counting allocator: map files record each build's own peak memory (memory_meter.hpp).
+target_link_libraries(cspace PRIVATE orienteer::cli orienteer_counting_allocator orienteer_warnings)
 
 if(ORIENTEER_BUILD_UI)
   add_executable(orienteer orienteer_main.cpp)
   orienteer_put_osmesa_first(orienteer)
-  target_link_libraries(orienteer PRIVATE orienteer_warnings)
+  target_link_libraries(orienteer PRIVATE orienteer_counting_allocator orienteer_warnings)
 endif()

@@ -19,7 +19,9 @@ foreach(src ${bench_sources})
   else()
     target_link_libraries(${name} PRIVATE orienteer::mapmakers)
   endif()
-  target_link_libraries(${name} PRIVATE benchmark::benchmark orienteer_warnings)
+  # Peak memory columns come from the counting allocator (kernel/memory_meter.hpp).
+  target_link_libraries(${name} PRIVATE benchmark::benchmark orienteer_counting_allocator
+                        orienteer_warnings)
   add_custom_command(TARGET bench POST_BUILD COMMAND ${name} --benchmark_repetitions=5
     --benchmark_report_aggregates_only=true WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
   add_dependencies(bench ${name})

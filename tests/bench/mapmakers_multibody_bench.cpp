@@ -1,7 +1,8 @@
 // Thesis Figures 7.2/7.3 (precise maps of 1–6 2-D 3-DOF nomads) and Figure 8.10 (2-D revolute
 // manipulators of 1–6 links, with and without link–link interactions), convex and non-convex,
-// as tables: build time (median of 5), peak memory (measured in a forked child: VmHWM after the
-// build, reset before it, minus the RSS at the start), tree size, then the fitted growth
+// as tables: build time (median of 5), peak memory (the build's own peak heap use as the map
+// records it, counted by the counting allocator: kernel/memory_meter.hpp; -1 when unavailable),
+// tree size, then the fitted growth
 // exponents and classify latency / batch throughput on the two record maps next to FCL.
 //
 // Run: build/bin/mapmakers_multibody_bench      (prints the tables; about a minute)
@@ -15,16 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <malloc.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -42,14 +37,6 @@ double now() {
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
-}
-
-long statusKb(const char* key) {
-    std::ifstream in("/proc/self/status");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind(key, 0) == 0) return std::stol(line.substr(std::strlen(key)));
-    return -1;
 }
 
 json octagon(double cx, double cy, double r) {
@@ -127,12 +114,11 @@ Scene armScene(int links, bool convex, bool interactions) {
 
 struct Measure {
     double seconds = 0;
-    double peakMb = 0;
+    double peakMb = -1;
     std::size_t nodes = 0, flats = 0, pairs = 0;
 };
 
-// Build time as the median of 5 in this process; peak memory in a forked child so each case
-// starts from the same heap.
+// Build time as the median of 5; peak memory the largest of the 5 builds' own peaks.
 Measure measure(const Scene& scene) {
     Measure m;
     std::vector<double> times;
@@ -143,27 +129,10 @@ Measure measure(const Scene& scene) {
         m.nodes = map.obstacle().nodeCount();
         m.flats = map.obstacle().flatCount();
         m.pairs = map.buildInfo().piecePairs;
+        const auto peak = map.buildInfo().peakBytes;
+        m.peakMb = std::max(m.peakMb, peak ? static_cast<double>(*peak) / (1024.0 * 1024.0) : -1.0);
     }
     m.seconds = median(times);
-    int fds[2];
-    if (pipe(fds) != 0) return m;
-    const pid_t pid = fork();
-    if (pid == 0) {
-        close(fds[0]);
-        malloc_trim(0); // the parent's freed heap would otherwise be reused unseen
-        std::ofstream("/proc/self/clear_refs") << "5"; // reset VmHWM to the current RSS
-        const long base = statusKb("VmRSS:");
-        { const PreciseMap map = PreciseMap::build(scene); }
-        const double mb = (statusKb("VmHWM:") - base) / 1024.0;
-        (void)!write(fds[1], &mb, sizeof mb);
-        _exit(0);
-    }
-    close(fds[1]);
-    double mb = -1;
-    (void)!read(fds[0], &mb, sizeof mb);
-    close(fds[0]);
-    waitpid(pid, nullptr, 0);
-    m.peakMb = mb;
     return m;
 }
 

@@ -5,11 +5,13 @@
 //   mapmakers_omnimodel_bench [--reps N] [--threads N] [--max-seconds S] [--quick]
 //
 // Every cell runs in a forked child (omnimodel built, then projected), which reports its time
-// (steady clock around project()), contact %, leaves, the map's node bytes and its peak
-// resident memory (VmHWM of /proc/self/status, the thesis's "max. resident set size", §5.12.2,
-// so it includes the process's baseline, printed once). Time is the median of --reps runs
-// (default 3; a cell slower than 5 s runs once). --threads: threads per projection (default 2,
-// every core here); the 1 → 2 thread speed-up is measured on the deepest row of each table.
+// (steady clock around project()), contact %, leaves, the map's node bytes and the projection's
+// own peak heap use (the map's peak_memory_mb, counted by the counting allocator:
+// kernel/memory_meter.hpp). The thesis's "max. resident set size" (§5.12.2) included the
+// process's baseline; the omnimodel's own build peak is printed once instead. Time is the median of
+// --reps runs (default 3; a cell slower than 5 s runs once). --threads: threads per projection
+// (default 2, every core here); the 1 → 2 thread speed-up is measured on the deepest row of each
+// table.
 // --max-seconds: once a method's cell takes longer, its deeper cells are skipped (default 120).
 // --quick: depths up to 7 (2-D) and 5 (3-D) only. Google Benchmark flags (--benchmark_*) run the
 // registered micro-benchmarks instead.
@@ -17,6 +19,7 @@
 // Cases: the thesis scenes of resources/scenes. The workspace resolution is the default (side =
 // translational C side, §5.12.3). Figure 5.34's "3-D medium spheres with two translational
 // DOFs" is medium_spheres_3d with its z DOF pinned at 0.
+#include "orienteer/kernel/memory_meter.hpp"
 #include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
@@ -53,17 +56,13 @@ struct Run {
     double seconds = 0;
     double contact = 0; ///< % of the C-space volume
     double leaves = 0;
-    double nodeKb = 0; ///< the map's nodes, kB
-    double peakMb = 0; ///< VmHWM of the child
+    double nodeKb = 0;  ///< the map's nodes, kB
+    double peakMb = -1; ///< the build's own peak heap use; < 0: unavailable
     bool ok = false;
 };
 
-double vmHwmMb() {
-    std::ifstream in("/proc/self/status");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;
-    return 0;
+double mb(std::optional<std::size_t> bytes) {
+    return bytes ? static_cast<double>(*bytes) / (1024.0 * 1024.0) : -1.0;
 }
 
 /// One projection in a forked child (fresh peak memory, no thread pool shared with the parent).
@@ -75,7 +74,13 @@ Run runChild(const Scene& scene, std::optional<ProjectionMethod> m, int depth, u
     if (pid == 0) {
         close(fd[0]);
         Run r;
-        const Omnimodel om = Omnimodel::fromScene(scene);
+        std::optional<Omnimodel> built;
+        {
+            const orienteer::kernel::memory::PeakScope memory;
+            built.emplace(Omnimodel::fromScene(scene));
+            r.peakMb = mb(memory.peakBytes());
+        }
+        const Omnimodel& om = *built;
         if (m) {
             ProjectionOptions o;
             o.method = *m;
@@ -88,8 +93,9 @@ Run runChild(const Scene& scene, std::optional<ProjectionMethod> m, int depth, u
             r.contact = 100.0 * map->volumeFraction(CellTree::Kind::Contact);
             r.leaves = static_cast<double>(map->leafCount());
             r.nodeKb = static_cast<double>(map->nodes().size() * sizeof(CellTree::Node)) / 1024;
+            const std::string peak = map->stats().entries.at("peak_memory_mb");
+            r.peakMb = peak == "unavailable" ? -1.0 : std::stod(peak);
         }
-        r.peakMb = vmHwmMb();
         r.ok = true;
         const ssize_t n = write(fd[1], &r, sizeof r);
         _exit(n == static_cast<ssize_t>(sizeof r) ? 0 : 1);
@@ -176,8 +182,8 @@ std::vector<Case> cases(bool quick) {
 
 void printCase(const Case& c, int reps, unsigned threads, double maxSeconds) {
     const Run base = runChild(c.scene, std::nullopt, 0, threads);
-    std::printf("\n%s — %s; %u thread(s), time median of %d (1 when > 5 s); process baseline "
-                "%.1f MB\n",
+    std::printf("\n%s — %s; %u thread(s), time median of %d (1 when > 5 s); omnimodel build "
+                "peak %.3f MB\n",
                 c.key, c.title, threads, reps, base.peakMb);
     std::map<int, std::vector<Run>> rows;
     std::vector<bool> stopped(5, false);
@@ -218,13 +224,16 @@ void printCase(const Case& c, int reps, unsigned threads, double maxSeconds) {
             row[i].ok ? std::printf(" | %-24.4g", row[i].contact) : std::printf(" | %-24s", "-");
         std::printf("\n");
     }
-    header("peak memory, MB (VmHWM) / map nodes, kB / leaves");
+    header("peak heap, MB (the build's own) / map nodes, kB / leaves");
     for (const auto& [depth, row] : rows) {
         std::printf("  %-5d", depth);
         for (std::size_t i = 0; i < 5; ++i) {
             char cell[64];
-            if (row[i].ok)
-                std::snprintf(cell, sizeof cell, "%.1f / %.1f / %.0f", row[i].peakMb, row[i].nodeKb,
+            if (row[i].ok && row[i].peakMb < 0)
+                std::snprintf(cell, sizeof cell, "unavailable / %.1f / %.0f", row[i].nodeKb,
+                              row[i].leaves);
+            else if (row[i].ok)
+                std::snprintf(cell, sizeof cell, "%.2f / %.1f / %.0f", row[i].peakMb, row[i].nodeKb,
                               row[i].leaves);
             else
                 std::snprintf(cell, sizeof cell, "-");

@@ -3,9 +3,9 @@
 // latency and batch throughput next to FCL's direct check.
 // Run: build/bin/mapmakers_precise_bench   (prints one table; medians)
 //
-// Columns: build s = median of 5 builds; peak MB = the build's peak resident memory, measured in
-// a fresh child process per case (this program re-run with --memory N): VmHWM after the build
-// minus VmRSS before it, with the high-water mark reset (/proc/self/clear_refs) just before;
+// Columns: build s = median of 5 builds; peak MB = the build's own peak heap use, as the map
+// records it (PreciseBuildInfo::peakBytes, counted by the counting allocator:
+// kernel/memory_meter.hpp; "?" when unavailable);
 // cold us = median classify of scattered random configurations; near us = median classify of
 // configurations within ±1e-4 of each DOF range about points on the obstacle surface (found by
 // bisection), each after the previous one; drag us = median classify along a slider drag through
@@ -20,7 +20,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -34,36 +33,6 @@ namespace {
 double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
-}
-
-long statusKb(const char* key) {
-    std::ifstream in("/proc/self/status");
-    std::string line;
-    const std::string k = std::string(key) + ":";
-    while (std::getline(in, line))
-        if (line.rfind(k, 0) == 0) return std::stol(line.substr(k.size()));
-    return -1;
-}
-
-// Child mode: one build of case `index`, printing its peak memory increase in kB.
-int measureMemory(const Scene& scene) {
-    const long before = statusKb("VmRSS");
-    std::ofstream("/proc/self/clear_refs") << "5"; // reset VmHWM to the current RSS
-    const PreciseMap map = PreciseMap::build(scene);
-    const long peak = statusKb("VmHWM");
-    std::printf("%ld\n", peak - before);
-    return map.dofCount() > 0 ? 0 : 1;
-}
-
-// Peak kB of one build of case `index` in a fresh process (this program with --memory), or -1.
-long childPeakKb(const char* self, std::size_t index) {
-    const std::string cmd = std::string(self) + " --memory " + std::to_string(index);
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    long kb = -1;
-    if (std::fscanf(p, "%ld", &kb) != 1) kb = -1;
-    pclose(p);
-    return kb;
 }
 
 double median(std::vector<double> v) {
@@ -95,7 +64,7 @@ Scene variant(const Case& c) {
 
 } // namespace
 
-int main(int argc, char** argv) {
+int main() {
     const std::vector<Case> cases = {
         {"Cuboids", "cuboids.json", {"x", "y", "z"}, 0.28, 0.6, "B"},
         {"3-D Plunger & shaft", "plunger_shaft_3d.json", {"x", "y", "z"}, 9.69, 1.3, "B"},
@@ -122,9 +91,6 @@ int main(int argc, char** argv) {
          881.6,
          "U*"},
     };
-    for (int i = 1; i + 1 < argc; ++i)
-        if (std::strcmp(argv[i], "--memory") == 0)
-            return measureMemory(variant(cases.at(std::stoul(argv[i + 1]))));
     std::printf("%-30s %-20s %3s | %9s %9s | %9s %7s %7s %7s | %6s %6s %5s | %7s %7s %7s %9s\n",
                 "case", "DOFs", "B?", "thesis s", "thesis MB", "build s", "speedup", "peak MB",
                 "target", "flats", "nodes", "pairs", "cold us", "near us", "drag us", "batch/FCL");
@@ -137,7 +103,6 @@ int main(int argc, char** argv) {
             std::printf("%-30s skipped: %s\n", c.label, e.what());
             continue;
         }
-        const long peakKb = childPeakKb(argv[0], ci);
         std::vector<double> times;
         std::unique_ptr<PreciseMap> map;
         for (int rep = 0; rep < 5; ++rep) {
@@ -226,7 +191,9 @@ int main(int argc, char** argv) {
         const double fcl = now() - t0;
         const double build = median(times);
         char peak[32] = "?";
-        if (peakKb >= 0) std::snprintf(peak, sizeof peak, "%.2f", peakKb / 1024.0);
+        if (const auto bytes = map->buildInfo().peakBytes)
+            std::snprintf(peak, sizeof peak, "%.2f",
+                          static_cast<double>(*bytes) / (1024.0 * 1024.0));
         std::printf("%-30s %-20s %3s | %9.2f %9.1f | %9.4f %7.0f %7s %7.2f | %6zu %6zu %5zu | "
                     "%7.1f %7.2f %7.2f %9.2f\n",
                     c.label, dofs.c_str(), c.bounded, c.thesisSeconds, c.thesisMb, build,

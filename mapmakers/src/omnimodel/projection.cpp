@@ -1,13 +1,12 @@
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 
+#include "orienteer/kernel/memory_meter.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
 #include <oneapi/tbb/info.h>
 #include <oneapi/tbb/parallel_invoke.h>
 #include <oneapi/tbb/task_arena.h>
-
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <array>
@@ -448,12 +447,6 @@ std::string fmt(double v) {
     return o.str();
 }
 
-double peakMemoryMb() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_maxrss) / 1024.0; // Linux reports kilobytes
-}
-
 } // namespace
 
 std::string_view methodName(ProjectionMethod m) {
@@ -529,6 +522,7 @@ Resolution resolveResolution(const Omnimodel& om, const ProjectionOptions& optio
 
 std::unique_ptr<CellTree> project(const Omnimodel& om, const ProjectionOptions& options) {
     const auto start = std::chrono::steady_clock::now();
+    const kernel::memory::PeakScope memory; // this build's own peak, not the process's
     const Resolution res = resolveResolution(om, options);
     Engine engine(om, options, res);
     const CellPtr root = engine.run();
@@ -544,7 +538,7 @@ std::unique_ptr<CellTree> project(const Omnimodel& om, const ProjectionOptions& 
     extra.entries["depth"] = depths.str();
     extra.entries["workspace_depth"] = std::to_string(res.workspaceDepth);
     extra.entries["time_s"] = fmt(seconds);
-    extra.entries["peak_memory_mb"] = fmt(peakMemoryMb());
+    extra.entries["peak_memory_mb"] = kernel::memory::formatMegabytes(memory.peakBytes());
     extra.entries["threads"] = std::to_string(engine.threads());
     extra.entries["boxes_examined"] = std::to_string(engine.boxesExamined());
     extra.entries["merged"] =

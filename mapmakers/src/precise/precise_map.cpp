@@ -2,6 +2,7 @@
 
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/first_hit.hpp"
+#include "orienteer/kernel/memory_meter.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/serialize.hpp"
 #include "orienteer/kernel/tape.hpp"
@@ -303,6 +304,7 @@ void PreciseMap::save(const std::string& path, const std::string& sceneHash) con
     h.dofs = dofs_;
     h.parameters = {{"tolerance", formatDouble(tolerance_)},
                     {"build-seconds", formatDouble(info_.buildSeconds)},
+                    {"peak-memory-mb", kernel::memory::formatMegabytes(info_.peakBytes)},
                     {"piece-pairs", std::to_string(info_.piecePairs)},
                     {"piece-pairs-culled", std::to_string(info_.piecePairsCulled)},
                     {"type-a-terms", std::to_string(info_.counts.typeA)},
@@ -335,6 +337,8 @@ PreciseMap PreciseMap::fromContents(const MapFileContents& c, const std::string&
     if (!(tolerance >= 0)) throw MapFileError(path + ": analytic map without a valid tolerance");
     PreciseBuildInfo info;
     info.buildSeconds = number("build-seconds", 0);
+    if (const auto mb = c.header.parameter("peak-memory-mb"); mb && *mb != "unavailable")
+        info.peakBytes = static_cast<std::size_t>(number("peak-memory-mb", 0) * 1024 * 1024);
     info.piecePairs = static_cast<std::size_t>(number("piece-pairs", 0));
     info.piecePairsCulled = static_cast<std::size_t>(number("piece-pairs-culled", 0));
     std::istringstream in(c.payload);
@@ -369,7 +373,12 @@ MapStats PreciseMap::stats() const {
     s.entries["flats"] = std::to_string(obstacle_.flatCount());
     s.entries["tolerance"] = formatDouble(tolerance_);
     s.entries["tape clauses"] = std::to_string(eval_->tape.size());
-    if (info_.buildSeconds > 0) s.entries["build time"] = formatDouble(info_.buildSeconds) + " s";
+    if (info_.buildSeconds > 0) {
+        s.entries["build time"] = formatDouble(info_.buildSeconds) + " s";
+        s.entries["peak memory"] = info_.peakBytes
+                                       ? kernel::memory::formatMegabytes(info_.peakBytes) + " MB"
+                                       : "unavailable";
+    }
     if (info_.piecePairs > 0)
         s.entries["piece pairs"] = std::to_string(info_.piecePairs) + " (" +
                                    std::to_string(info_.piecePairsCulled) + " culled)";

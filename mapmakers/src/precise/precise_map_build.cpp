@@ -6,6 +6,8 @@
 #include "orienteer/mapmakers/scene/pose.hpp"
 #include "orienteer/mapmakers/scene/pose_chain.hpp"
 
+#include "orienteer/kernel/memory_meter.hpp"
+
 #include <Eigen/Geometry>
 
 #include <chrono>
@@ -88,6 +90,7 @@ std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance) {
 
 PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& options) {
     const auto start = std::chrono::steady_clock::now();
+    const kernel::memory::PeakScope memory; // this build's own peak, not the process's
     if (scene.nomads.empty() && scene.manipulators.empty())
         throw PreciseMapError("scene '" + scene.name +
                               "' has no nomad and no manipulator: there is nothing to map");
@@ -152,7 +155,9 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
     }
     info.buildSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return PreciseMap(scene.dofs, exactUnion(pairs), tolerance, info);
+    PreciseMap map(scene.dofs, exactUnion(pairs), tolerance, info);
+    map.info_.peakBytes = memory.peakBytes(); // the map's own tape included
+    return map;
 }
 
 } // namespace orienteer::mapmakers

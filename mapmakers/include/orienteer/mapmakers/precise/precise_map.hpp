@@ -52,6 +52,8 @@ struct PreciseBuildInfo {
     std::size_t piecePairs = 0; ///< pairs in the union
     std::size_t piecePairsCulled = 0; ///< pairs that cannot meet in the DOF ranges
     double buildSeconds = 0;
+    /// The build's own peak heap use (kernel/memory_meter.hpp); nullopt when not measured.
+    std::optional<std::size_t> peakBytes;
 };
 
 class PreciseMap final : public CSpaceMap {
