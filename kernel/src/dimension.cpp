@@ -67,4 +67,8 @@ Dimension Dimension::fromIndex(std::uint32_t index) {
     return Dimension(index);
 }
 
+std::uint32_t dimensionCount() {
+    return Dimension::count();
+}
+
 } // namespace orienteer::kernel

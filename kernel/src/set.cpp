@@ -47,14 +47,19 @@ Node::Node(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, 
 // under the lock *before* deleting it, so a raw pointer found in the table is alive while locked.
 // (One probe touches one contiguous slot, where std::unordered_multimap touched a bucket, a list
 // node and a modulo: interning is the hot path of every construction.)
+// Entries are weak: the table holds no reference, so a node lives exactly as long as some Set
+// holds it, and equal subtrees built while one is alive are that one node. The slot array grows
+// at half full and halves below an eighth full (no smaller than kMinSlots), so a long-running
+// process keeps no table sized for the largest map it ever built.
 struct NodeTable {
     struct Slot {
         std::size_t hash = 0;
         const Node* raw = nullptr; ///< nullptr: empty
         std::weak_ptr<const Node> weak;
     };
+    static constexpr std::size_t kMinSlots = 1024;
     std::mutex mutex;
-    std::vector<Slot> slots = std::vector<Slot>(1024);
+    std::vector<Slot> slots = std::vector<Slot>(kMinSlots);
     std::size_t used = 0;
 
     static NodeTable& instance() {
@@ -83,8 +88,8 @@ struct NodeTable {
         return true;
     }
 
-    void grow() {
-        std::vector<Slot> old(slots.size() * 2);
+    void rehash(std::size_t size) {
+        std::vector<Slot> old(size);
         old.swap(slots);
         for (Slot& s : old)
             if (s.raw) {
@@ -96,7 +101,7 @@ struct NodeTable {
     }
 
     void insert(std::size_t hash, const Node* raw, const NodePtr& strong) {
-        if (2 * (used + 1) > slots.size()) grow();
+        if (2 * (used + 1) > slots.size()) rehash(slots.size() * 2);
         std::size_t i = spread(hash) & mask();
         while (slots[i].raw)
             i = (i + 1) & mask();
@@ -124,6 +129,7 @@ struct NodeTable {
         }
         slots[hole] = Slot{};
         --used;
+        if (slots.size() > kMinSlots && 8 * used < slots.size()) rehash(slots.size() / 2);
     }
 
     // Deletion is deferred through a per-thread intrusive list so that releasing a long chain
@@ -479,6 +485,12 @@ Set pow(const Set& a, unsigned exponent) {
     if (exponent == 1) return a;
     if (a.isConstant()) return Set::constant(detail::powInt(constValue(a), exponent));
     return unary(Op::Pow, a, exponent);
+}
+
+std::size_t liveNodeCount() {
+    NodeTable& t = NodeTable::instance();
+    std::lock_guard lock(t.mutex);
+    return t.used;
 }
 
 std::size_t Set::nodeCount() const {

@@ -132,6 +132,11 @@ class Set {
     NodePtr node_;
 };
 
+/// Nodes alive in the process-wide hash-consing table. A node leaves the table when the last
+/// Set or NodePtr holding it goes, so this falls back as maps are dropped (for tests of a
+/// long-running process).
+std::size_t liveNodeCount();
+
 /// The set `op` makes of its children through the public factories (so hash-consing and the
 /// factories' simplifications apply): `b` is ignored by unary ops, `exponent` by all but Pow.
 /// The one place that maps an operator node back to its factory (DAG rewrites, deserialisation,
