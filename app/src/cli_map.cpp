@@ -7,6 +7,8 @@
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/kernel/cancelled.hpp"
+
 #include <atomic>
 #include <csignal>
 #include <iomanip>
@@ -17,7 +19,7 @@ namespace {
 const char* kUsage = "cspace map SCENE -o MAP [--method NAME] [--depth N] [--workspace-depth N] "
                      "[--threads N] [--tolerance T]";
 
-// Ctrl-C / SIGTERM cancel an omnimodel build: the projection throws ProjectionCancelled
+// Ctrl-C / SIGTERM cancel an omnimodel build: the projection throws kernel::Cancelled
 // promptly and nothing is written (the map file is only ever renamed into place when complete).
 std::atomic<bool> gCancel{false};
 extern "C" void onCancelSignal(int) {
@@ -57,7 +59,7 @@ int buildOmnimodel(const Scene& scene, const std::string& method, const ParsedAr
     std::unique_ptr<CellTree> map;
     try {
         map = buildOmnimodelMap(scene, method, options);
-    } catch (const ProjectionCancelled&) {
+    } catch (const kernel::Cancelled&) {
         err << "\ncspace map: cancelled; nothing written\n";
         return kExitFailure;
     } catch (const std::invalid_argument& e) {

@@ -3,6 +3,8 @@
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/kernel/cancelled.hpp"
+
 #include <QMetaObject>
 #include <QPointer>
 
@@ -57,13 +59,13 @@ bool MapBuildJob::start(const mm::Scene& scene, const MapBuildRequest& request) 
             if (request.method == "analytic") {
                 mm::PreciseBuildOptions options;
                 options.progress = [&](std::size_t done, std::size_t total) {
-                    if (cancel_) throw mm::ProjectionCancelled();
+                    if (cancel_) throw kernel::Cancelled();
                     if (total > 0)
                         post([f = double(done) / total](MapBuildJob& j) { emit j.progress(f); });
                 };
                 auto built =
                     std::make_shared<mm::PreciseMap>(mm::PreciseMap::build(scene, options));
-                if (cancel_) throw mm::ProjectionCancelled();
+                if (cancel_) throw kernel::Cancelled();
                 map = built;
             } else {
                 mm::ProjectionOptions options;
@@ -85,7 +87,7 @@ bool MapBuildJob::start(const mm::Scene& scene, const MapBuildRequest& request) 
                 else
                     emit j.finished(map);
             });
-        } catch (const mm::ProjectionCancelled&) {
+        } catch (const kernel::Cancelled&) {
             post([](MapBuildJob& j) {
                 j.running_ = false;
                 emit j.cancelled();

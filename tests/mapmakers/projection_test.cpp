@@ -4,6 +4,7 @@
 #include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 
+#include "orienteer/kernel/cancelled.hpp"
 #include "orienteer/kernel/sweep.hpp"
 
 #include <gtest/gtest.h>
@@ -272,7 +273,7 @@ TEST(Projection, CancelledBuildStopsPromptlyWithoutAMap) {
             std::this_thread::sleep_for(std::chrono::milliseconds(100));
             cancel = true;
         });
-        EXPECT_THROW(project(c.om, o), ProjectionCancelled) << methodName(m);
+        EXPECT_THROW(project(c.om, o), orienteer::kernel::Cancelled) << methodName(m);
         canceller.join();
         EXPECT_LT(lastProgress.load(), 0.5) << methodName(m);
     }

@@ -1,5 +1,6 @@
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 
+#include "orienteer/kernel/cancelled.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
@@ -148,8 +149,7 @@ class Engine {
 
   private:
     void checkCancel() const {
-        if (opt_.cancel && opt_.cancel->load(std::memory_order_relaxed))
-            throw ProjectionCancelled();
+        if (opt_.cancel && opt_.cancel->load(std::memory_order_relaxed)) throw kernel::Cancelled();
     }
 
     Verdict test(const Tape& t, const Box& b, Tape* pruned) {
@@ -342,7 +342,7 @@ class Engine {
             oneapi::tbb::parallel_invoke([&] { lo = divideC(next, lb, depth + 1); },
                                          [&] { hi = divideC(next, hb, depth + 1); });
             // An exception elsewhere cancels the task group: a branch may never have run.
-            if (!lo || !hi) throw ProjectionCancelled();
+            if (!lo || !hi) throw kernel::Cancelled();
         } else {
             b.set(d, Interval(whole.lo(), mid));
             lo = divideC(next, b, depth + 1);
@@ -416,7 +416,7 @@ class Engine {
             hb.set(d, Interval(mid, whole.hi()));
             oneapi::tbb::parallel_invoke([&] { lo = iso(pt, lb, kl, depth + 1); },
                                          [&] { hi = iso(pt, hb, kh, depth + 1); });
-            if (!lo || !hi) throw ProjectionCancelled();
+            if (!lo || !hi) throw kernel::Cancelled();
         } else {
             b.set(d, Interval(whole.lo(), mid));
             lo = iso(pt, b, kl, depth + 1);

@@ -27,6 +27,8 @@
 #include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 
+#include "orienteer/kernel/cancelled.hpp"
+
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -46,12 +48,6 @@ std::optional<ProjectionMethod> projectionMethodFromName(std::string_view name);
 /// Every method name, in thesis order.
 std::vector<std::string> projectionMethodNames();
 
-/// A build stopped through ProjectionOptions::cancel. Nothing is returned or written.
-class ProjectionCancelled : public std::runtime_error {
-  public:
-    ProjectionCancelled() : std::runtime_error("map building cancelled") {}
-};
-
 struct ProjectionOptions {
     ProjectionMethod method = ProjectionMethod::CollDetBSD;
     /// C-space depth (every DOF); < 0 → defaultDepth(dof count).
@@ -67,7 +63,7 @@ struct ProjectionOptions {
     bool merge = true;
     /// Called with the fraction done (0..1), from any worker thread, never concurrently.
     std::function<void(double)> progress;
-    /// Polled throughout; when it becomes true the build throws ProjectionCancelled promptly.
+    /// Polled throughout; when it becomes true the build throws kernel::Cancelled promptly.
     const std::atomic<bool>* cancel = nullptr;
 };
 
@@ -83,7 +79,7 @@ struct Resolution {
 };
 Resolution resolveResolution(const Omnimodel& om, const ProjectionOptions& options);
 
-/// Projects the omnimodel into its C-space. Throws ProjectionCancelled, std::invalid_argument
+/// Projects the omnimodel into its C-space. Throws kernel::Cancelled, std::invalid_argument
 /// (bad depths).
 std::unique_ptr<CellTree> project(const Omnimodel& om, const ProjectionOptions& options);
 
