@@ -1,7 +1,5 @@
 #include "orienteer/ui/configuration_model.hpp"
 
-#include "orienteer/ui/prohibited_trace.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -52,7 +50,6 @@ void ConfigurationModel::setMap(std::shared_ptr<const mm::CSpaceMap> map) {
                                     " DOFs but the scene has " +
                                     std::to_string(scene_.dimension()));
     map_ = std::move(map);
-    prohibited_ = prohibitedTrace(map_);
     if (!map_ && actSolid_) {
         actSolid_ = false;
         emit actSolidChanged(false);
@@ -124,8 +121,8 @@ MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
         // In contact the bodies may slide along it or leave it: only entering the prohibited
         // region stops them. A "stop" closer than `negligible` is no move at all (the step
         // pushes straight in).
-        if (prohibited_) {
-            const mm::TraceResult hit = prohibited_(from.values, to.values);
+        if (map_->contactMeaning() == mm::ContactMeaning::Surface) {
+            const mm::TraceResult hit = map_->traceProhibited(from.values, to.values);
             if (hit.classification == mm::Classification::Safe && hit.t >= 1) {
                 moveTo(to);
                 return {};
@@ -136,7 +133,7 @@ MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
             moveTo(along(from, to, t));
             return {MoveOutcome::Kind::Stopped, t};
         }
-        // Any other map (cell trees): probe just past the start, and just before it.
+        // Contact means undecided (cell trees): probe just past the start, and just before it.
         const double eps = std::min(1.0, 1e-7 * scene_.size() / length);
         const mm::Configuration probe = along(from, to, eps);
         const mm::Classification ahead = map_->classify(probe.values);

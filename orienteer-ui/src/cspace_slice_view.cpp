@@ -3,7 +3,6 @@
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_surface.hpp"
-#include "orienteer/ui/slice_raster.hpp"
 
 #include <QContextMenuEvent>
 #include <QMenu>
@@ -103,17 +102,7 @@ void CSpaceSliceView::resample() {
     const mm::Dof& dv = scene.dofs[v_];
     const mm::SliceAxis u{u_, du.lo, du.hi, nu_}, v{v_, dv.lo, dv.hi, nv_};
     if (const auto& map = model_->map()) {
-        if (const auto* precise = dynamic_cast<const mm::PreciseMap*>(map.get())) {
-            if (!raster_ || rasterMap_ != map.get()) {
-                raster_ = std::make_unique<PreciseSliceRasteriser>(*precise);
-                rasterMap_ = map.get();
-            }
-            raster_->sample(plane_.values, u, v, grid_);
-        } else {
-            raster_.reset();
-            rasterMap_ = nullptr;
-            map->sampleSlice(plane_.values, u, v, grid_);
-        }
+        map->sampleSlice(plane_.values, u, v, grid_);
     } else if (canClassify()) {
         mm::Configuration p = plane_;
         for (std::size_t j = 0; j < nv_; ++j)

@@ -1,8 +1,6 @@
 #include "orienteer/ui/main_window.hpp"
 
-#include "orienteer/mapmakers/io/cell_tree_file.hpp"
 #include "orienteer/mapmakers/io/map_file.hpp"
-#include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/classification_indicator.hpp"
@@ -380,13 +378,7 @@ void MainWindow::setMap(std::shared_ptr<const mm::CSpaceMap> map, const QString&
 
 void MainWindow::saveMap(const QString& path) const {
     if (!model_ || !model_->map()) throw std::logic_error("there is no map to save");
-    const mm::CSpaceMap* map = model_->map().get();
-    if (const auto* tree = dynamic_cast<const mm::CellTree*>(map))
-        mm::writeCellTreeMap(path.toStdString(), model_->scene(), *tree);
-    else if (const auto* precise = dynamic_cast<const mm::PreciseMap*>(map))
-        precise->save(path.toStdString(), model_->scene().contentHash);
-    else
-        throw std::logic_error("maps of method " + map->method() + " cannot be saved");
+    model_->map()->save(path.toStdString(), model_->scene());
 }
 
 bool MainWindow::startBuild(const MapBuildRequest& request) {

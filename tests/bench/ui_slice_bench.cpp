@@ -1,7 +1,8 @@
 // C-space slice images of precise 2-D / 3-DOF maps (issue 8 target: a 512x512 slice < 30 ms
 // median on llvmpipe). Per scene (rectangles, housing & catch) and pair of axes:
-//   raster/...     PreciseSliceRasteriser (interval-pruned quadtree, tape compiled once),
-//   per_pixel/...  CSpaceMap::sampleSlice, every pixel through the whole tape (the reference),
+//   raster/...     PreciseMap::sampleSlice (interval-pruned quadtree on the map's tape),
+//   per_pixel/...  the generic CSpaceMap::sampleSlice, every pixel through the whole tape (the
+//                  reference),
 //   view/...       the CSpaceSliceView at 512x512 after a theta change: rasterise + draw image,
 //   surface/...    the 3-DOF surface (Figure 6.7): 56^3 samples of the potential + contour.
 // The plane moves every iteration (theta or x steps through 8 values), so no slice is cached.
@@ -10,7 +11,8 @@
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 #include "orienteer/ui/cspace_surface.hpp"
-#include "orienteer/ui/slice_raster.hpp"
+
+#include "orienteer/kernel/tape.hpp"
 
 #include <QApplication>
 
@@ -59,12 +61,11 @@ mm::SliceAxis axis(const mm::PreciseMap& map, std::size_t dof) {
 void raster(benchmark::State& state, const std::string& file, std::size_t u, std::size_t v) {
     const mm::PreciseMap& map = *load(file).map;
     const std::size_t fixed = 3 - u - v;
-    PreciseSliceRasteriser r(map);
     std::vector<mm::Classification> out(512 * 512);
-    SliceRasterStats stats, total;
+    mm::SliceRasterStats stats, total;
     int i = 0;
     for (auto _ : state) {
-        r.sample(plane(map, fixed, i++), axis(map, u), axis(map, v), out, &stats);
+        map.sampleSlice(plane(map, fixed, i++), axis(map, u), axis(map, v), out, &stats);
         total.filledPixels += stats.filledPixels;
         total.evaluatedPixels += stats.evaluatedPixels;
         total.leaves += stats.leaves;
@@ -78,8 +79,7 @@ void raster(benchmark::State& state, const std::string& file, std::size_t u, std
     state.counters["boxes"] = total.intervalBoxes / n;
     state.counters["leaf_tape"] =
         static_cast<double>(total.leafTapeClauses) / std::max<std::size_t>(1, total.leaves);
-    state.counters["full_tape"] =
-        static_cast<double>(orienteer::kernel::Tape::compile(map.obstacle()).size());
+    state.counters["full_tape"] = static_cast<double>(map.tape().size());
 }
 
 void perPixel(benchmark::State& state, const std::string& file, std::size_t u, std::size_t v) {
@@ -88,7 +88,7 @@ void perPixel(benchmark::State& state, const std::string& file, std::size_t u, s
     std::vector<mm::Classification> out(512 * 512);
     int i = 0;
     for (auto _ : state)
-        map.sampleSlice(plane(map, fixed, i++), axis(map, u), axis(map, v), out);
+        map.CSpaceMap::sampleSlice(plane(map, fixed, i++), axis(map, u), axis(map, v), out);
 }
 
 void view(benchmark::State& state, const std::string& file) {

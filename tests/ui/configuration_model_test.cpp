@@ -16,14 +16,17 @@ namespace mm = orienteer::mapmakers;
 using orienteer::ui::ConfigurationModel;
 using orienteer::ui::MoveOutcome;
 
-/// Prohibited for a < x < b, contact within tol of x = a or x = b (x is DOF 0).
+/// Prohibited for a < x < b, contact within tol of x = a or x = b (x is DOF 0). Its contact
+/// means a surface unless told otherwise.
 class SlabMap : public mm::CSpaceMap {
   public:
-    SlabMap(std::size_t dofs, double a, double b) : dofs_(dofs), a_(a), b_(b) {}
+    SlabMap(std::size_t dofs, double a, double b,
+            mm::ContactMeaning meaning = mm::ContactMeaning::Surface)
+        : dofs_(dofs), a_(a), b_(b), meaning_(meaning) {}
     std::string method() const override { return "test-slab"; }
     std::size_t dofCount() const override { return dofs_; }
     bool conservative() const override { return true; }
-    mm::ContactMeaning contactMeaning() const override { return mm::ContactMeaning::Surface; }
+    mm::ContactMeaning contactMeaning() const override { return meaning_; }
     mm::Classification classify(std::span<const double> q) const override {
         const double x = q[0];
         if (x < a_ - tol_ || x > b_ + tol_) return mm::Classification::Safe;
@@ -40,12 +43,25 @@ class SlabMap : public mm::CSpaceMap {
             return {1, mm::Classification::Safe};
         return {(entry - x0) / (x1 - x0), mm::Classification::Contact};
     }
+    mm::TraceResult traceProhibited(std::span<const double> from,
+                                    std::span<const double> to) const override {
+        ++prohibitedTraces;
+        // The closed prohibited slab [a + tol, b - tol], met first along x0 → x1.
+        const double lo = a_ + tol_, hi = b_ - tol_, x0 = from[0], x1 = to[0];
+        if (x0 > lo && x0 < hi) return {0, mm::Classification::Prohibited};
+        const double face = x0 <= lo ? lo : hi;
+        if ((x0 <= lo && x1 < lo) || (x0 >= hi && x1 > hi) || x1 == x0)
+            return {1, mm::Classification::Safe};
+        return {(face - x0) / (x1 - x0), mm::Classification::Contact};
+    }
     mm::MapStats stats() const override { return {}; }
     mutable int traces = 0;
+    mutable int prohibitedTraces = 0;
 
   private:
     std::size_t dofs_;
     double a_, b_, tol_ = 1e-9;
+    mm::ContactMeaning meaning_;
 };
 
 mm::Scene rectangles() {
@@ -153,6 +169,33 @@ TEST(ConfigurationModel, TheMapDecidesTheClassificationAndRemovingItTurnsActSoli
     EXPECT_FALSE(model.actSolid());
     EXPECT_EQ(model.classification(), mm::Classification::Safe);
     EXPECT_THROW(model.setMap(std::make_shared<SlabMap>(2, 0, 1)), std::invalid_argument);
+}
+
+TEST(ConfigurationModel, InContactActSolidAsksTheMapsMeaningOfContact) {
+    // The same slab twice: once its contact is a surface (as a precise map's), once it means
+    // "undecided" (as a cell tree's). From contact, only the surface is traced "until
+    // prohibited" (where contact may hide the obstacle itself, the model probes instead); a
+    // slide along the face is carried out and a step in refused either way.
+    for (const mm::ContactMeaning meaning :
+         {mm::ContactMeaning::Surface, mm::ContactMeaning::Undecided}) {
+        const bool surface = meaning == mm::ContactMeaning::Surface;
+        ConfigurationModel model(rectangles());
+        auto map = std::make_shared<SlabMap>(3, 0.0, 0.01, meaning);
+        model.setMap(map);
+        model.setActSolid(true);
+        ASSERT_EQ(model.requestMove(at(5, 0, 0)).kind, MoveOutcome::Kind::Stopped);
+        ASSERT_EQ(model.classification(), mm::Classification::Contact);
+        EXPECT_EQ(map->prohibitedTraces, 0); // from a safe start: the ordinary trace
+        mm::Configuration slide = model.configuration();
+        slide[1] = 2;
+        EXPECT_EQ(model.requestMove(slide).kind, MoveOutcome::Kind::Moved) << surface;
+        EXPECT_EQ(model.configuration(), slide);
+        EXPECT_EQ(map->prohibitedTraces > 0, surface);
+        const mm::Configuration contact = model.configuration();
+        EXPECT_EQ(model.requestMove(at(0.005, 2, 0)).kind, MoveOutcome::Kind::Refused) << surface;
+        EXPECT_EQ(model.configuration(), contact);
+        EXPECT_EQ(model.requestMove(at(-2, 0, 0)).kind, MoveOutcome::Kind::Moved) << surface;
+    }
 }
 
 } // namespace

@@ -42,6 +42,15 @@ class Wall : public mm::CSpaceMap {
         if (t[0] == f[0] || s < 0 || s > 1) return {1, mm::Classification::Safe};
         return {s, mm::Classification::Contact};
     }
+    mm::TraceResult traceProhibited(std::span<const double> f,
+                                    std::span<const double> t) const override {
+        const double lo = a_ + tol_, hi = b_ - tol_;
+        if (f[0] > lo && f[0] < hi) return {0, mm::Classification::Prohibited};
+        const double face = f[0] <= lo ? lo : hi;
+        const double s = (face - f[0]) / (t[0] - f[0]);
+        if (t[0] == f[0] || s < 0 || s > 1) return {1, mm::Classification::Safe};
+        return {s, mm::Classification::Contact};
+    }
     mm::MapStats stats() const override { return {}; }
 
   private:

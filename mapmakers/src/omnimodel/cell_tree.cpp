@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
 
+#include "orienteer/mapmakers/io/cell_tree_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -81,12 +83,15 @@ struct Tracer {
     const std::vector<CellTree::Node>& nodes;
     std::span<const double> from;
     std::vector<double> dir;
+    bool prohibitedOnly = false; ///< pass contact cells too (traceProhibited)
 
-    /// First non-safe cell in the subtree at i over the parameter range [t0, t1].
+    /// First non-safe (or prohibited) cell in the subtree at i over the parameter range [t0, t1].
     TraceResult walk(std::size_t i, double t0, double t1) const {
         const CellTree::Node& n = nodes[i];
         if (n.kind != CellTree::Kind::Split) {
-            if (n.kind == CellTree::Kind::Safe) return {1.0, Classification::Safe};
+            if (n.kind == CellTree::Kind::Safe ||
+                (prohibitedOnly && n.kind == CellTree::Kind::Contact))
+                return {1.0, Classification::Safe};
             return {t0, CellTree::toClassification(n.kind)};
         }
         const double f = from[n.dof], d = dir[n.dof];
@@ -188,10 +193,24 @@ Classification CellTree::classify(std::span<const double> q) const {
 }
 
 TraceResult CellTree::trace(std::span<const double> from, std::span<const double> to) const {
+    return walkSegment(from, to, false);
+}
+
+TraceResult CellTree::traceProhibited(std::span<const double> from,
+                                      std::span<const double> to) const {
+    return walkSegment(from, to, true);
+}
+
+void CellTree::save(const std::string& path, const Scene& scene) const {
+    writeCellTreeMap(path, scene, *this);
+}
+
+TraceResult CellTree::walkSegment(std::span<const double> from, std::span<const double> to,
+                                  bool prohibitedOnly) const {
     const std::size_t n = dofs_.size();
     if (from.size() != n || to.size() != n)
         throw std::invalid_argument("trace: expected " + std::to_string(n) + " DOF values");
-    Tracer tr{nodes_, from, std::vector<double>(n)};
+    Tracer tr{nodes_, from, std::vector<double>(n), prohibitedOnly};
     double t0 = 0, t1 = 1;
     for (std::size_t k = 0; k < n; ++k) {
         tr.dir[k] = to[k] - from[k];

@@ -273,27 +273,48 @@ void PreciseMap::classifyBatch(std::span<const double> configs,
     }
 }
 
-TraceResult PreciseMap::trace(std::span<const double> from, std::span<const double> to) const {
-    checkRange(from);
-    checkRange(to);
+namespace {
+// The kernel first hit (thesis §9.6.1) of `set` on the segment, exact to `tolerance` in C-space
+// distance along it; its solid points are prohibited, its surface ones contact.
+TraceResult firstHitOn(const kernel::Set& set, const std::vector<kernel::Dimension>& dims,
+                       std::span<const double> from, std::span<const double> to, double tolerance) {
     kernel::Point a, b;
     double length2 = 0;
     for (std::size_t i = 0; i < from.size(); ++i) {
-        a.set(eval_->dims[i], from[i]);
-        b.set(eval_->dims[i], to[i]);
+        a.set(dims[i], from[i]);
+        b.set(dims[i], to[i]);
         length2 += (to[i] - from[i]) * (to[i] - from[i]);
     }
     kernel::FirstHitOptions o;
-    // Exact to the map's tolerance in C-space distance along the segment.
-    o.tolerance = length2 > 0 ? std::max(tolerance_ / std::sqrt(length2), 1e-15) : 1.0;
-    o.surfaceTolerance = tolerance_;
-    const auto hit = kernel::firstHit(eval_->prunable, a, b, o);
+    o.tolerance = length2 > 0 ? std::max(tolerance / std::sqrt(length2), 1e-15) : 1.0;
+    o.surfaceTolerance = tolerance;
+    const auto hit = kernel::firstHit(set, a, b, o);
     if (!hit) return {1.0, Classification::Safe};
     TraceResult r;
     r.t = std::min(1.0, hit->t);
     r.classification = hit->membership == kernel::Membership::Solid ? Classification::Prohibited
                                                                     : Classification::Contact;
     return r;
+}
+} // namespace
+
+TraceResult PreciseMap::trace(std::span<const double> from, std::span<const double> to) const {
+    checkRange(from);
+    checkRange(to);
+    return firstHitOn(eval_->prunable, eval_->dims, from, to, tolerance_);
+}
+
+TraceResult PreciseMap::traceProhibited(std::span<const double> from,
+                                        std::span<const double> to) const {
+    checkRange(from);
+    checkRange(to);
+    // Potential v: contact |v| ≤ tol, prohibited v < −tol; (v + 2 tol) ≤ tol ⇔ v ≤ −tol.
+    return firstHitOn(eval_->prunable + kernel::Set::constant(2 * tolerance_), eval_->dims, from,
+                      to, tolerance_);
+}
+
+const kernel::Tape& PreciseMap::tape() const {
+    return eval_->tape;
 }
 
 void PreciseMap::save(const std::string& path, const std::string& sceneHash) const {
@@ -312,6 +333,17 @@ void PreciseMap::save(const std::string& path, const std::string& sceneHash) con
     std::ostringstream payload;
     kernel::writeSet(payload, obstacle_);
     writeMapFile(path, h, payload.str());
+}
+
+void PreciseMap::save(const std::string& path, const Scene& scene) const {
+    if (scene.dofs.size() != dofs_.size())
+        throw std::invalid_argument("save: the map has " + std::to_string(dofs_.size()) +
+                                    " DOFs, the scene " + std::to_string(scene.dofs.size()));
+    for (std::size_t k = 0; k < dofs_.size(); ++k)
+        if (dofs_[k].fullName != scene.dofs[k].fullName)
+            throw std::invalid_argument("save: map DOF " + dofs_[k].fullName +
+                                        " is not the scene's " + scene.dofs[k].fullName);
+    save(path, scene.contentHash);
 }
 
 PreciseMap PreciseMap::load(const std::string& path,

@@ -12,7 +12,6 @@
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
-#include "orienteer/ui/prohibited_trace.hpp"
 
 #include <QObject>
 
@@ -67,12 +66,15 @@ class ConfigurationModel : public QObject {
     /// Moves towards `to` (clamped into the DOF ranges). With act solid on, the straight step
     /// is traced through the map: a safe step is carried out whole; a step that meets an
     /// obstacle stops at its first contact. From a contact configuration:
-    /// - precise maps: the bodies may slide along the contact or leave it (carried out whole)
-    ///   and stop where the step would enter the prohibited region (prohibitedTrace); a step
-    ///   that enters it at once is refused;
-    /// - other maps (cell trees): a step that leaves the non-safe cells is traced from just
-    ///   past the start; one that goes into them from their boundary is refused; from inside
-    ///   them (free neither just ahead nor just behind) only the target is judged.
+    /// - maps whose contact is a surface (ContactMeaning::Surface, precise maps): the bodies
+    ///   may slide along the contact or leave it (carried out whole) and stop where the step
+    ///   would enter the prohibited region (CSpaceMap::traceProhibited); a step that enters it
+    ///   at once is refused;
+    /// - maps whose contact means undecided (cell trees): a step that leaves the non-safe cells
+    ///   is traced from just past the start; one that goes into them from their boundary is
+    ///   refused; from inside them (free neither just ahead nor just behind) only the target is
+    ///   judged. (Sliding "until prohibited" would pass a wall thinner than a cell: it is
+    ///   contact cells through and through.)
     /// From a prohibited configuration (act solid switched on inside an obstacle) only a move
     /// whose target is not prohibited is carried out.
     MoveOutcome requestMove(const mapmakers::Configuration& to);
@@ -103,7 +105,6 @@ class ConfigurationModel : public QObject {
     std::unique_ptr<mapmakers::InterferenceChecker> checker_;
     std::string checkerError_;
     std::shared_ptr<const mapmakers::CSpaceMap> map_;
-    ProhibitedTrace prohibited_; ///< of map_; empty for a kind of map it does not know
     bool actSolid_ = false;
     mapmakers::Configuration q_;
     mapmakers::Classification classification_ = mapmakers::Classification::Safe;

@@ -6,8 +6,8 @@
 // its DOF's whole range. A click requests a move there through the ConfigurationModel, so act
 // solid is respected.
 //
-// With a PreciseMap the image is rasterised by interval pruning (slice_raster.hpp: a quadtree of
-// pixel blocks, identical to per-pixel classification); other maps answer CSpaceMap::sampleSlice.
+// The map samples the slice itself (CSpaceMap::sampleSlice: a precise map by interval pruning,
+// a quadtree of pixel blocks identical to per-pixel classification).
 // Without a map the view samples the direct interference test instead (clearly labelled, and
 // at a coarser resolution: every sample is an FCL query); without either it says so.
 //
@@ -29,7 +29,6 @@ namespace orienteer::ui {
 
 class ConfigurationModel;
 class CSpaceSurface;
-class PreciseSliceRasteriser;
 
 class CSpaceSliceView : public ImageView {
     Q_OBJECT
@@ -91,8 +90,6 @@ class CSpaceSliceView : public ImageView {
     const void* sampledMap_ = nullptr;
     bool sampled_ = false;
     bool messageShown_ = false; ///< the image is the "nothing to classify with" message
-    std::unique_ptr<PreciseSliceRasteriser> raster_; ///< for the current map, when precise
-    const void* rasterMap_ = nullptr;
     // 3-D mode.
     std::optional<std::size_t> w_;
     std::unique_ptr<CSpaceSurface> surface_;

@@ -4,11 +4,11 @@
 // the current configuration, and the zero level of the sampled field is contoured by VTK
 // (flying edges) and rendered off-screen with an orbiting camera.
 //
-// The field is the obstacle's potential for a PreciseMap (negative inside, so the surface is the
-// contact surface, linearly interpolated between samples) and, for any other map, the
-// classification coded +1 safe, −1/3 contact, −1 prohibited (the surface then separates safe
-// samples from the rest). The grid is padded with one layer of "far outside" values so the
-// surface is closed by caps where the obstacle meets the edge of the DOF box.
+// The field is the map's own (CSpaceMap::sampleField): a precise map's potential (negative
+// inside, so the surface is the contact surface, linearly interpolated between samples) or, for
+// any other map, the classification coded +1 safe, −1/3 contact, −1 prohibited (the surface then
+// separates safe samples from the rest). The grid is padded with one layer of "far outside" values
+// so the surface is closed by caps where the obstacle meets the edge of the DOF box.
 //
 // Drawn in the unit cube: DOF axis k's range [lo, hi] maps to [0, 1] (so a rotation and a
 // translation get the same length on screen); u along x, v along y, w along z (up). A marker
@@ -40,26 +40,15 @@ namespace orienteer::ui {
 
 class OffscreenRenderer;
 
-/// Classifies configurations back to back (as CSpaceMap::classifyBatch).
-using BatchClassifier =
-    std::function<void(std::span<const double>, std::span<mapmakers::Classification>)>;
+using BatchClassifier = mapmakers::BatchClassifier;
+using SampledField = mapmakers::SampledField;
 
-/// A field sampled at n^3 grid points over three DOFs, u fastest: point (a, b, c) is at
-/// lo + a (hi − lo) / (n − 1) on each axis.
-struct SampledField {
-    std::array<std::size_t, 3> dofs{};
-    std::size_t n = 0;
-    std::vector<double> values;
-    double at(std::size_t a, std::size_t b, std::size_t c) const {
-        return values[(c * n + b) * n + a];
-    }
-};
+/// The grid over three of the scene's DOFs (`dofs`), each over its whole range, n points a side.
+mapmakers::FieldGrid fieldGrid(const std::vector<mapmakers::Dof>& dofs,
+                               std::array<std::size_t, 3> axes, std::size_t n);
 
-/// The potential of a PreciseMap (negative inside), or the coded classification of any other
-/// map. The potential is sampled by interval pruning (an octree over the grid): it is exact at
-/// every point next to a point of the other sign (all the contour reads); elsewhere the value is
-/// a bound of the right sign beyond the contact band, so classify's answer follows from every
-/// value either way.
+/// The map's field over that grid (CSpaceMap::sampleField: the potential of a precise map, the
+/// coded classification of any other).
 SampledField sampleField(const mapmakers::CSpaceMap& map, const std::vector<mapmakers::Dof>& dofs,
                          std::span<const double> base, std::array<std::size_t, 3> axes,
                          std::size_t n);

@@ -49,7 +49,12 @@ class CellTree : public CSpaceMap {
     /// Walks the cells the segment crosses in order (exact segment–box intersections) and
     /// returns the entry parameter of the first non-safe cell.
     TraceResult trace(std::span<const double> from, std::span<const double> to) const override;
+    /// The same walk, passing contact cells: the entry of the first prohibited cell.
+    TraceResult traceProhibited(std::span<const double> from,
+                                std::span<const double> to) const override;
     MapStats stats() const override;
+    /// writeCellTreeMap (io/cell_tree_file.hpp).
+    void save(const std::string& path, const Scene& scene) const override;
 
     const std::vector<DofRange>& dofs() const { return dofs_; }
     const std::vector<Node>& nodes() const { return nodes_; }
@@ -72,6 +77,9 @@ class CellTree : public CSpaceMap {
     static Classification toClassification(Kind k);
 
   private:
+    TraceResult walkSegment(std::span<const double> from, std::span<const double> to,
+                            bool prohibitedOnly) const;
+
     std::string method_;
     bool conservative_;
     std::vector<DofRange> dofs_;

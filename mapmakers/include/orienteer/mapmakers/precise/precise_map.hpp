@@ -12,6 +12,11 @@
 //
 // Thread safety: const members may be called concurrently; each thread keeps its own cache of
 // an interval-pruned tape for the C-space box around its last query.
+//
+// Slices and 3-D fields (precise_map_sampling.cpp) are sampled by interval pruning (thesis
+// §3.2.10, as in libfive's renderer): a quadtree (octree) of sample blocks, each block one C-space
+// box whose interval either decides all its samples or splits, its tape pruned to the box
+// (PruneMode::Exact, so every value inside is the per-point one) for its children.
 #include "orienteer/mapmakers/cspace_map.hpp"
 #include "orienteer/mapmakers/io/map_file.hpp"
 #include "orienteer/mapmakers/precise/contact_constraint.hpp"
@@ -26,7 +31,20 @@
 #include <string>
 #include <vector>
 
+namespace orienteer::kernel {
+class Tape;
+}
+
 namespace orienteer::mapmakers {
+
+/// What one interval-pruned slice did (PreciseMap::sampleSlice; for the benchmark and tests).
+struct SliceRasterStats {
+    std::size_t filledPixels = 0;    ///< decided by a block's interval
+    std::size_t evaluatedPixels = 0; ///< evaluated one by one (in batches)
+    std::size_t intervalBoxes = 0;   ///< interval evaluations (with pruning)
+    std::size_t leafTapeClauses = 0; ///< sum over batched leaves of their tape's length
+    std::size_t leaves = 0;          ///< batched leaves
+};
 
 /// The scene cannot be mapped analytically (curved body, nothing moving). The
 /// message names the body and, for curved shapes, the methods that can map it.
@@ -40,6 +58,7 @@ struct PreciseBuildOptions {
     double tolerance = 0;
     ContactOptions contact;
     /// Called after each collision pair of bodies (SPEC §1) with (pairs done, pairs total).
+    /// Throwing kernel::Cancelled from it stops the build (the exception propagates).
     std::function<void(std::size_t, std::size_t)> progress;
 };
 
@@ -69,6 +88,8 @@ class PreciseMap final : public CSpaceMap {
 
     /// Writes the map file (map_file.hpp; payload = kernel::writeSet of the obstacle).
     void save(const std::string& path, const std::string& sceneHash) const;
+    /// save(path, scene.contentHash); std::invalid_argument when the DOFs are not the scene's.
+    void save(const std::string& path, const Scene& scene) const override;
     /// Reads a map file written by save(); MapFileError naming the file when it is not one.
     static PreciseMap load(const std::string& path,
                            const std::optional<std::string>& expectedSceneHash = std::nullopt);
@@ -82,8 +103,22 @@ class PreciseMap final : public CSpaceMap {
     /// Throws std::out_of_range for a configuration outside the DOF ranges (or of wrong size).
     Classification classify(std::span<const double> q) const override;
     TraceResult trace(std::span<const double> from, std::span<const double> to) const override;
+    /// The kernel first hit of the obstacle raised by twice the tolerance, whose non-AIR points
+    /// are those of potential ≤ −tolerance: the prohibited ones, boundary included.
+    TraceResult traceProhibited(std::span<const double> from,
+                                std::span<const double> to) const override;
     void classifyBatch(std::span<const double> configs,
                        std::span<Classification> out) const override;
+    /// Interval-pruned (see above): exactly classify's answer at every sample point, most of
+    /// the image decided by whole blocks. Throws as classify for a slice leaving the ranges.
+    void sampleSlice(std::span<const double> base, const SliceAxis& u, const SliceAxis& v,
+                     std::span<Classification> out) const override;
+    void sampleSlice(std::span<const double> base, const SliceAxis& u, const SliceAxis& v,
+                     std::span<Classification> out, SliceRasterStats* stats) const;
+    /// The potential, by interval pruning: exact at every grid point next to a point of the
+    /// other sign (all a contour reads); elsewhere a bound of the right sign beyond the contact
+    /// band, so classify's answer follows from every value either way.
+    SampledField sampleField(std::span<const double> base, const FieldGrid& grid) const override;
     MapStats stats() const override;
 
     /// The obstacle's potential at q (negative inside; minus the penetration depth there).
@@ -91,6 +126,8 @@ class PreciseMap final : public CSpaceMap {
     const kernel::Set& obstacle() const { return obstacle_; }
     const std::vector<Dof>& dofs() const { return dofs_; }
     double tolerance() const { return tolerance_; }
+    /// The compiled obstacle classify evaluates (the same values as obstacle(), bit for bit).
+    const kernel::Tape& tape() const;
     const PreciseBuildInfo& buildInfo() const { return info_; }
 
   private:

@@ -1,8 +1,7 @@
-// The interval-pruned slice rasteriser gives exactly the per-pixel classification of the map
-// (PreciseMap::classify at every sample point), on the thesis scenes, through any plane and over
-// any pair of DOFs, and most of the image is decided by whole blocks.
-#include "orienteer/ui/slice_raster.hpp"
-
+// PreciseMap's interval-pruned slice (what the UI's C-space slice shows) gives exactly the
+// per-pixel classification of the map (PreciseMap::classify at every sample point), on the
+// thesis scenes, through any plane and over any pair of DOFs, and most of the image is decided
+// by whole blocks.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
@@ -14,8 +13,7 @@
 namespace {
 
 namespace mm = orienteer::mapmakers;
-using orienteer::ui::PreciseSliceRasteriser;
-using orienteer::ui::SliceRasterStats;
+using mm::SliceRasterStats;
 
 mm::Scene scene(const std::string& name) {
     return mm::loadScene(std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + name);
@@ -44,7 +42,7 @@ Counts compareWithClassify(const mm::PreciseMap& map, const std::vector<double>&
                            const mm::SliceAxis& u, const mm::SliceAxis& v,
                            SliceRasterStats* stats = nullptr) {
     std::vector<mm::Classification> raster(u.samples * v.samples);
-    PreciseSliceRasteriser(map).sample(base, u, v, raster, stats);
+    map.sampleSlice(base, u, v, raster, stats);
     Counts c;
     std::vector<double> q = base;
     for (std::size_t j = 0; j < v.samples; ++j)
@@ -63,7 +61,7 @@ Counts compareWithClassify(const mm::PreciseMap& map, const std::vector<double>&
 
 } // namespace
 
-TEST(SliceRaster, RectanglesXYSliceIsThePerPixelClassification) {
+TEST(PreciseMapSlice, RectanglesXYSliceIsThePerPixelClassification) {
     const mm::PreciseMap& map = rectanglesMap();
     for (const double theta : {0.0, 0.4, -1.3, 3.0}) {
         SliceRasterStats stats;
@@ -78,7 +76,7 @@ TEST(SliceRaster, RectanglesXYSliceIsThePerPixelClassification) {
     }
 }
 
-TEST(SliceRaster, HousingAndCatchSlicesOverEveryPairOfDofsArePerPixel) {
+TEST(PreciseMapSlice, HousingAndCatchSlicesOverEveryPairOfDofsArePerPixel) {
     const mm::PreciseMap& map = housingMap();
     const std::vector<std::vector<double>> bases{{0, 0, 0}, {2.5, -0.3, 0.7}, {-4, 1, -2.2}};
     const std::size_t pairs[3][2] = {{0, 1}, {0, 2}, {2, 1}};
@@ -91,14 +89,15 @@ TEST(SliceRaster, HousingAndCatchSlicesOverEveryPairOfDofsArePerPixel) {
         }
 }
 
-TEST(SliceRaster, A512SliceMatchesSampleSliceAndTheInterferenceTest) {
+TEST(PreciseMapSlice, A512SliceMatchesThePerPixelSliceAndTheInterferenceTest) {
     const mm::Scene s = scene("housing_catch_2d.json");
     const mm::PreciseMap& map = housingMap();
     const std::vector<double> base{0, 0, 0.25};
     const mm::SliceAxis u = axis(map, 0, 512), v = axis(map, 1, 512);
     std::vector<mm::Classification> raster(512 * 512), reference(512 * 512);
-    PreciseSliceRasteriser(map).sample(base, u, v, raster);
-    map.sampleSlice(base, u, v, reference);
+    map.sampleSlice(base, u, v, raster);
+    // The generic per-pixel slice (classifyBatch at every sample point).
+    map.CSpaceMap::sampleSlice(base, u, v, reference);
     EXPECT_TRUE(raster == reference);
     // And the picture is the scene's: spot checks against the FCL checker.
     const mm::InterferenceChecker checker(s);
@@ -117,20 +116,20 @@ TEST(SliceRaster, A512SliceMatchesSampleSliceAndTheInterferenceTest) {
     EXPECT_EQ(agree, checked);
 }
 
-TEST(SliceRaster, RejectsBadAxesAndRangesLikeTheMap) {
+TEST(PreciseMapSlice, RejectsBadAxesAndRangesLikeTheMap) {
     const mm::PreciseMap& map = rectanglesMap();
-    PreciseSliceRasteriser r(map);
+    const mm::CSpaceMap& r = map;
     std::vector<mm::Classification> out(16);
-    EXPECT_THROW(r.sample(std::vector<double>{0, 0, 0}, axis(map, 0, 4), axis(map, 0, 4), out),
+    EXPECT_THROW(r.sampleSlice(std::vector<double>{0, 0, 0}, axis(map, 0, 4), axis(map, 0, 4), out),
                  std::invalid_argument);
-    EXPECT_THROW(r.sample(std::vector<double>{0, 0}, axis(map, 0, 4), axis(map, 1, 4), out),
+    EXPECT_THROW(r.sampleSlice(std::vector<double>{0, 0}, axis(map, 0, 4), axis(map, 1, 4), out),
                  std::invalid_argument);
-    EXPECT_THROW(r.sample(std::vector<double>{0, 0, 0}, axis(map, 0, 4), axis(map, 1, 5), out),
+    EXPECT_THROW(r.sampleSlice(std::vector<double>{0, 0, 0}, axis(map, 0, 4), axis(map, 1, 5), out),
                  std::invalid_argument);
-    EXPECT_THROW(r.sample(std::vector<double>{0, 0, 7}, axis(map, 0, 4), axis(map, 1, 4), out),
+    EXPECT_THROW(r.sampleSlice(std::vector<double>{0, 0, 7}, axis(map, 0, 4), axis(map, 1, 4), out),
                  std::out_of_range);
     mm::SliceAxis wide = axis(map, 0, 4);
     wide.hi = 20;
-    EXPECT_THROW(r.sample(std::vector<double>{0, 0, 0}, wide, axis(map, 1, 4), out),
+    EXPECT_THROW(r.sampleSlice(std::vector<double>{0, 0, 0}, wide, axis(map, 1, 4), out),
                  std::out_of_range);
 }
