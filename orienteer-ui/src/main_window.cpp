@@ -3,6 +3,7 @@
 #include "orienteer/mapmakers/io/map_file.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/ui/build_map_dialog.hpp"
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
@@ -248,10 +249,7 @@ void MainWindow::setScene(const mm::Scene& scene) {
 
     connect(panel_, &DofPanel::moveRequested, model_,
             [this](const mm::Configuration& to) { requestMove(to); });
-    connect(panel_, &DofPanel::resetRequested, model_, [this] {
-        model_->reset();
-        panel_->setConfiguration(model_->configuration());
-    });
+    connect(panel_, &DofPanel::resetRequested, model_, [this] { resetConfiguration(); });
     connect(model_, &ConfigurationModel::configurationChanged, this, &MainWindow::refresh);
     connect(model_, &ConfigurationModel::actSolidChanged, this, &MainWindow::refreshActSolid);
     connect(model_, &ConfigurationModel::mapChanged, this, &MainWindow::refreshActSolid);
@@ -282,6 +280,7 @@ void MainWindow::enableSpaceMouse() {
     if (!spaceMouse_) {
         spaceMouse_ = new SpaceMouse(this);
         connect(spaceMouse_, &SpaceMouse::motion, this, &MainWindow::applySpaceMouse);
+        connect(spaceMouse_, &SpaceMouse::button, this, &MainWindow::applySpaceMouseButton);
     }
     spaceMouse_->open();
     mouseLabel_->setText(spaceMouse_->statusNote());
@@ -293,6 +292,20 @@ void MainWindow::applySpaceMouse(const SpaceMouseValues& values, double seconds)
     const mm::Configuration to =
         spaceMouseStep(model_->scene(), mouseMapping_, model_->configuration(), values, seconds);
     if (to != model_->configuration()) requestMove(to);
+}
+
+void MainWindow::applySpaceMouseButton(int number, bool pressed) {
+    if (!model_ || !pressed) return;
+    if (number == 0 && actSolid_->isEnabled())
+        actSolid_->setChecked(!actSolid_->isChecked());
+    else if (number == 1)
+        resetConfiguration();
+}
+
+void MainWindow::resetConfiguration() {
+    if (!model_) return;
+    model_->reset();
+    if (panel_) panel_->setConfiguration(model_->configuration());
 }
 
 void MainWindow::setSpaceMouseMapping(const SpaceMouseMapping& mapping) {
@@ -449,40 +462,9 @@ void MainWindow::saveMapDialog() {
 
 void MainWindow::buildMapDialog() {
     if (!model_) return;
-    QDialog dialog(this);
-    dialog.setWindowTitle("Build map");
-    auto* form = new QFormLayout(&dialog);
-    auto* method = new QComboBox(&dialog);
-    for (const std::string& m : MapBuildJob::methods())
-        method->addItem(q(m));
-    const std::string wanted = model_->scene().mapmaker.value("method", std::string());
-    if (const int i = method->findText(q(wanted)); i >= 0) method->setCurrentIndex(i);
-    form->addRow("Method", method);
-    auto* depth = new QSpinBox(&dialog);
-    depth->setRange(-1, 16);
-    depth->setValue(-1);
-    depth->setSpecialValueText("default");
-    form->addRow("C-space depth", depth);
-    auto* wsDepth = new QSpinBox(&dialog);
-    wsDepth->setRange(-1, 16);
-    wsDepth->setValue(-1);
-    wsDepth->setSpecialValueText("default");
-    form->addRow("Workspace depth", wsDepth);
-    auto* threads = new QSpinBox(&dialog);
-    threads->setRange(0, 256);
-    threads->setSpecialValueText("all cores");
-    form->addRow("Threads", threads);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    BuildMapDialog dialog(model_->scene().mapmaker.value("method", std::string()), this);
     if (dialog.exec() != QDialog::Accepted) return;
-    MapBuildRequest request;
-    request.method = method->currentText().toStdString();
-    request.depth = depth->value();
-    request.workspaceDepth = wsDepth->value();
-    request.threads = static_cast<unsigned>(threads->value());
-    startBuild(request);
+    startBuild(dialog.request());
 }
 
 void MainWindow::refreshActSolid() {

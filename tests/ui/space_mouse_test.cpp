@@ -5,6 +5,7 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/configuration_model.hpp"
+#include "orienteer/ui/dof_panel.hpp"
 #include "orienteer/ui/main_window.hpp"
 #include "orienteer/ui/space_mouse.hpp"
 #include "orienteer/ui/space_mouse_mapping.hpp"
@@ -139,6 +140,40 @@ TEST(SpaceMouseWindow, MotionEventsMoveTheSelectedDofsAndActSolidHolds) {
     window.setSpaceMouseMapping(m);
     window.applySpaceMouse({0, 0, 0, 0, 0, 350}, 0.2); // x -= 1: away from the wall
     EXPECT_NEAR(window.model()->configuration()[0], orienteer::test::kWallLeft - 1, 1e-7);
+}
+
+TEST(SpaceMouseWindow, ButtonZeroTogglesActSolidAndButtonOneResets) {
+    const mm::Scene scene = mm::parseScene(orienteer::test::kThinWall, "thin_wall");
+    MainWindow window(false);
+    window.setScene(scene);
+    // Without a map act solid is unavailable: button 0 leaves it off.
+    window.applySpaceMouseButton(0, true);
+    EXPECT_FALSE(window.model()->actSolid());
+    window.setMap(std::make_shared<const mm::PreciseMap>(mm::PreciseMap::build(scene)), "test");
+    window.applySpaceMouseButton(0, true);
+    EXPECT_TRUE(window.model()->actSolid());
+    EXPECT_TRUE(window.actSolidAction()->isChecked());
+    window.applySpaceMouseButton(0, false); // the release does nothing
+    EXPECT_TRUE(window.model()->actSolid());
+    // Act solid holds: pushing right stops at the wall's face.
+    for (int i = 0; i < 10; ++i)
+        window.applySpaceMouse({350, 0, 0, 0, 0, 0}, 0.1);
+    EXPECT_NEAR(window.model()->configuration()[0], orienteer::test::kWallLeft, 1e-7);
+    // Button 1: back to the scene's initial configuration (x = -4, y = 0), panel included.
+    window.applySpaceMouseButton(1, true);
+    EXPECT_EQ(window.model()->configuration(), mm::initialConfiguration(scene));
+    EXPECT_EQ(window.dofPanel()->configuration(), mm::initialConfiguration(scene));
+    EXPECT_EQ(window.model()->configuration()[0], -4);
+    // Button 0 again: act solid off, and the push goes through the wall.
+    window.applySpaceMouseButton(0, true);
+    EXPECT_FALSE(window.model()->actSolid());
+    for (int i = 0; i < 10; ++i)
+        window.applySpaceMouse({350, 0, 0, 0, 0, 0}, 0.1); // 0.5 a step: x = -4 + 5 = 1
+    EXPECT_NEAR(window.model()->configuration()[0], 1, 1e-9);
+    // Other buttons do nothing.
+    window.applySpaceMouseButton(7, true);
+    EXPECT_NEAR(window.model()->configuration()[0], 1, 1e-9);
+    EXPECT_FALSE(window.model()->actSolid());
 }
 
 } // namespace

@@ -77,6 +77,10 @@ class MainWindow : public QMainWindow {
     void enableSpaceMouse();
     /// One SpaceMouse motion event through the current mapping (what the device's events do).
     void applySpaceMouse(const SpaceMouseValues& values, double seconds);
+    /// One SpaceMouse button event (what the device's buttons do). On press, button 0 toggles
+    /// act solid (when a map makes it available), button 1 puts the bodies back in the initial
+    /// configuration (as the DOF panel's Reset); releases and other buttons do nothing.
+    void applySpaceMouseButton(int number, bool pressed);
     const SpaceMouseMapping& spaceMouseMapping() const { return mouseMapping_; }
     /// Axes that name no DOF of the scene are left unused.
     void setSpaceMouseMapping(const SpaceMouseMapping& mapping);
@@ -114,6 +118,7 @@ class MainWindow : public QMainWindow {
     void buildMenus();
     void refresh();
     void refreshActSolid();
+    void resetConfiguration();
     void rememberScene(const QString& path);
     void rebuildRecentMenu();
 
