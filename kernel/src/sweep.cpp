@@ -93,11 +93,11 @@ Set sweepRotatePlane(const Set& body, Dimension x, Dimension y, Dimension theta)
 }
 
 Set sweepRotateAxes(const Set& body, const std::array<Dimension, 3>& xyz,
-                    const std::vector<AxisRotation>& rotations) {
+                    const std::vector<AxisRotation<Dimension>>& rotations) {
     if (xyz[0] == xyz[1] || xyz[1] == xyz[2] || xyz[0] == xyz[2])
         throw std::invalid_argument("sweepRotateAxes: x, y and z must be different dimensions");
     Matrix3 r = identity();
-    for (const AxisRotation& rotation : rotations) {
+    for (const AxisRotation<Dimension>& rotation : rotations) {
         for (Dimension d : xyz)
             if (rotation.angle == d)
                 throw std::invalid_argument("sweepRotateAxes: angle dimension '" + d.name() +
@@ -109,7 +109,7 @@ Set sweepRotateAxes(const Set& body, const std::array<Dimension, 3>& xyz,
 
 Set sweepPose(const Set& body, const std::array<Dimension, 3>& xyz,
               const std::vector<AxisTranslation>& translations,
-              const std::vector<AxisRotation>& rotations) {
+              const std::vector<AxisRotation<Dimension>>& rotations) {
     const Set rotated = rotations.empty() ? body : sweepRotateAxes(body, xyz, rotations);
     std::vector<std::pair<Dimension, Dimension>> spatialDof;
     for (const AxisTranslation& t : translations)

@@ -178,7 +178,7 @@ TEST(SweepRotateAxes, EulerZyzAndXyzMatchEigenRotation) {
     const std::vector<Dimension> angles{phi, th, psi};
     RandomSets random(51);
     for (const auto& axes : sequences) {
-        std::vector<AxisRotation> rotations;
+        std::vector<AxisRotation<Dimension>> rotations;
         for (std::size_t i = 0; i < axes.size(); ++i)
             rotations.push_back({axes[i], angles[i]});
         for (int trial = 0; trial < 20; ++trial) {

@@ -22,18 +22,6 @@ namespace {
 using kernel::Dimension;
 using kernel::Set;
 
-kernel::Axis kernelAxis(Axis a) {
-    switch (a) {
-    case Axis::X:
-        return kernel::Axis::X;
-    case Axis::Y:
-        return kernel::Axis::Y;
-    case Axis::Z:
-        return kernel::Axis::Z;
-    }
-    return kernel::Axis::Z;
-}
-
 std::array<Dimension, 3> worldAxes() {
     const FrameDims w = FrameDims::world();
     return w.axes;
@@ -46,7 +34,7 @@ Set rotateBy(const Set& s, int dims, Axis axis, Dimension angle) {
         if (axis != Axis::Z) throw std::invalid_argument("2-D rotation must be about z");
         return kernel::sweepRotatePlane(s, xyz[0], xyz[1], angle);
     }
-    return kernel::sweepRotateAxes(s, xyz, {kernel::AxisRotation{kernelAxis(axis), angle}});
+    return kernel::sweepRotateAxes(s, xyz, {kernel::AxisRotation<Dimension>{axis, angle}});
 }
 
 /// The body moved by the fixed vector v: S(p) = B(p − v).

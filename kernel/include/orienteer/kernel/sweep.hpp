@@ -16,6 +16,7 @@
 // in the result. The sin/cos terms and the rotation matrix entries are built once per sweep and
 // shared by every flat. A translated flat stays a flat over one more dimension; a rotated flat
 // becomes Σ_k (R n)_k · var(x_k) + d (thesis Figure 5.2, with vars in place of axis flats).
+#include "orienteer/kernel/axis.hpp"
 #include "orienteer/kernel/dimension.hpp"
 #include "orienteer/kernel/set.hpp"
 
@@ -25,14 +26,6 @@
 #include <vector>
 
 namespace orienteer::kernel {
-
-enum class Axis : std::uint8_t { X, Y, Z };
-
-/// One elementary rotation of an axis sequence: by the coordinate `angle` about `axis`.
-struct AxisRotation {
-    Axis axis;
-    Dimension angle;
-};
 
 /// The body moved by q = p[dof] along `spatial`: S(p, q) = B(p − q·e_spatial) (thesis §5.3.1).
 Set sweepTranslate(const Set& body, Dimension spatial, Dimension dof);
@@ -54,7 +47,7 @@ Set sweepRotatePlane(const Set& body, Dimension x, Dimension y, Dimension theta)
 /// S(p, q) = B(R(q)ᵀ p). Throws std::invalid_argument if xyz repeats a dimension or an angle
 /// dimension is one of xyz.
 Set sweepRotateAxes(const Set& body, const std::array<Dimension, 3>& xyz,
-                    const std::vector<AxisRotation>& rotations);
+                    const std::vector<AxisRotation<Dimension>>& rotations);
 
 /// One translate DOF of a pose: the coordinate `offset` moves the body along `axis`.
 struct AxisTranslation {
@@ -68,6 +61,6 @@ struct AxisTranslation {
 /// translation, built with fewer rewrites.
 Set sweepPose(const Set& body, const std::array<Dimension, 3>& xyz,
               const std::vector<AxisTranslation>& translations,
-              const std::vector<AxisRotation>& rotations);
+              const std::vector<AxisRotation<Dimension>>& rotations);
 
 } // namespace orienteer::kernel

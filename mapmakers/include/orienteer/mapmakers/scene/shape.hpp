@@ -2,6 +2,8 @@
 // A body's shape as parsed from a scene file (SPEC §1 "Shapes"): a validated tree, kept in the
 // body's own frame. Points are stored as 3-vectors; in a 2-D scene every z is 0 (and every
 // normal has z = 0), so 2-D and 3-D code share one representation.
+#include "orienteer/kernel/axis.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -10,7 +12,7 @@
 
 namespace orienteer::mapmakers {
 
-enum class Axis { X, Y, Z };
+using kernel::Axis; // one definition for scenes and the kernel's sweeps (kernel/axis.hpp)
 
 /// Unit vector of an axis.
 Eigen::Vector3d axisVector(Axis axis);
@@ -18,12 +20,6 @@ Eigen::Vector3d axisVector(Axis axis);
 const char* axisName(Axis axis);
 /// The right-handed rotation by `angle` about `axis` (counter-clockwise seen from +axis).
 Eigen::Matrix3d axisRotation(Axis axis, double angle);
-
-/// One step of a transform's rotation sequence; R = R_1 R_2 ... R_k in listed order.
-struct AxisRotation {
-    Axis axis = Axis::Z;
-    double angle = 0;
-};
 
 struct Shape {
     enum class Kind {
@@ -53,9 +49,10 @@ struct Shape {
     double radius = 0;
     /// Union / Intersection: ≥ 1 children; Difference: exactly 2 (a minus b); Transform: 1.
     std::vector<Shape> children;
-    /// Transform: p ↦ translate + R p, R the product of `rotate` in listed order.
+    /// Transform: p ↦ translate + R p, R the product of `rotate` in listed order (angles in
+    /// radians).
     Eigen::Vector3d translate = Eigen::Vector3d::Zero();
-    std::vector<AxisRotation> rotate;
+    std::vector<kernel::AxisRotation<double>> rotate;
 
     /// Transform only: the rigid map of this node.
     Eigen::Isometry3d transform() const;
