@@ -17,13 +17,13 @@ NodePtr intern(Op op, double value, unsigned exponent, std::vector<FlatTerm> ter
 /// DAGs do not exhaust the stack.
 std::vector<const Node*> topologicalOrder(const Node* root);
 
-inline bool isUnary(Op op) {
+constexpr bool isUnary(Op op) {
     return op >= Op::Neg && op <= Op::Pow;
 }
-inline bool isBinary(Op op) {
+constexpr bool isBinary(Op op) {
     return op >= Op::Add;
 }
-inline bool isLeaf(Op op) {
+constexpr bool isLeaf(Op op) {
     return op <= Op::Flat;
 }
 

@@ -1,6 +1,7 @@
 #include "orienteer/kernel/evaluate.hpp"
 
 #include "dag.hpp"
+#include "ops.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +12,10 @@
 namespace orienteer::kernel {
 namespace {
 
-// The operations on both value types, written so point and interval evaluation perform the same
-// sequence of roundings (the interval bounds then contain the point values, see interval.cpp).
-struct PointOps {
+// The leaves on both value types; the operators are the kernel's one dispatch (ops.hpp), so the
+// tree walk performs the roundings the tape evaluators perform (the interval bounds then contain
+// the point values, see interval.cpp).
+struct PointLeaves {
     using T = double;
     const Point& p;
     T var(Dimension d) const { return p[d]; }
@@ -23,18 +25,9 @@ struct PointOps {
             acc += t.coefficient * p[t.dim];
         return acc;
     }
-    static T neg(T a) { return -a; }
-    static T abs(T a) { return std::abs(a); }
-    static T sin(T a) { return std::sin(a); }
-    static T cos(T a) { return std::cos(a); }
-    static T sqrt(T a) { return std::sqrt(a); }
-    static T ssqrt(T a) { return detail::ssqrtValue(a); }
-    static T pow(T a, unsigned n) { return detail::powInt(a, n); }
-    static T min(T a, T b) { return std::min(a, b); }
-    static T max(T a, T b) { return std::max(a, b); }
 };
 
-struct BoxOps {
+struct BoxLeaves {
     using T = Interval;
     const Box& b;
     T var(Dimension d) const { return b[d]; }
@@ -44,75 +37,26 @@ struct BoxOps {
             acc = acc + Interval(t.coefficient) * b[t.dim];
         return acc;
     }
-    static T neg(const T& a) { return -a; }
-    static T abs(const T& a) { return kernel::abs(a); }
-    static T sin(const T& a) { return kernel::sin(a); }
-    static T cos(const T& a) { return kernel::cos(a); }
-    static T sqrt(const T& a) { return kernel::sqrt(a); }
-    static T ssqrt(const T& a) { return kernel::ssqrt(a); }
-    static T pow(const T& a, unsigned n) { return kernel::pow(a, n); }
-    static T min(const T& a, const T& b) { return kernel::min(a, b); }
-    static T max(const T& a, const T& b) { return kernel::max(a, b); }
 };
 
-template <class Ops> typename Ops::T run(const Set& s, const Ops& ops) {
-    using T = typename Ops::T;
+template <class Leaves> typename Leaves::T run(const Set& s, const Leaves& leaves) {
+    using T = typename Leaves::T;
     std::unordered_map<const Node*, T> values;
     T last{};
     for (const Node* n : detail::topologicalOrder(s.node().get())) {
-        auto a = [&] { return values.at(n->a().get()); };
-        auto b = [&] { return values.at(n->b().get()); };
-        T v{};
-        switch (n->op()) {
-        case Op::Constant:
-            v = T(n->value());
-            break;
-        case Op::Var:
-            v = ops.var(n->var());
-            break;
-        case Op::Flat:
-            v = ops.flat(*n);
-            break;
-        case Op::Neg:
-            v = Ops::neg(a());
-            break;
-        case Op::Abs:
-            v = Ops::abs(a());
-            break;
-        case Op::Sin:
-            v = Ops::sin(a());
-            break;
-        case Op::Cos:
-            v = Ops::cos(a());
-            break;
-        case Op::Sqrt:
-            v = Ops::sqrt(a());
-            break;
-        case Op::Ssqrt:
-            v = Ops::ssqrt(a());
-            break;
-        case Op::Pow:
-            v = Ops::pow(a(), n->exponent());
-            break;
-        case Op::Add:
-            v = a() + b();
-            break;
-        case Op::Sub:
-            v = a() - b();
-            break;
-        case Op::Mul:
-            v = a() * b();
-            break;
-        case Op::Div:
-            v = a() / b();
-            break;
-        case Op::Min:
-            v = Ops::min(a(), b());
-            break;
-        case Op::Max:
-            v = Ops::max(a(), b());
-            break;
-        }
+        const T v = detail::visitOp(n->op(), [&](auto tag) -> T {
+            constexpr Op op = decltype(tag)::value;
+            if constexpr (op == Op::Constant)
+                return T(n->value());
+            else if constexpr (op == Op::Var)
+                return leaves.var(n->var());
+            else if constexpr (op == Op::Flat)
+                return leaves.flat(*n);
+            else if constexpr (detail::isUnary(op))
+                return detail::unary<op>(values.at(n->a().get()), n->exponent());
+            else
+                return detail::binary<op>(values.at(n->a().get()), values.at(n->b().get()));
+        });
         values[n] = v;
         last = v;
     }
@@ -122,11 +66,11 @@ template <class Ops> typename Ops::T run(const Set& s, const Ops& ops) {
 } // namespace
 
 double evaluate(const Set& s, const Point& p) {
-    return run(s, PointOps{p});
+    return run(s, PointLeaves{p});
 }
 
 Interval evaluate(const Set& s, const Box& b) {
-    return run(s, BoxOps{b});
+    return run(s, BoxLeaves{b});
 }
 
 Membership classify(const Set& s, const Point& p, double tolerance) {
@@ -201,6 +145,8 @@ Set derivative(const Set& s, Dimension d) {
             throw std::domain_error(std::string("derivative: the set contains '") +
                                     detail::opName(n->op()) +
                                     "', which has no symbolic derivative (thesis §3.4.6)");
+        default:
+            detail::notAnOperator(n->op()); // an opcode outside the enum
         }
         memo.emplace(n, r);
         last = r;

@@ -1,5 +1,7 @@
 #include "orienteer/kernel/model.hpp"
 
+#include "orienteer/kernel/eval_interval.hpp"
+
 #include <stdexcept>
 
 namespace orienteer::kernel {

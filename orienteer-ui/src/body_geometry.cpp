@@ -2,6 +2,7 @@
 
 #include "orienteer/mapmakers/scene/body_sets.hpp"
 
+#include "orienteer/kernel/eval_batch.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <vtkAppendPolyData.h>

@@ -5,6 +5,8 @@
 
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/kernel/eval_batch.hpp"
+#include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <QFontMetrics>

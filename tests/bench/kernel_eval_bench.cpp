@@ -8,7 +8,11 @@
 // most of the union is far from any given small box and pruning has structure to exploit.
 #include "kernel/random_sets.hpp"
 
+#include "orienteer/kernel/eval_batch.hpp"
+#include "orienteer/kernel/eval_interval.hpp"
+#include "orienteer/kernel/eval_point.hpp"
 #include "orienteer/kernel/evaluate.hpp"
+#include "orienteer/kernel/prune.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <benchmark/benchmark.h>

@@ -1,5 +1,6 @@
 #include "kernel/random_sets.hpp"
 
+#include "orienteer/kernel/eval_point.hpp"
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/model.hpp"
 

@@ -1,6 +1,10 @@
 #include "kernel/random_sets.hpp"
 
+#include "orienteer/kernel/eval_batch.hpp"
+#include "orienteer/kernel/eval_interval.hpp"
+#include "orienteer/kernel/eval_point.hpp"
 #include "orienteer/kernel/evaluate.hpp"
+#include "orienteer/kernel/prune.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <gtest/gtest.h>

@@ -4,6 +4,7 @@
 // the numeric separating-axis oracle of tests/util/polytope_oracle.hpp on posed geometry.
 #include "orienteer/mapmakers/precise/applicability_cone.hpp"
 
+#include "orienteer/kernel/eval_point.hpp"
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/tape.hpp"

@@ -2,6 +2,7 @@
 // separating-axis oracle (tests/util/polytope_oracle.hpp) on many random configurations.
 #include "orienteer/mapmakers/precise/contact_constraint.hpp"
 
+#include "orienteer/kernel/eval_point.hpp"
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/tape.hpp"

@@ -5,6 +5,7 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 
+#include "orienteer/kernel/eval_point.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/tape.hpp"
 

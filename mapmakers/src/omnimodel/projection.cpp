@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 
+#include "orienteer/kernel/eval_interval.hpp"
+#include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
@@ -24,6 +26,7 @@ using kernel::Box;
 using kernel::Dimension;
 using kernel::Interval;
 using kernel::IntervalEvaluator;
+using kernel::Membership;
 using kernel::PruneMode;
 using kernel::Tape;
 using Kind = CellTree::Kind;
@@ -77,8 +80,6 @@ void flatten(const CellPtr& c, std::vector<CellTree::Node>& out) {
     out[i].upper = static_cast<std::uint32_t>(out.size());
     flatten(c->hi, out);
 }
-
-enum class Verdict { Air, Solid, Surface };
 
 /// Tapes shorter than this are evaluated as they are (measured on the Appendix B spheres:
 /// pruning a ~20-clause tape costs more than evaluating it unpruned below).
@@ -152,7 +153,7 @@ class Engine {
             throw ProjectionCancelled();
     }
 
-    Verdict test(const Tape& t, const Box& b, Tape* pruned) {
+    Membership test(const Tape& t, const Box& b, Tape* pruned) {
         checkCancel();
         ++counts_.local();
         // Pruning builds a new tape: worth it only when the box is divided further and the
@@ -160,15 +161,15 @@ class Engine {
         if (!pruned || t.size() < kPruneMinClauses) {
             const Interval range = evals_.local().eval(t, b);
             if (pruned) *pruned = t;
-            return range.hi() < 0   ? Verdict::Solid
-                   : range.lo() > 0 ? Verdict::Air
-                                    : Verdict::Surface;
+            return range.hi() < 0   ? Membership::Solid
+                   : range.lo() > 0 ? Membership::Air
+                                    : Membership::Surface;
         }
         auto [range, p] = evals_.local().evalAndPrune(t, b, PruneMode::Membership);
-        if (range.hi() < 0) return Verdict::Solid;
-        if (range.lo() > 0) return Verdict::Air;
+        if (range.hi() < 0) return Membership::Solid;
+        if (range.lo() > 0) return Membership::Air;
         if (pruned) *pruned = std::move(p);
-        return Verdict::Surface;
+        return Membership::Surface;
     }
 
     /// The dimension (index into dims) to halve next: largest width / resolution above 1.
@@ -216,9 +217,9 @@ class Engine {
     Classification wsClassify(const Tape& t, Box& b, Tape* rootPruned) {
         Tape pt = t; // a copy shares the tape; a default Tape would build one
         const int k = splitDim(b, ws_, wsRes_);
-        const Verdict v = test(t, b, k >= 0 || rootPruned ? &pt : nullptr);
-        if (v == Verdict::Solid) return Classification::Prohibited;
-        if (v == Verdict::Air) return Classification::Safe;
+        const Membership v = test(t, b, k >= 0 || rootPruned ? &pt : nullptr);
+        if (v == Membership::Solid) return Classification::Prohibited;
+        if (v == Membership::Air) return Classification::Safe;
         if (rootPruned) *rootPruned = pt;
         if (k < 0) return Classification::Contact;
         return wsChildren(pt, b, k,
@@ -252,9 +253,9 @@ class Engine {
         Tape pt = t; // a copy shares the tape; a default Tape would build one
         if (p.state == State::Possible) {
             if (p.tape.size() < t.size()) use = &p.tape;
-            const Verdict v = test(*use, b, p.dim >= 0 || rootPruned ? &pt : nullptr);
-            if (v == Verdict::Solid) return Classification::Prohibited;
-            if (v == Verdict::Air) return Classification::Safe;
+            const Membership v = test(*use, b, p.dim >= 0 || rootPruned ? &pt : nullptr);
+            if (v == Membership::Solid) return Classification::Prohibited;
+            if (v == Membership::Air) return Classification::Safe;
             if (rootPruned) *rootPruned = pt;
             if (p.dim < 0) return Classification::Contact;
             use = &pt;
@@ -280,13 +281,13 @@ class Engine {
         const auto i = static_cast<std::int32_t>(prediv_.size());
         prediv_.emplace_back();
         Tape pt = t; // a copy shares the tape; a default Tape would build one
-        const Verdict v = test(t, b, &pt);
-        if (v == Verdict::Air) {
+        const Membership v = test(t, b, &pt);
+        if (v == Membership::Air) {
             prediv_[i].state = State::Free;
             return i;
         }
-        prediv_[i].tape = v == Verdict::Surface ? pt : t;
-        const int k = v == Verdict::Surface ? splitDim(b, ws_, wsRes_) : -1;
+        prediv_[i].tape = v == Membership::Surface ? pt : t;
+        const int k = v == Membership::Surface ? splitDim(b, ws_, wsRes_) : -1;
         if (k < 0) return i; // Possible leaf (solid here means the whole C-space is prohibited)
         const Dimension d = ws_[static_cast<std::size_t>(k)];
         const Interval whole = b[d];
@@ -317,7 +318,7 @@ class Engine {
         Tape next = t;
         if (grid) {
             if (k < 0) return emit(gridCell(t, b), b);
-            if (test(t, b, &next) == Verdict::Surface) {
+            if (test(t, b, &next) == Membership::Surface) {
                 // Pruned tape for the sub-grid; a decided verdict keeps the full tape so every
                 // grid cell is still classified on its own (§5.7.1).
             } else {
@@ -378,10 +379,10 @@ class Engine {
         const int kw = splitDim(b, ws_, wsRes_, &rw);
         const int kc = splitDim(b, c_, cRes_, &rc);
         Tape pt = t; // a copy shares the tape; a default Tape would build one
-        const Verdict v = test(t, b, kw >= 0 || kc >= 0 ? &pt : nullptr); // step 1c
-        if (v != Verdict::Surface) {
+        const Membership v = test(t, b, kw >= 0 || kc >= 0 ? &pt : nullptr); // step 1c
+        if (v != Membership::Surface) {
             report(share(b, true));
-            return v == Verdict::Solid ? leaf(Kind::Prohibited) : known;
+            return v == Membership::Solid ? leaf(Kind::Prohibited) : known;
         }
         if (kw < 0 && kc < 0) { // step 1d: the known map here is safe or contact
             report(share(b, true));

@@ -1,12 +1,16 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/kernel/eval_batch.hpp"
+#include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/first_hit.hpp"
 #include "orienteer/kernel/point.hpp"
+#include "orienteer/kernel/query_tape.hpp"
 #include "orienteer/kernel/serialize.hpp"
+#include "orienteer/kernel/short_circuit.hpp"
 #include "orienteer/kernel/tape.hpp"
 
-#include "query_tape.hpp"
+#include "prunable_form.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -29,7 +33,7 @@ std::string formatDouble(double v) {
 
 // Query state (thesis §3.2.10 pruning, used as a per-thread cache):
 //
-// The obstacle is evaluated through prunableForm (query_tape.hpp: the same values bit for bit,
+// The obstacle is evaluated through prunableForm (prunable_form.hpp: the same values bit for bit,
 // in a form whose min/max nodes interval pruning can resolve). Each thread keeps a stack of
 // nested C-space boxes around its recent queries, each with the tape pruned to it
 // (PruneMode::Exact: values — so the contact tolerance too — are unchanged inside the box) from
@@ -46,8 +50,8 @@ struct PreciseMap::Evaluators {
     std::vector<kernel::Dimension> dims;
     kernel::Set prunable; ///< detail::prunableForm(obstacle)
     kernel::Tape tape;    ///< of prunable
-    detail::QueryTape full;
-    detail::ShortCircuit cold; ///< classify without a cached level
+    kernel::QueryTape full;
+    kernel::ShortCircuit cold; ///< classify without a cached level
     bool useCold = false;      ///< when it runs less than half the tape on typical queries
     std::vector<double> range; ///< hi − lo per DOF (level k half-width: range / (16 · 4^k))
     std::uint64_t id = 0;
@@ -62,7 +66,7 @@ struct Level {
     std::vector<double> lo, hi;
     kernel::Interval range; ///< of the potential over the box
     kernel::Tape tape;
-    detail::QueryTape code;
+    kernel::QueryTape code;
 };
 
 struct ThreadCache {
@@ -103,8 +107,8 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
         eval_->prunable = detail::prunableForm(obstacle_);
         eval_->tape = kernel::Tape::compile(eval_->prunable);
     }
-    eval_->full = detail::QueryTape(eval_->tape, eval_->dims);
-    eval_->cold = detail::ShortCircuit(eval_->tape, eval_->dims, tolerance_);
+    eval_->full = kernel::QueryTape(eval_->tape, eval_->dims);
+    eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_);
     if (eval_->cold.usable()) {
         // Deterministic sample of the work it saves (clauses run, not time).
         std::mt19937 rng(1);
@@ -209,7 +213,7 @@ const Level* cachedLevel(ThreadCache& c, std::span<const double> q, const std::v
                                                   kernel::PruneMode::Exact);
             l.range = r;
             l.tape = std::move(t);
-            l.code = detail::QueryTape(l.tape, dims);
+            l.code = kernel::QueryTape(l.tape, dims);
             c.depth = k;
         }
     }
@@ -235,7 +239,7 @@ Classification PreciseMap::classify(std::span<const double> q) const {
         if (l->range.hi() < -tolerance_) return Classification::Prohibited;
     }
     if (!l && eval_->useCold) {
-        // Cold: evaluate the terms until the min/max skeleton decides (query_tape.hpp).
+        // Cold: evaluate the terms until the min/max skeleton decides (kernel/short_circuit.hpp).
         const int k = eval_->cold.classify(q.data(), c.slots);
         if (k >= 0)
             return k == 0   ? Classification::Prohibited

@@ -10,6 +10,8 @@
 // segment meets is never missed, because interval evaluation contains every point value.
 // Each sub-segment's tape is pruned to its box (thesis §3.2.10), so deep in the bisection only
 // the few clauses near the segment are evaluated.
+#include "orienteer/kernel/eval_interval.hpp"
+#include "orienteer/kernel/eval_point.hpp"
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/set.hpp"

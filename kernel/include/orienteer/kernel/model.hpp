@@ -10,6 +10,7 @@
 // to another thread and divided there with the same options (progress is then accumulated
 // across threads; the callbacks must be thread-safe).
 #include "orienteer/kernel/evaluate.hpp"
+#include "orienteer/kernel/prune.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <atomic>

@@ -15,6 +15,8 @@
 #include "orienteer/mapmakers/cspace_map.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/kernel/eval_batch.hpp"
+#include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <cstddef>
