@@ -13,8 +13,9 @@ double PointEvaluator::eval(const Tape& t, const Point& p) {
     double* s = slots_.data();
     const double* x = inputs_.data();
     const Tape::Term* terms = t.terms().data();
+    const std::uint32_t result = t.resultSlot(); // read before the loop: one register less in it
     for (const Tape::Clause& c : t.clauses()) {
-        s[c.out] = detail::visitOp(c.op, [&](auto tag) -> double {
+        const double v = detail::visitOp(c.op, [&](auto tag) -> double {
             constexpr Op op = decltype(tag)::value;
             if constexpr (op == Op::Constant) {
                 return c.imm;
@@ -29,8 +30,9 @@ double PointEvaluator::eval(const Tape& t, const Point& p) {
                 return detail::apply<op>(s[c.sa], s[c.sb], c.b);
             }
         });
+        s[c.out] = v; // after the operands are read: out may be the slot of a dead operand
     }
-    return s[t.resultSlot()];
+    return s[result];
 }
 
 } // namespace orienteer::kernel
