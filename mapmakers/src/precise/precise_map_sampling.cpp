@@ -2,7 +2,10 @@
 // renderer; precise_map.hpp). Both read the map's compiled tape, so the values are classify's.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/kernel/eval_batch.hpp"
+#include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/interval.hpp"
+#include "orienteer/kernel/prune.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <algorithm>
