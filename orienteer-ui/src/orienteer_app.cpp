@@ -94,6 +94,13 @@ int runWindow(const OrienteerArgs& args, int argc, char** argv) {
                 throw Failure{2, std::string("--map: ") + e.what()};
             }
         }
+        if (args.at) {
+            try {
+                moveWindowTo(window, *args.at);
+            } catch (const ScreenshotInputError& e) {
+                throw Failure{2, e.what()};
+            }
+        }
     }
     if (args.size) window.resize(*args.size);
     window.enableSpaceMouse();
@@ -107,8 +114,9 @@ std::string orienteerHelp() {
     return R"(orienteer - walk through a configuration-space map (Orienteer)
 
 Usage:
-  orienteer [SCENE [--map MAP]]
-      Open the application window on SCENE (and MAP, or build one from the window).
+  orienteer [SCENE [--map MAP] [--at CONFIG]]
+      Open the application window on SCENE (and MAP, or build one from the window),
+      starting at CONFIG (default: the scene's initial configuration).
   orienteer SCENE [--map MAP] --at CONFIG --screenshot OUT.png [--size WxH]
       Headless: render the main window off-screen at CONFIG, write OUT.png, print
       "classification: <word>" and exit. Needs no display.

@@ -16,6 +16,16 @@ namespace orienteer::ui {
 
 namespace mm = orienteer::mapmakers;
 
+void moveWindowTo(MainWindow& window, const std::string& config) {
+    mm::Configuration q;
+    try {
+        q = mm::parseConfiguration(window.model()->scene(), config);
+    } catch (const mm::ConfigError& e) {
+        throw ScreenshotInputError(std::string("--at: ") + e.what());
+    }
+    window.model()->requestMove(q);
+}
+
 WindowScreenshot screenshotMainWindow(const std::string& scenePath,
                                       const std::optional<std::string>& mapPath,
                                       const std::string& config, QSize size) {
@@ -34,13 +44,7 @@ WindowScreenshot screenshotMainWindow(const std::string& scenePath,
             throw ScreenshotInputError("--map " + *mapPath + ": " + e.what());
         }
     }
-    mm::Configuration q;
-    try {
-        q = mm::parseConfiguration(window.model()->scene(), config);
-    } catch (const mm::ConfigError& e) {
-        throw ScreenshotInputError(std::string("--at: ") + e.what());
-    }
-    window.model()->requestMove(q);
+    moveWindowTo(window, config);
     window.resize(size);
     window.show();
     QApplication::processEvents();

@@ -8,11 +8,11 @@ using orienteer::test::runProgram;
 TEST(CspaceHelp, NamesEverySpecCommand) {
     auto r = runProgram("cspace", {"--help"});
     EXPECT_EQ(r.status, 0);
-    for (const char* cmd : {"cspace map SCENE -o MAP", "cspace classify MAP --at CONFIG",
-                            "--batch CONFIGS.csv", "cspace trace MAP --from CONFIG --to CONFIG",
-                            "cspace validate SCENE MAP", "cspace check SCENE --at CONFIG",
-                            "cspace info", "--method", "--depth", "--workspace-depth",
-                            "--threads", "--samples", "--seed"})
+    for (const char* cmd :
+         {"cspace map SCENE -o MAP", "cspace classify MAP --at CONFIG", "--batch CONFIGS.csv",
+          "cspace trace MAP --from CONFIG --to CONFIG", "cspace validate SCENE MAP",
+          "cspace check SCENE --at CONFIG", "cspace info", "--method", "--depth",
+          "--workspace-depth", "--threads", "--samples", "--seed"})
         EXPECT_NE(r.out.find(cmd), std::string::npos) << "help lacks: " << cmd;
 }
 
@@ -33,8 +33,8 @@ TEST(CspaceHelp, NoArgumentsPrintsUsageAndFails) {
 TEST(OrienteerHelp, NamesScreenshotMode) {
     auto r = runProgram("orienteer", {"--help"}, {"QT_QPA_PLATFORM=offscreen"});
     EXPECT_EQ(r.status, 0);
-    for (const char* s : {"orienteer [SCENE [--map MAP]]", "--at CONFIG", "--screenshot OUT.png",
-                          "--size WxH", "classification: <word>"})
+    for (const char* s : {"orienteer [SCENE [--map MAP] [--at CONFIG]]", "--at CONFIG",
+                          "--screenshot OUT.png", "--size WxH", "classification: <word>"})
         EXPECT_NE(r.out.find(s), std::string::npos) << "help lacks: " << s;
 }
 #endif

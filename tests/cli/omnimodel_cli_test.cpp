@@ -44,6 +44,7 @@ TEST_F(OmnimodelCli, MapInfoClassifyValidate) {
     r = runProgram("cspace", {"info", map});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("method: collDetBSD"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("contact means: an undecided cell"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("leaves: "), std::string::npos) << r.out;
     // Issue #7 stats: % contact by volume, leaf count, time, peak memory.
     for (const char* key : {"contact_percent: ", "time_s: ", "peak_memory_mb: "})

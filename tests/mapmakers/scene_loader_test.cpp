@@ -190,6 +190,11 @@ TEST(SceneLoader, StructuralErrorsNamePathAndExpectation) {
         "obstacles[0].name: name 'a.b' may not contain '.'");
     EXPECT_ERROR(R"({"workspace":{"dims":2,"box":[[0,1],[0,1]]},"mapmaker":3})",
                  "mapmaker: expected an object");
+    // A typo in the settings must not silently fall back to the default method.
+    EXPECT_ERROR(R"({"workspace":{"dims":2,"box":[[0,1],[0,1]]},"mapmaker":{"methd":"analytic"}})",
+                 "mapmaker.methd: unknown key 'methd' (expected one of: method)");
+    EXPECT_ERROR(R"({"workspace":{"dims":2,"box":[[0,1],[0,1]]},"mapmaker":{"method":7}})",
+                 "mapmaker.method: expected a method name string");
     EXPECT_ERROR(R"({"workspace":{"dims":2,"box":[[0,1],[0,1]]},"workspace":{}})",
                  "t.json: duplicate key 'workspace'");
     EXPECT_ERROR(R"({"workspace":{"dims":2,"box":[[0,1],[0,1]]},

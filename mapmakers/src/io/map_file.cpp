@@ -274,6 +274,12 @@ std::vector<std::string> describeMap(const std::string& path) {
     lines.push_back("map: " + path);
     lines.push_back("format version: " + std::to_string(c.header.version));
     lines.push_back("method: " + c.header.method);
+    // docs/maps.md: the two kinds of map mean different things by contact.
+    if (c.header.method == "analytic")
+        lines.push_back("contact means: on the C-space obstacle's surface, within the tolerance");
+    else if (isOmnimodelMethod(c.header.method))
+        lines.push_back("contact means: an undecided cell (may hold safe and prohibited "
+                        "configurations)");
     lines.push_back("scene hash: " + c.header.sceneHash);
     lines.push_back("dimension: " + std::to_string(c.header.dofs.size()));
     for (const Dof& d : c.header.dofs)

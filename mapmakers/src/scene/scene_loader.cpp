@@ -451,9 +451,14 @@ class Loader {
                 fail("mapmaker",
                      "expected an object of settings, got " + describe(root["mapmaker"]));
             const json& settings = root["mapmaker"];
+            keys(settings, "mapmaker", {"method"}, {});
             sc.mapmaker.json = settings.dump();
-            if (settings.contains("method") && settings["method"].is_string())
+            if (settings.contains("method")) {
+                if (!settings["method"].is_string())
+                    fail("mapmaker.method",
+                         "expected a method name string, got " + describe(settings["method"]));
                 sc.mapmaker.method = settings["method"].get<std::string>();
+            }
         }
         for (std::size_t i = 0; i < sc.nomads.size(); ++i)
             for (std::size_t k = 0; k < sc.nomads[i].dofs.size(); ++k) {

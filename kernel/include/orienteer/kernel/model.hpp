@@ -2,8 +2,9 @@
 // Models and recursive division (svLis sv_model, thesis §3.2.8, §3.2.10, §3.4.7): a model is a
 // box and its sets, each held as a tape pruned to the box; division splits the box in two along
 // an axis chosen by a decision callback, re-prunes each child's tapes from its parent's, and
-// recurses. The mapmakers' projections are decision policies and leaf visitors over this one
-// recursion.
+// recurses. Today only its own tests use it: the omnimodel projections, the precise map's slice
+// and field samplers and its classify cache each still run a divide-and-prune recursion of their
+// own (issue #12 part 2.3 makes them policies over one kernel recursion).
 //
 // Threads: models are values (tapes are shared, immutable). divide() is re-entrant: it keeps no
 // state outside its arguments except a per-thread IntervalEvaluator, so any child may be handed

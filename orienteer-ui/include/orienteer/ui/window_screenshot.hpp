@@ -14,6 +14,8 @@
 
 namespace orienteer::ui {
 
+class MainWindow;
+
 /// Bad input for a screenshot (exit status 2): scene file, map file or configuration.
 class ScreenshotInputError : public std::runtime_error {
   public:
@@ -35,6 +37,10 @@ struct WindowScreenshot {
 /// at that size (indicator then empty). Throws ScreenshotInputError for a bad scene, map or
 /// configuration (the message names the file or token); RenderError / PieceError /
 /// std::runtime_error otherwise.
+/// Moves the window's bodies to `config` (`--at`, docs/cspace.md "orienteer"), as a step the
+/// window judges like any other. Throws ScreenshotInputError ("--at: ...") for a bad one.
+void moveWindowTo(MainWindow& window, const std::string& config);
+
 WindowScreenshot screenshotMainWindow(const std::string& scenePath,
                                       const std::optional<std::string>& mapPath,
                                       const std::string& config, QSize size);
