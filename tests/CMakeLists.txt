@@ -15,7 +15,9 @@ function(orienteer_add_gtest name)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     ORIENTEER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    ORIENTEER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+    ORIENTEER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    # util/sample_budget.hpp: sampling tests draw a tenth of their samples under the sanitizers
+    ORIENTEER_TEST_SANITIZED=$<BOOL:${ORIENTEER_SANITIZE}>)
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     DISCOVERY_TIMEOUT 60

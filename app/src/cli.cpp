@@ -20,8 +20,9 @@ Usage:
   cspace trace MAP --from CONFIG --to CONFIG
       Print "t=<t> <classification>" for the first non-safe point of the straight segment,
       or "t=1 safe" when the whole segment is safe.
-  cspace validate SCENE MAP [--samples N] [--seed S]
-      Compare the map with direct interference tests at random configurations.
+  cspace validate SCENE MAP [--samples N] [--seed S] [--band B]
+      Compare the map with direct interference tests at random configurations; exit 1 when a
+      conservative map answers wrong (cspace validate --help explains the report).
   cspace check SCENE --at CONFIG | --batch CONFIGS.csv
       Pose the bodies and test them for interference directly (the ground truth).
   cspace info SCENE|MAP

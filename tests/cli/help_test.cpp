@@ -8,12 +8,21 @@ using orienteer::test::runProgram;
 TEST(CspaceHelp, NamesEverySpecCommand) {
     auto r = runProgram("cspace", {"--help"});
     EXPECT_EQ(r.status, 0);
-    for (const char* cmd : {"cspace map SCENE -o MAP", "cspace classify MAP --at CONFIG",
-                            "--batch CONFIGS.csv", "cspace trace MAP --from CONFIG --to CONFIG",
-                            "cspace validate SCENE MAP", "cspace check SCENE --at CONFIG",
-                            "cspace info", "--method", "--depth", "--workspace-depth",
-                            "--threads", "--samples", "--seed"})
+    for (const char* cmd :
+         {"cspace map SCENE -o MAP", "cspace classify MAP --at CONFIG", "--batch CONFIGS.csv",
+          "cspace trace MAP --from CONFIG --to CONFIG", "cspace validate SCENE MAP",
+          "cspace check SCENE --at CONFIG", "cspace info", "--method", "--depth",
+          "--workspace-depth", "--threads", "--samples", "--seed", "--band"})
         EXPECT_NE(r.out.find(cmd), std::string::npos) << "help lacks: " << cmd;
+}
+
+TEST(CspaceHelp, ValidateHelpSaysWhatEachCountMeans) {
+    auto r = runProgram("cspace", {"validate", "--help"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    for (const char* s : {"--band B", "agree", "within band", "wrong safe", "wrong prohibited",
+                          "spurious contact", "contact answers", "precise map", "approximate map",
+                          "result: INVALID", "Exit status 1", "collDetPoint"})
+        EXPECT_NE(r.out.find(s), std::string::npos) << "validate --help lacks: " << s;
 }
 
 TEST(CspaceHelp, UnknownCommandIsBadInput) {

@@ -1,5 +1,6 @@
 // `cspace map --method <omnimodel>`, `info MAP`, `classify` and `validate` on a CellTree map.
 #include "util/run_process.hpp"
+#include "util/sample_budget.hpp"
 
 #include <gtest/gtest.h>
 
@@ -62,9 +63,25 @@ TEST_F(OmnimodelCli, MapInfoClassifyValidate) {
     r = runProgram("cspace", {"classify", map, "--at", "x=7,y=7"});
     EXPECT_EQ(r.out, "safe\n");
 
-    r = runProgram("cspace", {"validate", scene, map, "--samples", "20000", "--seed", "3"});
+    const std::size_t n = orienteer::test::sampleBudget(20000);
+    r = runProgram("cspace",
+                   {"validate", scene, map, "--samples", std::to_string(n), "--seed", "3"});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("wrong safe: 0, wrong prohibited: 0"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("result: valid\n"), std::string::npos) << r.out;
+    // An approximate map's contact answers are its undecided cells: reported as shares of the
+    // samples, a thin layer about the circle |q| = 3 here (and never wrong).
+    const auto ca = r.out.find("contact answers: ");
+    ASSERT_NE(ca, std::string::npos) << r.out;
+    const std::size_t contact = std::stoul(r.out.substr(ca + 17));
+    EXPECT_GT(contact, 0u) << r.out;
+    EXPECT_LT(contact, n / 5) << r.out;
+    const auto sp = r.out.find("spurious contact (gap > 1e-06): ");
+    ASSERT_NE(sp, std::string::npos) << r.out;
+    const std::size_t spurious = std::stoul(r.out.substr(sp + 32));
+    EXPECT_LE(spurious, contact) << r.out;
+    EXPECT_GT(spurious, 0u) << r.out; // cells straddle the circle: most lie off it
+    EXPECT_NE(r.out.find("undecided cells"), std::string::npos) << r.out;
 }
 
 TEST_F(OmnimodelCli, OptionsOfTheOtherMethodAreRefused) {

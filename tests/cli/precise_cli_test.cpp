@@ -1,5 +1,6 @@
 // `cspace map / classify / trace / validate` on an analytic map, as a user runs them.
 #include "util/run_process.hpp"
+#include "util/sample_budget.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,17 +62,51 @@ TEST_F(PreciseCli, TraceFindsTheFirstContact) {
     EXPECT_EQ(safe.out, "t=1 safe\n");
 }
 
+std::size_t countAfter(const std::string& out, const std::string& label) {
+    const auto at = out.find(label);
+    if (at == std::string::npos) return static_cast<std::size_t>(-1);
+    return std::stoul(out.substr(at + label.size()));
+}
+
 // The exit status is not asserted: InterferenceChecker (FCL) misjudges about 1 in 10^5 of these
 // configurations (e.g. slider.x=0.953556,y=-0.205323,theta=-3.060716: FCL reports penetration
 // 8e-4 where the nomad is 0.0097 clear of the block — checked by hand and by the SAT oracle of
 // tests/util/polytope_oracle.hpp), which validate rightly reports as WRONG.
 TEST_F(PreciseCli, ValidateAgreesWithFcl) {
-    const auto r =
-        runProgram("cspace", {"validate", scene, map, "--samples", "100000", "--seed", "3"});
-    EXPECT_NE(r.out.find("samples: 100000"), std::string::npos) << r.out;
-    const auto at = r.out.find("agree: ");
-    ASSERT_NE(at, std::string::npos) << r.out;
-    EXPECT_GE(std::stol(r.out.substr(at + 7)), 99990) << r.out;
+    const std::size_t n = orienteer::test::sampleBudget(100000);
+    const auto r = runProgram(
+        "cspace", {"validate", scene, map, "--samples", std::to_string(n), "--seed", "3"});
+    EXPECT_NE(r.out.find("samples: " + std::to_string(n) + " (seed 3)"), std::string::npos)
+        << r.out;
+    EXPECT_GE(countAfter(r.out, "agree: "), n - n / 10000) << r.out;
+    EXPECT_LE(countAfter(r.out, "wrong safe: "), n / 10000) << r.out;
+    EXPECT_LE(countAfter(r.out, "wrong prohibited: "), n / 10000) << r.out;
+    // Contact is the obstacle's surface: random configurations almost never meet it.
+    EXPECT_LE(countAfter(r.out, "contact answers: "), n / 10000) << r.out;
+    EXPECT_EQ(countAfter(r.out, "spurious contact (gap > 1e-06): "), 0u) << r.out;
+    EXPECT_NE(r.out.find("within band (gap <= 1e-06): "), std::string::npos) << r.out;
+}
+
+// A tolerance of 1000 makes every configuration of this scene contact (|potential| is far below
+// it everywhere in the DOF ranges): a precise map that promises the C-space obstacle's surface
+// everywhere is wrong, and validate must fail it.
+TEST_F(PreciseCli, ValidateFailsAMapThatAnswersContactEverywhere) {
+    const std::string blurred = (dir / "blurred.map").string();
+    auto r = runProgram("cspace", {"map", scene, "-o", blurred, "--tolerance", "1000"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = runProgram("cspace", {"classify", blurred, "--at", "x=-8,y=8,theta=0"});
+    ASSERT_EQ(r.out, "contact\n") << "the tolerance no longer blurs the whole map";
+    const std::size_t n = orienteer::test::sampleBudget(10000);
+    r = runProgram("cspace",
+                   {"validate", scene, blurred, "--samples", std::to_string(n), "--seed", "3"});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("contact answers: " + std::to_string(n) + " (100 % of samples)"),
+              std::string::npos)
+        << r.out;
+    EXPECT_GE(countAfter(r.out, "spurious contact (gap > 1e-06): "), n - n / 1000) << r.out;
+    EXPECT_NE(r.out.find("wrong answers of a precise map"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("result: INVALID\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("spurious contact, WRONG"), std::string::npos) << r.out;
 }
 
 TEST_F(PreciseCli, BadInputExitsTwoWithTheReason) {

@@ -1,10 +1,12 @@
 // Precise maps of several nomads (thesis ch. 7) and manipulators (ch. 8) against the FCL
 // InterferenceChecker (posed geometry, independent of the kernel; validateMap) on 1e5 random
-// configurations of the library scenes: ≤ 0.1 % disagreement, every one within 1e-6 of contact.
+// configurations of the library scenes (a tenth under the sanitizers): ≤ 0.1 % disagreement,
+// every one within the 1e-6 band of contact by the checker's gap, no spurious contact.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/mapmakers/truth/map_validation.hpp"
+#include "util/sample_budget.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,15 +36,21 @@ TEST_P(MultiBodyPrecise, AgreesWithPosedGeometryOnRandomConfigurations) {
     const PreciseMap map = PreciseMap::build(scene);
     EXPECT_EQ(map.dofCount(), scene.dofs.size());
     ValidationOptions o;
-    o.samples = GetParam().samples;
+    o.samples = orienteer::test::sampleBudget(GetParam().samples);
     o.seed = 11;
     const ValidationReport r = validateMap(scene, map, InterferenceChecker(scene), o);
     // Both answers occur, so the comparison can fail either way.
     EXPECT_GT(r.prohibited, r.samples / 100) << scene.name;
     EXPECT_LT(r.prohibited, r.samples - r.samples / 100) << scene.name;
-    EXPECT_EQ(r.wrong(), 0u) << scene.name << ": first "
-                             << (r.kept.empty() ? std::string("-")
-                                                : formatConfiguration(scene, r.kept.front().q));
+    const std::string first = r.kept.empty()
+                                  ? std::string("-")
+                                  : formatConfiguration(scene, r.kept.front().q) + ": map " +
+                                        std::string(toString(r.kept.front().map)) + ", FCL " +
+                                        std::string(toString(r.kept.front().truth)) + ", gap " +
+                                        std::to_string(r.kept.front().gap);
+    EXPECT_EQ(r.wrong(), 0u) << scene.name << ": first " << first;
+    EXPECT_EQ(r.spuriousContact, 0u) << scene.name << ": first " << first;
+    EXPECT_LE(r.largestGap, o.band) << scene.name << ": first " << first;
     EXPECT_LE(r.disagreements(), r.samples / 1000) << scene.name;
     RecordProperty("disagreements", static_cast<int>(r.disagreements()));
 }

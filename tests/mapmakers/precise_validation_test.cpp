@@ -1,12 +1,13 @@
 // Every polytope scene of resources/scenes with one nomad and no manipulator (thesis ch. 6):
 // the precise map against the FCL InterferenceChecker (posed geometry, independent of the
-// kernel) on 10^5 random configurations, as `cspace validate` judges it (map_validation.hpp):
-// at most 0.1 % disagreement, and every disagreement within 1e-6 of contact by the checker's
-// distance or penetration depth.
+// kernel) on 10^5 random configurations (a tenth under the sanitizers), as `cspace validate`
+// judges it (map_validation.hpp): at most 0.1 % disagreement, every disagreement within 1e-6 of
+// contact by the checker's distance or penetration depth, and so no spurious contact.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/mapmakers/truth/map_validation.hpp"
+#include "util/sample_budget.hpp"
 
 #include <gtest/gtest.h>
 
@@ -53,7 +54,7 @@ TEST_P(PreciseValidation, AgreesWithFclOnRandomConfigurations) {
     const PreciseMap map = PreciseMap::build(scene);
     const InterferenceChecker checker(scene);
     ValidationOptions o;
-    o.samples = 100000;
+    o.samples = orienteer::test::sampleBudget(100000);
     o.seed = 5;
     const ValidationReport r = validateMap(scene, map, checker, o);
     std::string shown;
@@ -66,7 +67,8 @@ TEST_P(PreciseValidation, AgreesWithFclOnRandomConfigurations) {
     EXPECT_LT(r.prohibited, r.samples - r.samples / 200) << "too few safe samples";
     EXPECT_LE(r.disagreements(), r.samples / 1000) << shown;
     EXPECT_EQ(r.wrong(), 0u) << shown;
-    EXPECT_LE(r.largestGap, 1e-6) << shown;
+    EXPECT_EQ(r.spuriousContact, 0u) << shown;
+    EXPECT_LE(r.largestGap, o.band) << shown;
     RecordProperty("disagreements", static_cast<int>(r.disagreements()));
     char gap[32];
     std::snprintf(gap, sizeof gap, "%.3g", r.largestGap);

@@ -9,6 +9,18 @@
 
 namespace orienteer::mapmakers {
 
+namespace {
+
+/// The class of a disagreement (a != t) by the rules of map_validation.hpp.
+DisagreementKind kindOf(Classification answer, Classification truth, double gap, double band) {
+    if (truth == Classification::Contact || gap <= band) return DisagreementKind::WithinBand;
+    if (answer == Classification::Contact) return DisagreementKind::SpuriousContact;
+    return answer == Classification::Safe ? DisagreementKind::WrongSafe
+                                          : DisagreementKind::WrongProhibited;
+}
+
+} // namespace
+
 ValidationReport validateMap(const Scene& scene, const CSpaceMap& map,
                              const InterferenceChecker& checker, const ValidationOptions& options) {
     const std::size_t n = options.samples, d = scene.dofs.size();
@@ -29,43 +41,69 @@ ValidationReport validateMap(const Scene& scene, const CSpaceMap& map,
                         flat.begin() + static_cast<std::ptrdiff_t>((i + 1) * d));
         return q;
     };
-    // FCL is the slow side; the checker's queries are thread-safe.
+    // The checker is the slow side; its queries are thread-safe.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                           for (std::size_t i = r.begin(); i != r.end(); ++i)
                               truth[i] = checker.classify(config(i));
                       });
+    // Gaps of the disagreements (all samples of a map that answers contact everywhere).
+    std::vector<std::size_t> differ;
+    for (std::size_t i = 0; i < n; ++i)
+        if (truth[i] != answers[i]) differ.push_back(i);
+    std::vector<PairReport> worst(differ.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, differ.size(), 64),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t j = r.begin(); j != r.end(); ++j)
+                              worst[j] = checker.check(config(differ[j])).worst;
+                      });
 
     ValidationReport rep;
     rep.samples = n;
+    rep.contactMeaning = map.contactMeaning();
+    rep.conservative = map.conservative();
     for (std::size_t i = 0; i < n; ++i) {
         if (truth[i] == Classification::Prohibited) ++rep.prohibited;
-        if (truth[i] == answers[i]) {
-            ++rep.agree;
-            continue;
-        }
+        if (answers[i] == Classification::Contact) ++rep.contactAnswers;
+    }
+    rep.agree = n - differ.size();
+    std::vector<Disagreement> others; // kept after the wrong ones
+    for (std::size_t j = 0; j < differ.size(); ++j) {
+        const std::size_t i = differ[j];
         Disagreement x;
-        x.q = config(i);
         x.map = answers[i];
         x.truth = truth[i];
-        const CheckReport r = checker.check(x.q);
-        x.gap = truth[i] == Classification::Prohibited ? r.worst.penetration : r.worst.distance;
-        x.body = r.worst.b;
-        x.near = truth[i] == Classification::Contact || answers[i] == Classification::Contact ||
-                 x.gap <= options.band;
+        x.gap = truth[i] == Classification::Prohibited ? worst[j].penetration : worst[j].distance;
+        x.body = worst[j].b;
+        x.kind = kindOf(x.map, x.truth, x.gap, options.band);
         rep.largestGap = std::max(rep.largestGap, x.gap);
-        if (x.near) {
-            ++rep.nearContact;
-            rep.largestNearGap = std::max(rep.largestNearGap, x.gap);
-        } else if (answers[i] == Classification::Safe) {
+        switch (x.kind) {
+        case DisagreementKind::WithinBand:
+            ++rep.withinBand;
+            rep.largestBandGap = std::max(rep.largestBandGap, x.gap);
+            break;
+        case DisagreementKind::WrongSafe:
             ++rep.wrongSafe;
-        } else if (answers[i] == Classification::Prohibited) {
+            break;
+        case DisagreementKind::WrongProhibited:
             ++rep.wrongProhibited;
-        } else {
-            ++rep.wrongOther;
+            break;
+        case DisagreementKind::SpuriousContact:
+            ++rep.spuriousContact;
+            break;
         }
-        if (rep.kept.size() < options.keep) rep.kept.push_back(std::move(x));
+        x.wrong = x.kind == DisagreementKind::WrongSafe ||
+                  x.kind == DisagreementKind::WrongProhibited ||
+                  (x.kind == DisagreementKind::SpuriousContact &&
+                   rep.contactMeaning == ContactMeaning::Surface);
+        std::vector<Disagreement>& into = x.wrong ? rep.kept : others;
+        if (into.size() < options.keep) {
+            x.q = config(i);
+            into.push_back(std::move(x));
+        }
     }
+    for (std::size_t j = 0; j < others.size() && rep.kept.size() < options.keep; ++j)
+        rep.kept.push_back(std::move(others[j]));
     return rep;
 }
 
