@@ -2,18 +2,22 @@
 // collDetBSD, isotropicBSD, L-collDetBSD) and judged on 10^5 random configurations by ground
 // truth independent of the kernel: the FCL InterferenceChecker, or for the curved differences
 // the checker cannot represent (bitten spheres) a witness search written here. A wrong safe or
-// prohibited answer fails the test; so does a map with no decided answer (a test that cannot
-// fail) or four merged maps that differ (thesis Figure 5.9).
+// prohibited answer fails the test; so does a map that decides (answers safe or prohibited) less
+// than its case's minimum share of the samples (kExpected: a map that answers contact
+// everywhere cannot pass), or four merged maps that differ (thesis Figure 5.9).
 //
 // Omnimodel work grows as 2^(depth·(workspace dims + DOFs)), so a scene with more than three
 // DOFs is also mapped over C-space slices: a few DOFs free (one nomad's translations, its
-// rotations, a window of two joints), every other DOF pinned to one value chosen so that the
-// free DOFs meet both safe and prohibited configurations. A slice is still the scene's own
-// omnimodel (every body swept, every SPEC pair), its pinned DOFs ranges of zero width.
+// rotations, two joints of an arm), every other DOF pinned to one value chosen so that the
+// free DOFs meet both safe and prohibited configurations; where the free DOFs' full ranges
+// decide nothing at an affordable depth, they range over a window about the initial values. A slice
+// is still the scene's own omnimodel (every body swept, every SPEC pair), its pinned DOFs ranges of
+// zero width.
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
+#include "util/sample_budget.hpp"
 
 #include <gtest/gtest.h>
 
@@ -114,20 +118,120 @@ struct Case {
     /// (collision-free, well apart) configuration.
     std::vector<std::size_t> search;
     int depth = 0;
-    /// Three Euler angles free: interval rotations over angle cells an affordable depth can
-    /// reach may leave every cell contact; the test then still asserts no wrong answer.
-    bool mayDecideNothing = false;
+    /// > 0: every free DOF ranges over initial ± window only (clipped to its range), and the
+    /// DOFs in `windowSearch` are searched too.
+    double window = 0;
+    std::vector<std::size_t> windowSearch = {};
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.file << " (" << c.slice << ")";
+    *os << c.file << " (" << c.slice;
+    if (c.window > 0) *os << ", initial ± " << c.window;
+    *os << ")";
 }
 
-std::string caseName(const ::testing::TestParamInfo<Case>& info) {
-    std::string s = std::filesystem::path(info.param.file).stem().string() + "_" + info.param.slice;
+std::string caseName(const Case& c) {
+    std::string s = std::filesystem::path(c.file).stem().string() + "_" + c.slice;
     for (char& ch : s)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
     return s;
+}
+
+std::string testName(const ::testing::TestParamInfo<Case>& info) {
+    return caseName(info.param);
+}
+
+// ---------------------------------------------------------------------------------------------
+// What every case must decide: a minimum share of decided (safe + prohibited) answers among the
+// samples, for each of the four methods (their merged maps are identical), at the depth the
+// case is mapped to (depthFor; a case whose depth changes must be measured again).
+//
+// `measured` is the share the maps decided when the minimum was chosen (collDetBox, 10^5
+// samples, the depths below, December 2026); `minimum` is half of it (rounded down), so a map
+// that loses half of what it decides fails, while sampling noise (a tenth of the samples under
+// the sanitizers: ±0.5 % at worst) never does.
+//
+// `window` > 0: over the full ranges of a 3-D arm's yaw and pitch joints, or of the first two
+// joints of a six-link arm, interval bounds leave every cell contact at an affordable depth
+// (nested interval rotations over coarse angle cells; the distal links' bounds carry the lever
+// arm of the whole arm, so links two apart touch in every cell). Those cases map a window of
+// initial ± window radians instead, with the arm's other joints placed by search (pinned(): the
+// pose among 200 for which the window meets safe and prohibited most evenly) and a workspace two
+// levels finer than the C depth; that decides a real share at the same C depth.
+struct Expectation {
+    const char* name; ///< caseName
+    int depth;
+    double window;
+    double measured, minimum;
+};
+
+const Expectation kExpected[] = {
+    // name (caseName), depth, window (rad), measured share, minimum share
+    {"arm_and_nomad_2d_carrier_free", 4, 0, 0.294, 0.147},
+    {"arm_and_nomad_2d_arm_l0_l1", 6, 0, 0.794, 0.397},
+    {"big_spheres_2d_all_DOFs", 7, 0, 0.935, 0.467},
+    {"big_spheres_3d_all_DOFs", 3, 0, 0.127, 0.063},
+    {"bitten_sphere_2d_all_DOFs", 7, 0, 0.97, 0.485},
+    {"bitten_sphere_3d_all_DOFs", 3, 0, 0.733, 0.366},
+    {"cuboids_cuboid_translations", 3, 0, 0.795, 0.397},
+    {"cuboids_cuboid_rotations", 3, 0, 0.374, 0.187},
+    {"housing_catch_2d_all_DOFs", 4, 0, 0.335, 0.167},
+    {"housing_catch_3d_all_DOFs", 2, 0, 0.5, 0.25},
+    {"housing_catch_3d_catch_translations", 3, 0, 0.593, 0.296},
+    {"housing_catch_3d_catch_rotations", 7, 0, 0.595, 0.297},
+    {"medium_spheres_2d_all_DOFs", 7, 0, 0.964, 0.482},
+    {"medium_spheres_3d_all_DOFs", 3, 0, 0.686, 0.343},
+    {"mixed_nomads_3d_block_translations", 3, 0, 0.473, 0.236},
+    {"mixed_nomads_3d_block_rotations", 7, 0, 0.499, 0.249},
+    {"mixed_nomads_3d_plate_translations", 4, 0, 0.611, 0.305},
+    {"mixed_nomads_3d_plate_rotations", 4, 0, 0.0873, 0.043},
+    {"plunger_heads_3d_plunger_head_translations", 3, 0, 0.8, 0.4},
+    {"plunger_shaft_3d_plunger_translations", 3, 0, 0.24, 0.12},
+    {"prismatic_arm_all_DOFs", 4, 0, 0.233, 0.116},
+    {"rectangles_all_DOFs", 4, 0, 0.858, 0.429},
+    {"six_link_arm_arm_l0_l1", 6, 0.25, 0.779, 0.389},
+    {"six_link_arm_arm_l2_l3", 6, 0, 0.815, 0.407},
+    {"six_link_arm_arm_l4_l5", 6, 0, 0.878, 0.439},
+    {"six_link_arm_nonconvex_arm_l0_l1", 6, 0.25, 0.695, 0.347},
+    {"six_link_arm_nonconvex_arm_l2_l3", 6, 0, 0.0249, 0.012},
+    {"six_link_arm_nonconvex_arm_l4_l5", 6, 0, 0.468, 0.234},
+    {"six_nomads_2d_n1_free", 4, 0, 0.257, 0.128},
+    {"six_nomads_2d_n2_free", 4, 0, 0.169, 0.084},
+    {"six_nomads_2d_n3_free", 4, 0, 0.132, 0.066},
+    {"six_nomads_2d_n4_free", 4, 0, 0.291, 0.145},
+    {"six_nomads_2d_n5_free", 4, 0, 0.261, 0.13},
+    {"six_nomads_2d_n6_free", 4, 0, 0.229, 0.114},
+    {"small_spheres_2d_all_DOFs", 7, 0, 0.989, 0.494},
+    {"small_spheres_3d_all_DOFs", 3, 0, 0.984, 0.492},
+    {"spatial_arm_3d_arm_yaw_pitch", 4, 0.25, 0.996, 0.498},
+    {"spatial_arm_3d_arm_roll_slide", 4, 0, 1, 0.5},
+    {"touch_latch_2d_all_DOFs", 7, 0, 0.967, 0.483},
+    {"two_arms_2d_left_l0_l1", 6, 0, 0.892, 0.446},
+    {"two_arms_2d_right_l0_l1", 6, 0, 0.93, 0.465},
+    {"two_link_arm_all_DOFs", 6, 0, 0.828, 0.414},
+    {"two_link_arm_nonconvex_all_DOFs", 6, 0, 0.764, 0.382},
+    {"two_nomads_3d_a_translations", 3, 0, 0.124, 0.062},
+    {"two_nomads_3d_b_translations", 3, 0, 0.281, 0.14},
+    {"two_rotating_nomads_all_DOFs", 7, 0, 0.788, 0.394},
+    {"two_translating_nomads_all_DOFs", 7, 0, 0.987, 0.493},
+};
+
+// Limit: a nomad's three Euler angles over their full ranges decide nothing at the depth a test
+// can afford (C depth 3 in six omnimodel dimensions: every cell contact, one merged leaf) for
+// plunger_shaft_3d, plunger_heads_3d and both nomads of two_nomads_3d, and a window of ±0.25 rad
+// (workspace two levels finer) does not help: it stays all contact, or meets no obstacle. Only
+// cuboids' rotations decide (kExpected). These cases are not run; their translations are.
+const char* const kUndecidable[] = {
+    "plunger_heads_3d_plunger_head_rotations",
+    "plunger_shaft_3d_plunger_rotations",
+    "two_nomads_3d_a_rotations",
+    "two_nomads_3d_b_rotations",
+};
+
+const Expectation* expectationOf(const std::string& name) {
+    for (const Expectation& e : kExpected)
+        if (name == e.name) return &e;
+    return nullptr;
 }
 
 /// C depth for a map whose omnimodel has workspace dims + free DOFs dimensions: the deepest that
@@ -179,31 +283,41 @@ std::vector<Case> cases() {
                 out.push_back({f.filename().string(), n.name + " translations", tr, rot,
                                depthFor(s.dims, tr.size(), false)});
                 out.push_back({f.filename().string(), n.name + " rotations", rot, tr,
-                               depthFor(s.dims, rot.size(), false), rot.size() >= 3});
+                               depthFor(s.dims, rot.size(), false)});
             }
             first += n.dofs.size();
         }
         for (const Manipulator& m : s.manipulators) {
-            // Windows of two joints from the hand inwards. With the first joints free, the
-            // distal links' interval bounds (lever arms of the whole arm) leave links two
-            // apart touching in every cell at an affordable depth, so l0+l1 of a six-link
-            // arm decides nothing; the windows from l2 on decide.
-            for (std::size_t j = m.links.size() % 2 == 0 && m.links.size() > 4 ? 2 : 0;
-                 j < m.links.size(); j += 2) {
-                // The other joints stay at the initial configuration (collision-free; a
-                // searched pose near a collision leaves every cell contact at this depth).
+            // Two joints at a time from the base outwards. The other joints stay at the initial
+            // configuration (collision-free; over a full joint range, a searched pose near a
+            // collision leaves every cell contact at this depth) unless the case maps a window
+            // (kExpected), where they are searched.
+            for (std::size_t j = 0; j < m.links.size(); j += 2) {
                 std::vector<std::size_t> w{first + j}, rest;
                 if (j + 1 < m.links.size()) w.push_back(first + j + 1);
+                for (std::size_t k = 0; k < m.links.size(); ++k)
+                    if (k != j && k != j + 1) rest.push_back(first + k);
                 out.push_back({f.filename().string(),
                                m.name + " " + m.links[j].name +
                                    (w.size() > 1 ? "+" + m.links[j + 1].name : ""),
-                               w, rest, depthFor(s.dims, w.size(), true),
-                               // 3-D joints: nested interval rotations, as for Euler angles
-                               s.dims == 3});
+                               w,
+                               {},
+                               depthFor(s.dims, w.size(), true),
+                               0,
+                               rest});
             }
             first += m.links.size();
         }
     }
+    std::erase_if(out, [](const Case& c) {
+        return std::find(std::begin(kUndecidable), std::end(kUndecidable), caseName(c)) !=
+               std::end(kUndecidable);
+    });
+    for (Case& c : out)
+        if (const Expectation* e = expectationOf(caseName(c)); e && e->window > 0) {
+            c.window = e->window;
+            c.search.insert(c.search.end(), c.windowSearch.begin(), c.windowSearch.end());
+        }
     return out;
 }
 
@@ -251,6 +365,19 @@ Scene pinned(const Scene& scene, const std::vector<std::size_t>& free,
     return s;
 }
 
+/// Every DOF in `free` ranges over initial ± window only (clipped to its range); window ≤ 0
+/// leaves the scene as it is.
+Scene windowed(const Scene& scene, const std::vector<std::size_t>& free, double window) {
+    Scene s = scene;
+    if (window <= 0) return s;
+    const Configuration initial = initialConfiguration(scene);
+    for (std::size_t k : free) {
+        s.dofs[k].lo = std::max(scene.dofs[k].lo, initial.values[k] - window);
+        s.dofs[k].hi = std::min(scene.dofs[k].hi, initial.values[k] + window);
+    }
+    return s;
+}
+
 class OmnimodelScenes : public ::testing::TestWithParam<Case> {};
 
 } // namespace
@@ -266,7 +393,18 @@ TEST_P(OmnimodelScenes, ConservativeMethodsMakeNoWrongSafeOrProhibitedAnswer) {
         bitten = BittenOracle::of(full);
         ASSERT_TRUE(bitten) << c.file << ": no ground truth for this geometry: " << e.what();
     }
-    const Scene scene = checker ? pinned(full, c.free, c.search, *checker) : full;
+    const Expectation missing{"", c.depth, 0, 0, 1.0};
+    const Expectation* expected = expectationOf(caseName(c));
+    if (!expected) {
+        ADD_FAILURE() << caseName(c)
+                      << ": no minimum decided share in kExpected; measure it (the line this "
+                         "test prints) and add one";
+        expected = &missing;
+    }
+    EXPECT_EQ(c.depth, expected->depth)
+        << "the depth changed since the minimum was measured: measure it again";
+    const Scene inWindow = windowed(full, c.free, c.window);
+    const Scene scene = checker ? pinned(inWindow, c.free, c.search, *checker) : inWindow;
 
     const auto t0 = std::chrono::steady_clock::now();
     const Omnimodel om = Omnimodel::fromScene(scene);
@@ -276,6 +414,7 @@ TEST_P(OmnimodelScenes, ConservativeMethodsMakeNoWrongSafeOrProhibitedAnswer) {
     std::vector<std::unique_ptr<CellTree>> maps;
     ProjectionOptions o;
     o.depth = c.depth;
+    if (c.window > 0) o.workspaceDepth = c.depth + 2; // kExpected: `window`
     o.threads = 2;
     for (ProjectionMethod m : methods) {
         o.method = m;
@@ -288,8 +427,9 @@ TEST_P(OmnimodelScenes, ConservativeMethodsMakeNoWrongSafeOrProhibitedAnswer) {
         EXPECT_TRUE(maps[i]->sameCells(*maps[0]))
             << methodName(methods[i]) << " and collDetBox give different merged maps";
 
-    // 10^5 configurations; the truth is computed (in parallel) only where some map decides.
-    constexpr std::size_t kSamples = 100000;
+    // 10^5 configurations (a tenth under the sanitizers); the truth is computed (in parallel)
+    // only where some map decides.
+    const std::size_t kSamples = orienteer::test::sampleBudget(100000);
     std::mt19937_64 rng(5);
     std::vector<Configuration> qs(kSamples);
     std::vector<std::array<Classification, 4>> answers(kSamples);
@@ -323,17 +463,18 @@ TEST_P(OmnimodelScenes, ConservativeMethodsMakeNoWrongSafeOrProhibitedAnswer) {
             }
         }
         EXPECT_EQ(wrong, 0u) << methodName(methods[m]);
-        if (!c.mayDecideNothing) {
-            EXPECT_GT(safe + prohibited, 0u) << methodName(methods[m]) << ": every answer contact";
-        }
+        const double decidedShare = double(safe + prohibited) / double(kSamples);
+        EXPECT_GE(decidedShare, expected->minimum)
+            << methodName(methods[m]) << " decides " << decidedShare << " of the samples";
         if (m == 0)
-            std::printf("%-28s %-22s depth %d ws %d: %zu leaves, %s%% contact; of 1e5: %zu safe, "
-                        "%zu prohibited; build %.2f s, total %.2f s\n",
+            std::printf("%-28s %-26s depth %d ws %d window %g: %zu leaves, %s%% contact; of %zu: "
+                        "%zu safe, %zu prohibited, decided %.3f (minimum %.3f); build %.2f s, "
+                        "total %.2f s\n",
                         c.file.c_str(), c.slice.c_str(), c.depth,
-                        resolveResolution(om, o).workspaceDepth, maps[m]->leafCount(),
-                        maps[m]->stats().entries.at("contact_percent").c_str(), safe, prohibited,
-                        buildSeconds, totalSeconds);
+                        resolveResolution(om, o).workspaceDepth, c.window, maps[m]->leafCount(),
+                        maps[m]->stats().entries.at("contact_percent").c_str(), kSamples, safe,
+                        prohibited, decidedShare, expected->minimum, buildSeconds, totalSeconds);
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Resources, OmnimodelScenes, ::testing::ValuesIn(cases()), caseName);
+INSTANTIATE_TEST_SUITE_P(Resources, OmnimodelScenes, ::testing::ValuesIn(cases()), testName);
