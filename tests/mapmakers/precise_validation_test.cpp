@@ -84,10 +84,10 @@ INSTANTIATE_TEST_SUITE_P(Library, PreciseValidation, ::testing::ValuesIn(kFiles)
                              return n;
                          });
 
-// trace (the kernel's exact first hit) against FCL sampling 2000 points of random segments, in
-// the 4-D and 6-D scenes (the 2-D x y theta case is tested against a SAT oracle in
-// precise_map_test.cpp): the first non-safe point is never later than the first sample FCL
-// finds non-safe (refined by bisection), and an earlier one is a real contact.
+// trace (the kernel's exact first hit) against FCL sampling 2000 points (200 under the
+// sanitizers) of random segments, in the 4-D and 6-D scenes (the 2-D x y theta case is tested
+// against a SAT oracle in precise_map_test.cpp): the first non-safe point is never later than the
+// first sample FCL finds non-safe (refined by bisection), and an earlier one is a real contact.
 void expectTraceMatchesSampling(const char* file, unsigned seed) {
     SCOPED_TRACE(file);
     const Scene scene = loadScene((kScenes / file).string());
@@ -120,7 +120,7 @@ void expectTraceMatchesSampling(const char* file, unsigned seed) {
             return q;
         };
         const TraceResult r = map.trace(a.values, b.values);
-        const int n = 2000;
+        const int n = static_cast<int>(orienteer::test::sampleBudget(2000)); // points a segment
         int first = -1;
         for (int i = 0; i <= n && first < 0; ++i)
             if (checker.classify(at(double(i) / n)) != Classification::Safe) first = i;
