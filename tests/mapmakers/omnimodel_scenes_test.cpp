@@ -122,6 +122,7 @@ struct Case {
     /// DOFs in `windowSearch` are searched too.
     double window = 0;
     std::vector<std::size_t> windowSearch = {};
+    std::size_t index = 0; ///< position in cases()
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
@@ -313,6 +314,8 @@ std::vector<Case> cases() {
         return std::find(std::begin(kUndecidable), std::end(kUndecidable), caseName(c)) !=
                std::end(kUndecidable);
     });
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i].index = i;
     for (Case& c : out)
         if (const Expectation* e = expectationOf(caseName(c)); e && e->window > 0) {
             c.window = e->window;
@@ -408,9 +411,14 @@ TEST_P(OmnimodelScenes, ConservativeMethodsMakeNoWrongSafeOrProhibitedAnswer) {
 
     const auto t0 = std::chrono::steady_clock::now();
     const Omnimodel om = Omnimodel::fromScene(scene);
-    const std::vector<ProjectionMethod> methods = {
+    std::vector<ProjectionMethod> methods = {
         ProjectionMethod::CollDetBox, ProjectionMethod::CollDetBSD, ProjectionMethod::IsotropicBSD,
         ProjectionMethod::LCollDetBSD};
+    // Under the sanitizers map building is 6x slower and four maps of every case would take most
+    // of an hour on two cores: each case builds one method there, the methods in turn, so every
+    // method still runs instrumented on a quarter of the scenes (the comparison of the four
+    // merged maps runs in the normal build).
+    if (orienteer::test::kSanitized) methods = {methods[c.index % methods.size()]};
     std::vector<std::unique_ptr<CellTree>> maps;
     ProjectionOptions o;
     o.depth = c.depth;
