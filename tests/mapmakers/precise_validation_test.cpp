@@ -1,12 +1,13 @@
 // Every polytope scene of resources/scenes with one nomad and no manipulator (thesis ch. 6):
 // the precise map against the FCL InterferenceChecker (posed geometry, independent of the
-// kernel) on 10^5 random configurations, as `cspace validate` judges it (map_validation.hpp):
-// at most 0.1 % disagreement, and every disagreement within 1e-6 of contact by the checker's
-// distance or penetration depth.
+// kernel) on 10^5 random configurations (a tenth under the sanitizers), as `cspace validate`
+// judges it (map_validation.hpp): at most 0.1 % disagreement, every disagreement within 1e-6 of
+// contact by the checker's distance or penetration depth, and so no spurious contact.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/mapmakers/truth/map_validation.hpp"
+#include "util/sample_budget.hpp"
 
 #include <gtest/gtest.h>
 
@@ -53,7 +54,7 @@ TEST_P(PreciseValidation, AgreesWithFclOnRandomConfigurations) {
     const PreciseMap map = PreciseMap::build(scene);
     const InterferenceChecker checker(scene);
     ValidationOptions o;
-    o.samples = 100000;
+    o.samples = orienteer::test::sampleBudget(100000);
     o.seed = 5;
     const ValidationReport r = validateMap(scene, map, checker, o);
     std::string shown;
@@ -66,7 +67,8 @@ TEST_P(PreciseValidation, AgreesWithFclOnRandomConfigurations) {
     EXPECT_LT(r.prohibited, r.samples - r.samples / 200) << "too few safe samples";
     EXPECT_LE(r.disagreements(), r.samples / 1000) << shown;
     EXPECT_EQ(r.wrong(), 0u) << shown;
-    EXPECT_LE(r.largestGap, 1e-6) << shown;
+    EXPECT_EQ(r.spuriousContact, 0u) << shown;
+    EXPECT_LE(r.largestGap, o.band) << shown;
     RecordProperty("disagreements", static_cast<int>(r.disagreements()));
     char gap[32];
     std::snprintf(gap, sizeof gap, "%.3g", r.largestGap);
@@ -82,10 +84,10 @@ INSTANTIATE_TEST_SUITE_P(Library, PreciseValidation, ::testing::ValuesIn(kFiles)
                              return n;
                          });
 
-// trace (the kernel's exact first hit) against FCL sampling 2000 points of random segments, in
-// the 4-D and 6-D scenes (the 2-D x y theta case is tested against a SAT oracle in
-// precise_map_test.cpp): the first non-safe point is never later than the first sample FCL
-// finds non-safe (refined by bisection), and an earlier one is a real contact.
+// trace (the kernel's exact first hit) against FCL sampling 2000 points (200 under the
+// sanitizers) of random segments, in the 4-D and 6-D scenes (the 2-D x y theta case is tested
+// against a SAT oracle in precise_map_test.cpp): the first non-safe point is never later than the
+// first sample FCL finds non-safe (refined by bisection), and an earlier one is a real contact.
 void expectTraceMatchesSampling(const char* file, unsigned seed) {
     SCOPED_TRACE(file);
     const Scene scene = loadScene((kScenes / file).string());
@@ -118,7 +120,7 @@ void expectTraceMatchesSampling(const char* file, unsigned seed) {
             return q;
         };
         const TraceResult r = map.trace(a.values, b.values);
-        const int n = 2000;
+        const int n = static_cast<int>(orienteer::test::sampleBudget(2000)); // points a segment
         int first = -1;
         for (int i = 0; i <= n && first < 0; ++i)
             if (checker.classify(at(double(i) / n)) != Classification::Safe) first = i;
