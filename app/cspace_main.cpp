@@ -1,5 +1,5 @@
-// `cspace`: mapmaking, queries and validation (SPEC §3). All behaviour is in the orienteer_cli
-// library (app/src/cli_*.cpp).
+// `cspace`: mapmaking, queries and validation (docs/cspace.md). All behaviour is in the
+// orienteer_cli library (app/src/cli_*.cpp).
 #include "orienteer/cli/cli.hpp"
 
 #include <iostream>

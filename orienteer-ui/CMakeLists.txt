@@ -1,4 +1,4 @@
-# Qt6 widgets + off-screen VTK rendering (DESIGN.md "Rendering"). Uses mapmakers + kernel.
+# Qt6 widgets + off-screen VTK rendering (docs/architecture.md). Uses mapmakers + kernel.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
 # Debian's VTK has Qt5-only GUI support: list components explicitly and never ask for
 # GUISupportQt / RenderingQt (a bare find_package(VTK) fails looking for Qt5).
@@ -9,7 +9,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 
-# The GLEW/GLX remedy (DESIGN.md "Rendering"): Debian's VTK starts GL through a GLX build of
+# The GLEW/GLX remedy (docs/architecture.md): Debian's VTK starts GL through a GLX build of
 # GLEW. This tiny shared library interposes glXGetProcAddress[ARB] (answering with
 # OSMesaGetProcAddress while an OSMesa context is current) and glewInit (turning the GLX-only
 # error codes 3/4 into success). It must precede libGLX/libOpenGL in the executable's lookup

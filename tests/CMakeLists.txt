@@ -4,7 +4,7 @@ include(GoogleTest)
 # orienteer_add_gtest(NAME LABEL <label> [OSMESA_FIRST] SOURCES ... LIBS ...)
 # One executable per component; each TEST is its own ctest entry carrying the label
 # (kernel, mapmakers, cli or ui) that the CI and later checks select by. OSMESA_FIRST: the
-# executable renders through VTK + OSMesa, so OSMesa must lead its link line (DESIGN.md).
+# executable renders through VTK + OSMesa, so OSMesa must lead its link line (docs/architecture.md).
 function(orienteer_add_gtest name)
   cmake_parse_arguments(ARG "OSMESA_FIRST" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

@@ -1,4 +1,5 @@
-// `cspace check SCENE --at CONFIG | --batch CONFIGS.csv` (SPEC §3): the ground truth, no map.
+// `cspace check SCENE --at CONFIG | --batch CONFIGS.csv` (docs/cspace.md "cspace check"): the
+// ground truth, no map.
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"

@@ -1,4 +1,5 @@
-// `cspace classify MAP --at CONFIG | --batch CONFIGS.csv` (SPEC §3): one word a configuration.
+// `cspace classify MAP --at CONFIG | --batch CONFIGS.csv` (docs/cspace.md "cspace classify"): one
+// word a configuration.
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"

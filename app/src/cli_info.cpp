@@ -1,4 +1,4 @@
-// `cspace info SCENE` (SPEC §3): what a scene holds and the C-space it spans.
+// `cspace info SCENE` (docs/cspace.md "cspace info"): what a scene holds and the C-space it spans.
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"

@@ -1,4 +1,4 @@
-// `cspace map SCENE -o MAP [--method analytic] [--tolerance T]` (SPEC §3).
+// `cspace map SCENE -o MAP [--method analytic] [--tolerance T]` (docs/cspace.md "cspace map").
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"

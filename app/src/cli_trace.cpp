@@ -1,5 +1,5 @@
-// `cspace trace MAP --from CONFIG --to CONFIG` (SPEC §3): the first non-safe point of the
-// straight segment, exact to the map's tolerance (kernel first hit, no fixed steps).
+// `cspace trace MAP --from CONFIG --to CONFIG` (docs/cspace.md "cspace trace"): the first non-safe
+// point of the straight segment, exact to the map's tolerance (kernel first hit, no fixed steps).
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"

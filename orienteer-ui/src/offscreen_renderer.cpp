@@ -19,7 +19,7 @@ constexpr const char* kLinkOrderAdvice =
     "off-screen rendering needs libOSMesa and liborienteer_glremedy before glvnd's "
     "libOpenGL/libGLX (and VTK's libGLEW) on the executable's link line; in CMake call "
     "orienteer_put_osmesa_first(<target>) before any other target_link_libraries() "
-    "(DESIGN.md \"Rendering\"). With the wrong order every picture is silently black.";
+    "(docs/architecture.md \"Rendering\"). With the wrong order every picture is silently black.";
 
 bool contains(const std::string& text, const char* part) {
     return text.find(part) != std::string::npos;
@@ -121,7 +121,7 @@ OffscreenRenderer::OffscreenRenderer(QSize size) : size_(size) {
          {vtkCommand::WindowMakeCurrentEvent, vtkCommand::WindowIsCurrentEvent,
           vtkCommand::WindowSupportsOpenGLEvent, vtkCommand::WindowIsDirectEvent})
         window_->AddObserver(event, observer_);
-    // MSAA off: reproducible pixels (DESIGN.md "Rendering").
+    // MSAA off: reproducible pixels (docs/architecture.md "Rendering").
     window_->SetMultiSamples(0);
     window_->SetSize(size_.width(), size_.height());
     window_->SetIsDirect(true);

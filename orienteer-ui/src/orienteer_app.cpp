@@ -57,7 +57,7 @@ std::string noDisplayAdvice(const OrienteerArgs& args) {
 }
 
 int runScreenshot(const OrienteerArgs& args, int argc, char** argv) {
-    // Before QApplication: the offscreen platform needs no display (SPEC §3).
+    // Before QApplication: the offscreen platform needs no display (docs/cspace.md "orienteer").
     setenv("QT_QPA_PLATFORM", "offscreen", 1);
     QApplication app(argc, argv);
     WindowScreenshot shot;

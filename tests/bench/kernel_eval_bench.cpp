@@ -1,4 +1,4 @@
-// Tape evaluation and pruning on a C-space-like obstacle set (DESIGN.md "Kernel").
+// Tape evaluation and pruning on a C-space-like obstacle set (docs/architecture.md "Kernel").
 //
 // The set: a seeded union of 625 bounded convex cells in 6-D around random centres in [-1,1]^6,
 // each the intersection of 12 axis-aligned faces (half-widths 0.125..0.375) and 4 flats with

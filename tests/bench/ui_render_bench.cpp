@@ -1,5 +1,5 @@
-// One off-screen frame through OffscreenRenderer (DESIGN.md "Rendering": OSMesa/llvmpipe, read
-// back into a QImage). Sizes as the application window: 1280x800.
+// One off-screen frame through OffscreenRenderer (docs/architecture.md "Rendering":
+// OSMesa/llvmpipe, read back into a QImage). Sizes as the application window: 1280x800.
 //   first_frame: a new renderer (context, VTK window) and its first render, shader compilation
 //                included — what the user waits for when a view opens.
 //   steady:      further renders of the same scene while the camera turns (slider drags).

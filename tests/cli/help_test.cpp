@@ -1,4 +1,5 @@
-// `cspace --help` / `orienteer --help` describe SPEC §3's commands; exit statuses follow SPEC §3.
+// `cspace --help` / `orienteer --help` describe the commands of docs/cspace.md; exit statuses
+// follow docs/cspace.md "Exit status".
 #include "util/run_process.hpp"
 
 #include <gtest/gtest.h>

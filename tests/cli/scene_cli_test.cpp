@@ -1,5 +1,5 @@
-// `cspace info SCENE` and `cspace check` (SPEC §3): output, exit statuses and one-line errors that
-// name the file, line or key. Every bundled scene must load and be described.
+// `cspace info SCENE` and `cspace check` (docs/cspace.md "cspace check"): output, exit statuses and
+// one-line errors that name the file, line or key. Every bundled scene must load and be described.
 #include "util/run_process.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,7 @@
-// libFuzzer harness for the scene loader (SPEC §1): any byte string must either load or throw
-// SceneError, never crash, hang or trip a sanitizer. Loaded scenes are taken further through the
-// initial configuration, poses and convex pieces, where degenerate geometry would surface.
+// libFuzzer harness for the scene loader (docs/scene-format.md): any byte string must either load
+// or throw SceneError, never crash, hang or trip a sanitizer. Loaded scenes are taken further
+// through the initial configuration, poses and convex pieces, where degenerate geometry would
+// surface.
 //
 //   build-fuzz/bin/scene_loader_fuzz -max_len=4096 -timeout=10 CORPUS_DIR resources/scenes
 #include "orienteer/mapmakers/scene/configuration.hpp"

@@ -1,5 +1,5 @@
-// Sweeps (thesis §5.3, Figure 5.2, Appendix A) against the SPEC.md pose p_world = t + R p_body,
-// with R built independently by Eigen.
+// Sweeps (thesis §5.3, Figure 5.2, Appendix A) against the pose of docs/scene-format.md p_world = t
+// + R p_body, with R built independently by Eigen.
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/slice.hpp"
 #include "orienteer/kernel/sweep.hpp"
@@ -35,7 +35,8 @@ Eigen::Vector3d axisVector(Axis a) {
                           : Eigen::Vector3d::UnitZ();
 }
 
-/// SPEC.md: R = R_1(q_1) R_2(q_2) ... R_k(q_k), each right-handed about its axis.
+/// docs/scene-format.md "Nomads and their DOFs": R = R_1(q_1) R_2(q_2) ... R_k(q_k), each
+/// right-handed about its axis.
 Eigen::Matrix3d rotation(const std::vector<std::pair<Axis, double>>& sequence) {
     Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
     for (auto [axis, angle] : sequence)
@@ -206,8 +207,9 @@ TEST(SweepRotateAxes, EulerZyzAndXyzMatchEigenRotation) {
 }
 
 TEST(SweepRotateAxes, PosedBodyPointsAreSolidInTheOmnimodel) {
-    // The whole SPEC pose: rotate (z, y, z), then translate x, y, z. A point inside the body,
-    // placed at t + R p_body, must be SOLID in the omnimodel at that configuration.
+    // The whole pose of docs/scene-format.md: rotate (z, y, z), then translate x, y, z. A point
+    // inside the body, placed at t + R p_body, must be SOLID in the omnimodel at that
+    // configuration.
     const Dimension phi = Dimension::named("phi"), th = Dimension::named("theta"),
                     psi = Dimension::named("psi"), tx = Dimension::named("tx"),
                     ty = Dimension::named("ty"), tz = Dimension::named("tz");

@@ -38,7 +38,8 @@ Dof dof(const std::string& name, DofType type, Axis axis, double lo, double hi) 
     return d;
 }
 
-// SPEC §1 pose, computed numerically: t = Σ translations, R = product of axis rotations.
+// Pose of docs/scene-format.md "Nomads and their DOFs", computed numerically: t = Σ translations, R
+// = product of axis rotations.
 Eigen::Matrix3d rotationOf(const std::vector<Dof>& dofs, const std::vector<double>& q) {
     Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
     for (std::size_t i = 0; i < dofs.size(); ++i)

@@ -11,8 +11,8 @@
 // rotations, two joints of an arm), every other DOF pinned to one value chosen so that the
 // free DOFs meet both safe and prohibited configurations; where the free DOFs' full ranges
 // decide nothing at an affordable depth, they range over a window about the initial values. A slice
-// is still the scene's own omnimodel (every body swept, every SPEC pair), its pinned DOFs ranges of
-// zero width.
+// is still the scene's own omnimodel (every body swept, every collision pair (docs/scene-format.md
+// "Collisions")), its pinned DOFs ranges of zero width.
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"

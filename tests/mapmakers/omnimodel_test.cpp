@@ -1,6 +1,7 @@
-// Omnimodel construction (thesis §5.3, ch. 8 frame chain) against the SPEC poses of pose.hpp:
-// a world point p is in a body's swept set at configuration q exactly when pose(q)⁻¹ p is in
-// the body, and in the examined set exactly when it is inside both bodies of a SPEC pair.
+// Omnimodel construction (thesis §5.3, ch. 8 frame chain) against the poses (docs/scene-format.md)
+// of pose.hpp: a world point p is in a body's swept set at configuration q exactly when pose(q)⁻¹ p
+// is in the body, and in the examined set exactly when it is inside both bodies of a collision
+// pair.
 #include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
 #include "orienteer/mapmakers/scene/body_sets.hpp"
 #include "orienteer/mapmakers/scene/pose.hpp"

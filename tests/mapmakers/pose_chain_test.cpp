@@ -1,6 +1,7 @@
-// Symbolic pose chains (pose_chain.hpp) against the numeric poses of pose.hpp (SPEC §1) on random
-// configurations of the library's multi-body scenes, and the "change of perspective" of thesis
-// §7.3/§8.3: a body seen from another is F_b⁻¹ F_a, with shared joints cancelled.
+// Symbolic pose chains (pose_chain.hpp) against the numeric poses of pose.hpp
+// (docs/scene-format.md) on random configurations of the library's multi-body scenes, and the
+// "change of perspective" of thesis §7.3/§8.3: a body seen from another is F_b⁻¹ F_a, with shared
+// joints cancelled.
 #include "orienteer/mapmakers/scene/pose.hpp"
 #include "orienteer/mapmakers/scene/pose_chain.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"

@@ -1,5 +1,5 @@
-// Pose conventions of SPEC §1: a body point lands where the SPEC's formulas say, checked against
-// rotations built independently (explicit matrices) and a hand-computed arm.
+// Pose conventions of docs/scene-format.md: a body point lands where its formulas say, checked
+// against rotations built independently (explicit matrices) and a hand-computed arm.
 #include "orienteer/mapmakers/scene/pose.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 

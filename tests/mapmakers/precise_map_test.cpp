@@ -1,5 +1,6 @@
-// The precise (analytic) map of whole scenes against the FCL InterferenceChecker (SPEC §1
-// ground truth) on many random configurations, trace against dense sampling, map files.
+// The precise (analytic) map of whole scenes against the FCL InterferenceChecker
+// (docs/scene-format.md ground truth) on many random configurations, trace against dense sampling,
+// map files.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "orienteer/mapmakers/io/map_file.hpp"

@@ -1,5 +1,5 @@
-// Scene files (SPEC §1): round trips of every construct and every error path, with the message
-// text (file, JSON path, what was expected) asserted.
+// Scene files (docs/scene-format.md): round trips of every construct and every error path, with the
+// message text (file, JSON path, what was expected) asserted.
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "util/spec_scene.hpp"

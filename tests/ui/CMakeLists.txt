@@ -8,7 +8,7 @@ orienteer_add_gtest(ui_tests LABEL ui OSMESA_FIRST
   LIBS Qt6::Test orienteer_test_process)
 add_dependencies(ui_tests orienteer)
 
-# The same tiny renderer linked both ways round (DESIGN.md "Rendering": link order matters), for
+# The same tiny renderer linked both ways round (docs/architecture.md: link order matters), for
 # link_order_probe_test: glvnd first must give an explained RenderError, never a black picture.
 add_executable(ui_probe_osmesa_first probe/link_order_probe.cpp)
 orienteer_put_osmesa_first(ui_probe_osmesa_first)

@@ -1,5 +1,6 @@
-// DESIGN.md "Rendering": libOSMesa and the GLEW/GLX remedy must come before glvnd on the link
-// line, or plain GL calls go to glvnd. This executable is linked with orienteer_put_osmesa_first.
+// docs/architecture.md "Rendering": libOSMesa and the GLEW/GLX remedy must come before glvnd on the
+// link line, or plain GL calls go to glvnd. This executable is linked with
+// orienteer_put_osmesa_first.
 #include "orienteer/ui/offscreen_renderer.hpp"
 #include "util/run_process.hpp"
 

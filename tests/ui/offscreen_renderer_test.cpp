@@ -1,5 +1,5 @@
-// OffscreenRenderer (DESIGN.md "Rendering"): a known scene renders to the pixels its geometry
-// predicts, headless, with several renderers alive at once.
+// OffscreenRenderer (docs/architecture.md "Rendering"): a known scene renders to the pixels its
+// geometry predicts, headless, with several renderers alive at once.
 #include "orienteer/ui/offscreen_renderer.hpp"
 #include "test_scenes.hpp"
 

@@ -1,4 +1,5 @@
-// The `orienteer` command line (SPEC §3): what is accepted and what is refused, and why.
+// The `orienteer` command line (docs/cspace.md "orienteer"): what is accepted and what is refused,
+// and why.
 #include "orienteer/ui/orienteer_args.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-// `orienteer ... --screenshot` (SPEC §3) run as a user would, without a display: the PNG shows
-// the main window with the scene at CONFIG, the classification line is the FCL ground truth, bad
-// input exits 2.
+// `orienteer ... --screenshot` (docs/cspace.md "orienteer") run as a user would, without a display:
+// the PNG shows the main window with the scene at CONFIG, the classification line is the FCL ground
+// truth, bad input exits 2.
 #include "orienteer/ui/workspace_picture.hpp"
 #include "util/run_process.hpp"
 #include "util/spec_scene.hpp"
@@ -22,7 +22,7 @@ using orienteer::ui::WorkspacePicture;
 
 namespace {
 
-// SPEC §1's example scene.
+// The example scene of docs/scene-format.md.
 const char* kRectangles = orienteer::test::kSpecRectangles;
 
 // No display and no platform chosen: the program must pick offscreen itself.

@@ -1,5 +1,5 @@
 // Headless by construction: whatever the caller's environment, the UI tests use Qt's offscreen
-// platform and can never reach a display (DESIGN.md "Qt headless").
+// platform and can never reach a display (docs/architecture.md "Rendering").
 #include <QApplication>
 
 #include <gtest/gtest.h>

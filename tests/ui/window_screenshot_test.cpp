@@ -1,6 +1,6 @@
-// The headless screenshot (SPEC §3) of the main window on resources scenes: the indicator's
-// colour and word, and the nomad drawn where its pose puts it (and no longer where it was).
-// Projection from WorkspacePicture::frame's documented framing, independently of VTK.
+// The headless screenshot (docs/cspace.md "orienteer") of the main window on resources scenes: the
+// indicator's colour and word, and the nomad drawn where its pose puts it (and no longer where it
+// was). Projection from WorkspacePicture::frame's documented framing, independently of VTK.
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/window_screenshot.hpp"

@@ -1,4 +1,5 @@
-// WorkspacePicture: the bodies of a scene appear where their SPEC §1 poses put them.
+// WorkspacePicture: the bodies of a scene appear where their poses (docs/scene-format.md "Nomads
+// and their DOFs", "Manipulators") put them.
 #include "orienteer/ui/workspace_picture.hpp"
 
 #include "orienteer/mapmakers/scene/configuration.hpp"

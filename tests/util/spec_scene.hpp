@@ -1,6 +1,6 @@
 #pragma once
-// SPEC.md §1's example scene, verbatim (also resources/scenes/rectangles.json's geometry), for
-// tests that need a known scene as text.
+// The example scene of docs/scene-format.md, verbatim (also resources/scenes/rectangles.json's
+// geometry), for tests that need a known scene as text.
 
 namespace orienteer::test {
 

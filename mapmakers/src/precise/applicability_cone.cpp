@@ -174,7 +174,7 @@ std::array<SetVec, 3> rotationSets(const NomadMotion& motion) {
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j)
                 f[i][j] = constant(i == j ? 1.0 : 0.0);
-        int a = 0, b = 1; // the plane the axis rotates (SPEC §1 right-handed)
+        int a = 0, b = 1; // the plane the axis rotates (right-handed, docs/scene-format.md)
         switch (motion.dofs()[idx].axis) {
         case Axis::X:
             a = 1, b = 2;

@@ -108,9 +108,9 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
         info.obstaclePieces += obstacles.back().size();
     }
 
-    // SPEC §1's pairs: body–obstacle with the obstacle fixed in the world (ch. 6); body–body with
-    // body b fixed and body a moving relative to it (ch. 7 nomads, ch. 8 links): the product
-    // space's obstacle is the union over all of them.
+    // The pairs of docs/scene-format.md "Collisions": body–obstacle with the obstacle fixed in the
+    // world (ch. 6); body–body with body b fixed and body a moving relative to it (ch. 7 nomads,
+    // ch. 8 links): the product space's obstacle is the union over all of them.
     const auto collisionList = collisionPairs(scene);
     std::vector<kernel::Set> pairs;
     std::vector<std::unique_ptr<PairObstacleBuilder>> worldBuilders(bodies.size());

@@ -1,5 +1,5 @@
 /*
- * GLEW/GLX remedy for off-screen VTK through OSMesa (DESIGN.md "Rendering").
+ * GLEW/GLX remedy for off-screen VTK through OSMesa (docs/architecture.md "Rendering").
  *
  * Debian's VTK 9.1 initialises OpenGL through a GLX build of GLEW. GLEW fetches every entry
  * point with glXGetProcAddressARB, which glvnd answers with dispatch stubs that do nothing for

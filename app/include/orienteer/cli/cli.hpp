@@ -1,13 +1,13 @@
 #pragma once
-// The `cspace` command line (SPEC §3). Lives in the library, not in app/, so the CLI tests can
-// drive it in-process as well as through the executable.
+// The `cspace` command line (docs/cspace.md). Lives in the library, not in app/, so the CLI tests
+// can drive it in-process as well as through the executable.
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace orienteer::cli {
 
-/// Exit statuses of SPEC §3.
+/// Exit statuses of docs/cspace.md "Exit status".
 enum ExitStatus : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
 
 /// Runs `cspace args...` (args excludes the program name). Never throws.

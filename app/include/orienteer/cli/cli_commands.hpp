@@ -1,7 +1,7 @@
 #pragma once
-// One function per `cspace` sub-command (SPEC §3), each in its own source file cli_<name>.cpp.
-// `args` excludes the program and command names. Each returns an ExitStatus and may throw
-// CliError (reported by runCspace as a one-line error with exit status 2).
+// One function per `cspace` sub-command (docs/cspace.md), each in its own source file
+// cli_<name>.cpp. `args` excludes the program and command names. Each returns an ExitStatus and may
+// throw CliError (reported by runCspace as a one-line error with exit status 2).
 #include <ostream>
 #include <stdexcept>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // Helpers shared by the `cspace` sub-commands: option parsing, scene loading and configuration
-// input (SPEC §3), each turning bad input into a CliError (exit status 2) that names the file,
-// line or key.
+// input (docs/cspace.md "Configurations"), each turning bad input into a CliError (exit status 2)
+// that names the file, line or key.
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// The three answers of SPEC §1 "Collisions" / §3: every map, the ground-truth checker and the UI
-// speak this one vocabulary.
+// The three answers of docs/scene-format.md "Collisions" / docs/cspace.md: every map, the
+// ground-truth checker and the UI speak this one vocabulary.
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -8,8 +8,8 @@
 namespace orienteer::mapmakers {
 
 enum class Classification : std::uint8_t {
-    Safe,       ///< no two bodies of a SPEC pair touch
-    Prohibited, ///< the interiors of some SPEC pair overlap
+    Safe,       ///< no two bodies of a collision pair touch
+    Prohibited, ///< the interiors of some collision pair overlap
     Contact,    ///< some pair touches (within tolerance) and no interiors overlap
 };
 

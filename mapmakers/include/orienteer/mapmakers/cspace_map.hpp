@@ -4,10 +4,10 @@
 // this; a map kind with a faster way to answer (interval pruning, thesis §3.2.10) overrides the
 // generic defaults, which answer through classify.
 //
-// Configurations are flat arrays of DOF values in the scene's configuration order (SPEC §1
-// "Configuration names": nomads first, then manipulators, each in file order); their length is
-// dofCount(). Thread-safety: every const member may be called concurrently from several threads
-// (implementations keep per-thread caches themselves).
+// Configurations are flat arrays of DOF values in the scene's configuration order
+// (docs/scene-format.md "Configuration names": nomads first, then manipulators, each in file
+// order); their length is dofCount(). Thread-safety: every const member may be called concurrently
+// from several threads (implementations keep per-thread caches themselves).
 #include "orienteer/mapmakers/classification.hpp"
 
 #include <array>
@@ -23,7 +23,8 @@ namespace orienteer::mapmakers {
 
 struct Scene;
 
-/// First non-safe point of a straight segment a + t (b − a), t ∈ [0, 1] (SPEC §3 `trace`).
+/// First non-safe point of a straight segment a + t (b − a), t ∈ [0, 1] (docs/cspace.md "cspace
+/// trace").
 struct TraceResult {
     double t = 1.0; ///< 1 and Safe when the whole segment is safe
     Classification classification = Classification::Safe;
@@ -89,10 +90,11 @@ class CSpaceMap {
   public:
     virtual ~CSpaceMap() = default;
 
-    /// SPEC §2 method name: "analytic", "collDetPoint", "collDetBox", ...
+    /// Method name (docs/maps.md): "analytic", "collDetPoint", "collDetBox", ...
     virtual std::string method() const = 0;
     virtual std::size_t dofCount() const = 0;
-    /// Whether safe/prohibited answers are promises (all but collDetPoint, SPEC §2).
+    /// Whether safe/prohibited answers are promises (all but collDetPoint, docs/maps.md
+    /// "Approximate maps").
     virtual bool conservative() const = 0;
     virtual ContactMeaning contactMeaning() const = 0;
 

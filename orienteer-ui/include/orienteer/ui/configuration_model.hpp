@@ -78,9 +78,9 @@ class ConfigurationModel : public QObject {
     /// From a prohibited configuration (act solid switched on inside an obstacle) only a move
     /// whose target is not prohibited is carried out.
     MoveOutcome requestMove(const mapmakers::Configuration& to);
-    /// Straight back to the scene's initial configuration (SPEC §1 `initial`), act solid or
-    /// not: a reset is a fresh start, not a move of the bodies, and the way home from behind a
-    /// wall.
+    /// Straight back to the scene's initial configuration (docs/scene-format.md "The initial
+    /// configuration"), act solid or not: a reset is a fresh start, not a move of the bodies, and
+    /// the way home from behind a wall.
     void reset();
 
     /// Classifies q with the current source (map, else checker). Throws std::runtime_error when

@@ -1,7 +1,7 @@
 #pragma once
 // The DOF controller panel of thesis ch. 4: a group per nomad and manipulator, a row per DOF
 // with a slider and a spin box over the DOF's range. Translations are in scene units;
-// rotations are shown in degrees (the configuration itself is in radians, SPEC §1).
+// rotations are shown in degrees (the configuration itself is in radians, docs/scene-format.md).
 //
 // Modes: absolute (slider / spin box set the value) and relative step (−/+ buttons move by the
 // step size). In both, the keyboard nudges: Up/Down pick the DOF row, Left/Right step it by the

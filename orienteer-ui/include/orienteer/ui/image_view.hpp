@@ -1,6 +1,6 @@
 #pragma once
-// A widget that shows one QImage 1:1 (DESIGN.md "Rendering": every picture is rendered off-screen
-// and shown by a Qt widget). The workspace and C-space slice views build on it.
+// A widget that shows one QImage 1:1 (docs/architecture.md "Rendering": every picture is rendered
+// off-screen and shown by a Qt widget). The workspace and C-space slice views build on it.
 #include <QImage>
 #include <QWidget>
 

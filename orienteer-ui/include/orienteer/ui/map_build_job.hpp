@@ -18,7 +18,7 @@
 namespace orienteer::ui {
 
 struct MapBuildRequest {
-    std::string method = "collDetBSD"; ///< SPEC §2 name
+    std::string method = "collDetBSD"; ///< method name (docs/maps.md)
     int depth = -1;                    ///< C-space depth; < 0: the method's default
     int workspaceDepth = -1;           ///< omnimodel workspace depth; < 0: default
     unsigned threads = 0;              ///< 0: all cores
@@ -31,7 +31,8 @@ class MapBuildJob : public QObject {
     /// Cancels and waits for the worker.
     ~MapBuildJob() override;
 
-    /// Every method the job can build, SPEC names: "analytic" then the omnimodel methods.
+    /// Every method the job can build, named as in docs/maps.md: "analytic" then the omnimodel
+    /// methods.
     static std::vector<std::string> methods();
 
     /// Starts a build (the scene is copied). False when one is already running.

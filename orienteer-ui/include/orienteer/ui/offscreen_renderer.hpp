@@ -1,6 +1,6 @@
 #pragma once
-// Off-screen VTK rendering into a QImage through OSMesa (DESIGN.md "Rendering"): one rendering
-// path on every machine, no display needed, identical pixels everywhere.
+// Off-screen VTK rendering into a QImage through OSMesa (docs/architecture.md "Rendering"): one
+// rendering path on every machine, no display needed, identical pixels everywhere.
 #include <QImage>
 #include <QSize>
 

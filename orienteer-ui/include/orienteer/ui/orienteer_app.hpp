@@ -1,5 +1,6 @@
 #pragma once
-// The `orienteer` program (SPEC §3): the interactive window, or the headless screenshot mode.
+// The `orienteer` program (docs/cspace.md "orienteer"): the interactive window, or the headless
+// screenshot mode.
 #include <string>
 
 namespace orienteer::ui {

@@ -1,5 +1,5 @@
 #pragma once
-// Command line of the `orienteer` program (SPEC §3):
+// Command line of the `orienteer` program (docs/cspace.md "orienteer"):
 //   orienteer [SCENE [--map MAP]]
 //   orienteer SCENE [--map MAP] --at CONFIG --screenshot OUT.png [--size WxH]
 #include <QSize>

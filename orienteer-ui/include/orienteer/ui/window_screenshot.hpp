@@ -1,7 +1,7 @@
 #pragma once
-// The headless screenshot of SPEC §3: the main window with SCENE (and MAP) at CONFIG, rendered
-// off-screen at the requested size. Needs a QApplication (on the offscreen platform there is no
-// display to reach).
+// The headless screenshot of docs/cspace.md "orienteer": the main window with SCENE (and MAP) at
+// CONFIG, rendered off-screen at the requested size. Needs a QApplication (on the offscreen
+// platform there is no display to reach).
 #include "orienteer/mapmakers/classification.hpp"
 
 #include <QImage>

@@ -1,8 +1,8 @@
 #pragma once
 // The workspace view of the Orienteer window: the scene at the current configuration, rendered
-// off-screen by VTK (DESIGN.md "Rendering") at the widget's size and shown 1:1. 2-D scenes are
-// seen top-down (drag pans, wheel zooms); 3-D scenes through an orbiting camera (drag orbits,
-// wheel zooms). Bodies that collide are outlined (CollisionHighlight).
+// off-screen by VTK (docs/architecture.md "Rendering") at the widget's size and shown 1:1. 2-D
+// scenes are seen top-down (drag pans, wheel zooms); 3-D scenes through an orbiting camera (drag
+// orbits, wheel zooms). Bodies that collide are outlined (CollisionHighlight).
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// Omnimodel maps (CellTree) in map files (map_file.hpp, SPEC §2): the hook `cspace map`,
-// loadMap() and describeMap() dispatch to for the methods collDetPoint, collDetBox,
+// Omnimodel maps (CellTree) in map files (map_file.hpp, docs/maps.md "Map files"): the hook `cspace
+// map`, loadMap() and describeMap() dispatch to for the methods collDetPoint, collDetBox,
 // collDetBSD, isotropicBSD and L-collDetBSD. The payload is CellTree::serialize().
 #include "orienteer/mapmakers/io/map_file.hpp"
 #include "orienteer/mapmakers/omnimodel/cell_tree.hpp"

@@ -1,12 +1,12 @@
 #pragma once
-// Map files (SPEC §2), shared by every map kind: a self-describing text header, then a
-// method-specific binary payload.
+// Map files (docs/maps.md "Map files"), shared by every map kind: a self-describing text header,
+// then a method-specific binary payload.
 //
 //   orienteer-map <format version>\n
 //   scene-hash <16 hex digits>\n          (Scene::contentHash of the scene it maps)
 //   method <name>\n                       ("analytic", "collDetBox", ...)
 //   param <key>=<value>\n ...             (method parameters, e.g. tolerance)
-//   dof <full name> <translate|rotate> <x|y|z> <lo> <hi>\n ...   (SPEC order)
+//   dof <full name> <translate|rotate> <x|y|z> <lo> <hi>\n ...   (C-space order)
 //   payload <byte count> <FNV-1a 64 of the payload, 16 hex digits>\n
 //   <payload bytes>
 //

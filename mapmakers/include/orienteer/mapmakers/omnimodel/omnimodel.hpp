@@ -3,15 +3,15 @@
 // per DOF, holding every interaction that occurs as the bodies exercise their DOFs.
 //
 // Membership invariant: a point (p, q) of the omnimodel box is SOLID in examined() exactly when
-// the world point p lies inside two bodies of one SPEC collision pair posed at configuration q
-// (pose.hpp), so projecting examined() along the workspace dimensions gives the C-space
-// obstacles (§5.2, Figure 5.1 (d)).
+// the world point p lies inside two bodies of one collision pair (docs/scene-format.md
+// "Collisions") posed at configuration q (pose.hpp), so projecting examined() along the workspace
+// dimensions gives the C-space obstacles (§5.2, Figure 5.1 (d)).
 //
 // Sweeps (kernel/sweep.hpp): a nomad's body set is swept by its rotate DOFs first (§5.3.2: the
 // rotation is about the body's reference point), then by its translate DOFs; a manipulator link
-// is swept outward along the frame chain of SPEC "Manipulators" (thesis ch. 8): joint i, then
-// the fixed offset next_(i-1), joint i-1, ... joint 0, base. A planar link with two or more
-// revolute joints (and no prismatic one) on its chain is written in closed form instead,
+// is swept outward along the frame chain of docs/scene-format.md "Manipulators" (thesis ch. 8):
+// joint i, then the fixed offset next_(i-1), joint i-1, ... joint 0, base. A planar link with two
+// or more revolute joints (and no prismatic one) on its chain is written in closed form instead,
 // B(R(−Σq)(p − o_i(q))): the same set, but interval evaluation wraps the box once, not per joint.
 #include "orienteer/mapmakers/scene/scene.hpp"
 
@@ -34,10 +34,10 @@ struct OmniDof {
 
 class Omnimodel {
   public:
-    /// Builds the omnimodel of a scene (every nomad and manipulator, every SPEC pair). The
-    /// workspace box is the scene's, grown to contain every moving body at every configuration
-    /// when two moving bodies can collide (they may meet outside the scene box; obstacles are
-    /// clipped to it).
+    /// Builds the omnimodel of a scene (every nomad and manipulator, every collision pair
+    /// (docs/scene-format.md "Collisions")). The workspace box is the scene's, grown to contain
+    /// every moving body at every configuration when two moving bodies can collide (they may meet
+    /// outside the scene box; obstacles are clipped to it).
     static Omnimodel fromScene(const Scene& scene);
 
     /// An omnimodel from its parts (tests, hand-built cases). `examined` must depend only on

@@ -42,7 +42,8 @@ namespace orienteer::mapmakers {
 
 enum class ProjectionMethod { CollDetPoint, CollDetBox, CollDetBSD, IsotropicBSD, LCollDetBSD };
 
-/// SPEC §2 names: "collDetPoint", "collDetBox", "collDetBSD", "isotropicBSD", "L-collDetBSD".
+/// Method names (docs/maps.md): "collDetPoint", "collDetBox", "collDetBSD", "isotropicBSD",
+/// "L-collDetBSD".
 std::string_view methodName(ProjectionMethod m);
 std::optional<ProjectionMethod> projectionMethodFromName(std::string_view name);
 /// Every method name, in thesis order.
@@ -83,8 +84,9 @@ Resolution resolveResolution(const Omnimodel& om, const ProjectionOptions& optio
 /// (bad depths).
 std::unique_ptr<CellTree> project(const Omnimodel& om, const ProjectionOptions& options);
 
-/// The hook for `cspace map`: builds the scene's omnimodel and projects it. `method` is a SPEC
-/// method name; throws std::invalid_argument naming the method when it is not an omnimodel one.
+/// The hook for `cspace map`: builds the scene's omnimodel and projects it. `method` is a
+/// docs/maps.md method name; throws std::invalid_argument naming the method when it is not an
+/// omnimodel one.
 std::unique_ptr<CellTree> buildOmnimodelMap(const Scene& scene, std::string_view method,
                                             ProjectionOptions options);
 

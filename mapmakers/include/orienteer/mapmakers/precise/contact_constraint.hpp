@@ -31,10 +31,10 @@
 // chain's angles. Type A terms are written in the moving piece's frame (the fixed vertex posed by
 // the inverse motion, thesis's "change of perspective"), Type B and C in the fixed one's.
 //
-// Pose (SPEC §1): p_world = t + R p_body, t = Σ q_i e_axis(i) over translate DOFs,
-// R = R_1(q_1) … R_k(q_k) over rotate DOFs in listed order. DOFs a nomad lacks are absent
-// dimensions: translations 0, rotations identity — so a nomad with fewer DOFs gets the full map
-// sliced at those values.
+// Pose (docs/scene-format.md "Nomads and their DOFs"): p_world = t + R p_body, t = Σ q_i e_axis(i)
+// over translate DOFs, R = R_1(q_1) … R_k(q_k) over rotate DOFs in listed order. DOFs a nomad lacks
+// are absent dimensions: translations 0, rotations identity — so a nomad with fewer DOFs gets the
+// full map sliced at those values.
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene/pose_chain.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
@@ -71,7 +71,8 @@ class NomadMotion {
     const std::vector<std::size_t>& rotations() const { return rotations_; }
     /// Largest |t| over the DOF ranges.
     double maxTranslation() const;
-    /// The nomad's pose (SPEC §1) as a motion relative to the world.
+    /// The nomad's pose (docs/scene-format.md "Nomads and their DOFs") as a motion relative to the
+    /// world.
     RelativeMotion relative() const;
 
   private:

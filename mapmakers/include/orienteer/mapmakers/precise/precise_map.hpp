@@ -4,11 +4,11 @@
 // classify is point membership, trace the kernel's exact segment first hit.
 //
 // Construction (§6.7, §7.3, §8.3): every obstacle is split into convex pieces clipped to the
-// workspace box, every moving body into convex pieces; for each of SPEC §1's collision pairs the
-// obstacle is the union over piece pairs of the convex-pair obstacles of contact_constraint.hpp,
-// with one body fixed and the other posed relative to it (pose_chain.hpp), and the map is the
-// union over the pairs — the product-space embedding of ch. 7. Pairs that cannot meet for any
-// configuration in the DOF ranges (reach boxes apart) are left out.
+// workspace box, every moving body into convex pieces; for each of the collision pairs of
+// docs/scene-format.md "Collisions" the obstacle is the union over piece pairs of the convex-pair
+// obstacles of contact_constraint.hpp, with one body fixed and the other posed relative to it
+// (pose_chain.hpp), and the map is the union over the pairs — the product-space embedding of ch. 7.
+// Pairs that cannot meet for any configuration in the DOF ranges (reach boxes apart) are left out.
 //
 // Thread safety: const members may be called concurrently; each thread keeps its own cache of
 // an interval-pruned tape for the C-space box around its last query.
@@ -57,8 +57,8 @@ struct PreciseBuildOptions {
     /// |potential| ≤ tolerance is contact; ≤ 0 selects 1e-9 × Scene::size().
     double tolerance = 0;
     ContactOptions contact;
-    /// Called after each collision pair of bodies (SPEC §1) with (pairs done, pairs total).
-    /// Throwing kernel::Cancelled from it stops the build (the exception propagates).
+    /// Called after each collision pair of bodies (docs/scene-format.md) with (pairs done, pairs
+    /// total). Throwing kernel::Cancelled from it stops the build (the exception propagates).
     std::function<void(std::size_t, std::size_t)> progress;
 };
 
@@ -85,7 +85,8 @@ class PreciseMap final : public CSpaceMap {
     PreciseMap& operator=(PreciseMap&&) noexcept;
 
     /// Thesis ch. 6 for one nomad, ch. 7 for several, ch. 8 for manipulators: the union over
-    /// SPEC §1's collision pairs. Throws PreciseMapError (curved body, nothing moving).
+    /// the collision pairs of docs/scene-format.md "Collisions". Throws PreciseMapError (curved
+    /// body, nothing moving).
     static PreciseMap build(const Scene& scene, const PreciseBuildOptions& options = {});
 
     /// Writes the map file (map_file.hpp; payload = kernel::writeSet of the obstacle).

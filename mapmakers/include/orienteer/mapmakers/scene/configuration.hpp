@@ -1,5 +1,6 @@
 #pragma once
-// A point of the C-space: one value per DOF of Scene::dofs, in SPEC order.
+// A point of the C-space: one value per DOF of Scene::dofs, in C-space order (docs/scene-format.md
+// "Configuration names").
 #include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <stdexcept>
@@ -25,7 +26,8 @@ struct Configuration {
 
 enum class MissingDofs { Error, UseInitial };
 
-/// The scene's initial configuration (SPEC §1: a missing value is 0 clamped into the range).
+/// The scene's initial configuration (docs/scene-format.md "The initial configuration": a missing
+/// value is 0 clamped into the range).
 Configuration initialConfiguration(const Scene& scene);
 
 /// Parses "slider.x=1.5,y=0,slider.theta=0.3" (full names, or bare names where unambiguous;

@@ -1,6 +1,6 @@
 #pragma once
-// World poses of the moving bodies at a configuration (SPEC §1) and the collision pairs of SPEC
-// §1 "Collisions". 2-D scenes are embedded in 3-D with z = 0.
+// World poses of the moving bodies at a configuration (docs/scene-format.md) and the collision
+// pairs of docs/scene-format.md "Collisions". 2-D scenes are embedded in 3-D with z = 0.
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 
@@ -30,9 +30,9 @@ struct CollisionPair {
     std::size_t b = 0;
 };
 
-/// SPEC §1 pairs: every moving body vs every obstacle; moving bodies of different
-/// nomads/manipulators; links of one manipulator as its self_collision says (non_adjacent:
-/// |i − j| ≥ 2).
+/// The pairs of docs/scene-format.md "Collisions": every moving body vs every obstacle; moving
+/// bodies of different nomads/manipulators; links of one manipulator as its self_collision says
+/// (non_adjacent: |i − j| ≥ 2).
 std::vector<CollisionPair> collisionPairs(const Scene& scene);
 
 } // namespace orienteer::mapmakers

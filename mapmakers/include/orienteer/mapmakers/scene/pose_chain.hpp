@@ -1,10 +1,10 @@
 #pragma once
 // Symbolic rigid poses: a pose as a product of elementary transforms whose amounts are affine in
 // the C-space dimensions. This is what lets one contact-constraint construction serve every pair
-// of bodies the SPEC lists (thesis ch. 6–8):
+// of bodies docs/scene-format.md lists (thesis ch. 6–8):
 //
-//   nomad (SPEC §1)          Trans(Σ q_i e_axis) · R_1(q_1) … R_k(q_k)
-//   link i (SPEC §1)         Trans(base) J_0(q_0) Trans(next_0) J_1(q_1) … J_i(q_i)
+//   nomad (docs/scene-format.md)          Trans(Σ q_i e_axis) · R_1(q_1) … R_k(q_k)
+//   link i (docs/scene-format.md)         Trans(base) J_0(q_0) Trans(next_0) J_1(q_1) … J_i(q_i)
 //   body a seen from body b  F_b⁻¹ F_a, with the common prefix of the two chains cancelled
 //
 // The last line is the thesis's "change of perspective" (§7.3, §8.3): one body is kept static
@@ -58,9 +58,10 @@ class PoseChain {
   public:
     PoseChain() = default;
 
-    /// SPEC §1 nomad pose over Dimension::named(dof.fullName).
+    /// The nomad pose of docs/scene-format.md "Nomads and their DOFs" over
+    /// Dimension::named(dof.fullName).
     static PoseChain nomad(const std::vector<Dof>& dofs);
-    /// SPEC §1 frame F_link of one manipulator link.
+    /// The frame F_link (docs/scene-format.md "Manipulators") of one manipulator link.
     static PoseChain link(const Manipulator& arm, const std::vector<Dof>& armDofs,
                           std::size_t link);
     /// The pose of body `a` in the frame of body `b`: b⁻¹ a, common prefix cancelled.

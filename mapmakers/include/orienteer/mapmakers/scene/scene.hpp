@@ -1,7 +1,7 @@
 #pragma once
-// The scene model of SPEC §1: workspace, obstacles, nomads with DOFs, manipulators with joints.
-// Produced by loadScene()/parseScene() (scene_loader.hpp) and immutable afterwards; safe to share
-// between threads.
+// The scene model of docs/scene-format.md: workspace, obstacles, nomads with DOFs, manipulators
+// with joints. Produced by loadScene()/parseScene() (scene_loader.hpp) and immutable afterwards;
+// safe to share between threads.
 #include "orienteer/mapmakers/scene/shape.hpp"
 
 #include <cstddef>
@@ -12,7 +12,7 @@
 namespace orienteer::mapmakers {
 
 /// A fixed body (obstacle). Its shape is in world coordinates; the solid that collides is
-/// shape ∩ workspace box (SPEC §1), see body_sets.hpp.
+/// shape ∩ workspace box (docs/scene-format.md "Workspace"), see body_sets.hpp.
 struct Body {
     std::string name;
     Shape shape;
@@ -95,8 +95,8 @@ struct Scene {
     std::string path;        ///< file it was loaded from ("" when parsed from text)
     std::string contentHash; ///< 16 hex digits, FNV-1a 64 of the canonical (sorted, compact) JSON
 
-    /// Every DOF in SPEC order: nomads first (their dofs in file order), then manipulators
-    /// (their links in order). Built by the loader.
+    /// Every DOF in C-space order (docs/scene-format.md "Configuration names"): nomads first (their
+    /// dofs in file order), then manipulators (their links in order). Built by the loader.
     std::vector<Dof> dofs;
     std::vector<DofRef> dofRefs; ///< parallel to dofs
 

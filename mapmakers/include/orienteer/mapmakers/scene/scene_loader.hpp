@@ -1,6 +1,6 @@
 #pragma once
-// Scene files (SPEC §1) → Scene. Every error names the file, the JSON path of the offending
-// value (e.g. `nomads[0].dofs[2].range`) and what was expected.
+// Scene files (docs/scene-format.md) → Scene. Every error names the file, the JSON path of the
+// offending value (e.g. `nomads[0].dofs[2].range`) and what was expected.
 #include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <stdexcept>

@@ -1,7 +1,7 @@
 #pragma once
-// A body's shape as parsed from a scene file (SPEC §1 "Shapes"): a validated tree, kept in the
-// body's own frame. Points are stored as 3-vectors; in a 2-D scene every z is 0 (and every
-// normal has z = 0), so 2-D and 3-D code share one representation.
+// A body's shape as parsed from a scene file (docs/scene-format.md "Shapes"): a validated tree,
+// kept in the body's own frame. Points are stored as 3-vectors; in a 2-D scene every z is 0 (and
+// every normal has z = 0), so 2-D and 3-D code share one representation.
 #include "orienteer/kernel/axis.hpp"
 
 #include <Eigen/Core>
