@@ -68,19 +68,20 @@ std::size_t countAfter(const std::string& out, const std::string& label) {
     return std::stoul(out.substr(at + label.size()));
 }
 
-// The exit status is not asserted: InterferenceChecker (FCL) misjudges about 1 in 10^5 of these
-// configurations (e.g. slider.x=0.953556,y=-0.205323,theta=-3.060716: FCL reports penetration
-// 8e-4 where the nomad is 0.0097 clear of the block — checked by hand and by the SAT oracle of
-// tests/util/polytope_oracle.hpp), which validate rightly reports as WRONG.
+// The precise map and the independent checker agree on every sample. (The checker of before
+// this round misjudged about 1 in 10^5 of these, e.g. slider.x=0.953556,y=-0.205323,
+// theta=-3.060716, where FCL's own GJK reported penetration 8e-4 with the nomad 0.0097 clear;
+// its separating-axis tie-break now decides such cases.)
 TEST_F(PreciseCli, ValidateAgreesWithFcl) {
     const std::size_t n = orienteer::test::sampleBudget(100000);
     const auto r = runProgram(
         "cspace", {"validate", scene, map, "--samples", std::to_string(n), "--seed", "3"});
     EXPECT_NE(r.out.find("samples: " + std::to_string(n) + " (seed 3)"), std::string::npos)
         << r.out;
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_GE(countAfter(r.out, "agree: "), n - n / 10000) << r.out;
-    EXPECT_LE(countAfter(r.out, "wrong safe: "), n / 10000) << r.out;
-    EXPECT_LE(countAfter(r.out, "wrong prohibited: "), n / 10000) << r.out;
+    EXPECT_EQ(countAfter(r.out, "wrong safe: "), 0u) << r.out;
+    EXPECT_EQ(countAfter(r.out, "wrong prohibited: "), 0u) << r.out;
     // Contact is the obstacle's surface: random configurations almost never meet it.
     EXPECT_LE(countAfter(r.out, "contact answers: "), n / 10000) << r.out;
     EXPECT_EQ(countAfter(r.out, "spurious contact (gap > 1e-06): "), 0u) << r.out;
