@@ -4,6 +4,8 @@
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 
+#include "util/one_nomad_scene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,17 +17,8 @@ using namespace orienteer::mapmakers;
 
 namespace {
 
-// A scene with one obstacle and one translating (x, y) + rotating nomad.
 Scene scene2d(const std::string& obstacle, const std::string& nomad) {
-    return parseScene(R"({"workspace":{"dims":2,"box":[[-10,10],[-10,10]]},
-      "obstacles":[{"name":"o","shape":)" +
-                          obstacle + R"(}],
-      "nomads":[{"name":"n","shape":)" +
-                          nomad + R"(,"dofs":[
-        {"name":"x","type":"translate","axis":"x","range":[-9,9]},
-        {"name":"y","type":"translate","axis":"y","range":[-9,9]},
-        {"name":"t","type":"rotate","axis":"z","range":[-4,4]}]}]})",
-                      "t");
+    return orienteer::test::planarScene(obstacle, nomad);
 }
 
 Scene scene3d(const std::string& obstacle, const std::string& nomad) {

@@ -6,6 +6,8 @@
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/mapmakers/truth/piece_interference_checker.hpp"
 
+#include "util/one_nomad_scene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,15 +22,7 @@ constexpr auto Prohibited = Classification::Prohibited;
 constexpr auto Contact = Classification::Contact;
 
 Scene planar(const std::string& obstacle, const std::string& nomad) {
-    return parseScene(R"({"workspace":{"dims":2,"box":[[-10,10],[-10,10]]},
-      "obstacles":[{"name":"o","shape":)" +
-                          obstacle + R"(}],
-      "nomads":[{"name":"n","shape":)" +
-                          nomad + R"(,"dofs":[
-        {"name":"x","type":"translate","axis":"x","range":[-9,9]},
-        {"name":"y","type":"translate","axis":"y","range":[-9,9]},
-        {"name":"t","type":"rotate","axis":"z","range":[-4,4]}]}]})",
-                      "cases");
+    return orienteer::test::planarScene(obstacle, nomad);
 }
 
 Scene spatial(const std::string& obstacle, const std::string& nomad) {
