@@ -1,10 +1,13 @@
 #include "orienteer/kernel/first_hit.hpp"
 
+#include "orienteer/kernel/division.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 #include <vector>
 
 namespace orienteer::kernel {
@@ -48,6 +51,56 @@ constexpr std::size_t kPruneAbove = 24;
 /// hit (a segment meeting a surface at a shallow angle has undecided leaves before it).
 constexpr double kConfirmWindow = 256;
 
+/// A piece [t0, t1] of the segment's parameter.
+struct Piece {
+    double t0, t1;
+};
+
+/// The first-hit search as a division policy (division.hpp): a piece's box is the segment's
+/// box over it; a piece proven AIR is done, one proven SOLID/SURFACE is the hit, an undecided
+/// one is halved, earlier half first, down to the tolerance. Result: true once the search is
+/// over (a hit found, or the confirmation window passed).
+struct HitSearch {
+    using Region = Piece;
+    using Result = bool;
+
+    const Segment& segment;
+    const FirstHitOptions& options;
+    double surface;
+    PointEvaluator& points;
+    std::function<FirstHit(double, double)> hitAt;
+    std::optional<double> candidate; ///< start of the first unconfirmed leaf
+    std::optional<FirstHit> hit;
+    Box scratch;
+
+    double window() const { return kConfirmWindow * options.tolerance; }
+    const Box& box(const Piece& p) {
+        scratch = segment.box(p.t0, p.t1);
+        return scratch;
+    }
+    Examine examine(const Piece& p) const {
+        return candidate && p.t0 > *candidate + window() ? Examine::Skip : Examine::Prune;
+    }
+    bool found(double t0, double t) {
+        hit = hitAt(candidate.value_or(t0), t);
+        return true;
+    }
+    bool divide(const Division<HitSearch>& d, Piece& p, const Examination& e) {
+        if (!e.examined()) return true;                          // past the confirmation window
+        if (e.range().lo() > surface) return false;              // proven AIR
+        if (e.range().hi() <= surface) return found(p.t0, p.t0); // all SOLID / SURFACE
+        if (p.t1 - p.t0 <= options.tolerance) {
+            for (double t : {p.t0, 0.5 * (p.t0 + p.t1), p.t1})
+                if (points.eval(e.tape(), segment.at(t)) <= surface) return found(p.t0, t);
+            if (!candidate) candidate = p.t0;
+            return false;
+        }
+        const double mid = 0.5 * (p.t0 + p.t1);
+        Piece lower{p.t0, mid}, upper{mid, p.t1};
+        return d.descend(e.tape(), lower) || d.descend(e.tape(), upper);
+    }
+};
+
 } // namespace
 
 SegmentTracer::SegmentTracer(const Set& set, const FirstHitOptions& options)
@@ -84,38 +137,15 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b) 
     // A leaf whose box (slightly wider than the segment) reaches the surface while no sample on
     // the segment does is only a candidate: the search goes on for a confirmed hit within
     // kConfirmWindow leaves, which is then reported with the candidate's proven-AIR bound.
-    struct Piece {
-        double t0, t1;
-        Tape tape; // valid inside the parent's box, which contains this piece's box
-    };
-    std::optional<double> candidate;
-    const double window = kConfirmWindow * options_.tolerance;
-    auto confirmed = [&](double t0, double t) { return hitAt(candidate.value_or(t0), t); };
-    std::vector<Piece> stack{{0.0, 1.0, tape_}};
-    while (!stack.empty()) {
-        Piece piece = std::move(stack.back());
-        stack.pop_back();
-        if (candidate && piece.t0 > *candidate + window) break;
-        const Box box = segment.box(piece.t0, piece.t1);
-        Interval range;
-        Tape tape = piece.tape;
-        if (tape.size() > kPruneAbove)
-            std::tie(range, tape) = intervals_.evalAndPrune(piece.tape, box, mode);
-        else
-            range = intervals_.eval(tape, box);
-        if (range.lo() > surface) continue;                              // proven AIR
-        if (range.hi() <= surface) return confirmed(piece.t0, piece.t0); // all SOLID / SURFACE
-        if (piece.t1 - piece.t0 <= options_.tolerance) {
-            for (double t : {piece.t0, 0.5 * (piece.t0 + piece.t1), piece.t1})
-                if (points_.eval(tape, segment.at(t)) <= surface) return confirmed(piece.t0, t);
-            if (!candidate) candidate = piece.t0;
-            continue;
-        }
-        const double mid = 0.5 * (piece.t0 + piece.t1);
-        stack.push_back({mid, piece.t1, tape});
-        stack.push_back({piece.t0, mid, std::move(tape)});
-    }
-    if (candidate) return hitAt(*candidate, *candidate);
+    HitSearch search{segment, options_, surface, points_, {}, {}, {}};
+    search.hitAt = hitAt;
+    DivisionSettings settings;
+    settings.mode = mode;
+    settings.pruneMinClauses = kPruneAbove + 1;
+    Piece root{0.0, 1.0};
+    Division<HitSearch>(search, settings).descend(tape_, root);
+    if (search.hit) return search.hit;
+    if (search.candidate) return hitAt(*search.candidate, *search.candidate);
     return std::nullopt;
 }
 

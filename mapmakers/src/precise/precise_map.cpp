@@ -1,7 +1,7 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/kernel/division.hpp"
 #include "orienteer/kernel/eval_batch.hpp"
-#include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/first_hit.hpp"
 #include "orienteer/kernel/memory_meter.hpp"
@@ -38,7 +38,8 @@ std::string formatDouble(double v) {
 // in a form whose min/max nodes interval pruning can resolve). Each thread keeps a stack of
 // nested C-space boxes around its recent queries, each with the tape pruned to it
 // (PruneMode::Exact: values — so the contact tolerance too — are unchanged inside the box) from
-// the level above, and evaluates a query on the deepest level whose box contains it.
+// the level above (one step of the kernel's division, LevelStep below), and evaluates a query on
+// the deepest level whose box contains it.
 //
 // Box sizes follow the queries' motion: per DOF the thread tracks the step size m (the last step,
 // or half the previous m if larger). Level k's half-width is range / (16 · 4^k) for a DOF that
@@ -80,10 +81,31 @@ struct ThreadCache {
     std::vector<int> still;       ///< per DOF: queries without change (up to 2)
     std::vector<double> half;     ///< scratch: half-widths of a new level
     std::vector<double> slots;
-    kernel::IntervalEvaluator interval;
     kernel::BatchEvaluator batch;
 };
 thread_local ThreadCache cache;
+
+/// Pruning one new level (kernel/division.hpp): its box is examined over the level above's tape
+/// and the tape pruned to it (PruneMode::Exact). The division stops there: whether to descend
+/// again is the next query's decision (cachedLevel).
+struct LevelStep {
+    using Region = Level;
+    using Result = void;
+    const std::vector<kernel::Dimension>& dims;
+    kernel::Box scratch;
+
+    const kernel::Box& box(const Level& l) {
+        for (std::size_t i = 0; i < dims.size(); ++i)
+            scratch.set(dims[i], kernel::Interval(l.lo[i], l.hi[i]));
+        return scratch;
+    }
+    kernel::Examine examine(const Level&) const { return kernel::Examine::Prune; }
+    void divide(const kernel::Division<LevelStep>&, Level& l, const kernel::Examination& e) {
+        l.range = e.range();
+        l.tape = e.tape();
+        l.code = kernel::QueryTape(l.tape, dims);
+    }
+};
 
 double nominalHalfWidth(double range, std::size_t level) {
     return std::max(range / (16.0 * static_cast<double>(1u << (2 * level))), 1e-12);
@@ -200,7 +222,6 @@ const Level* cachedLevel(ThreadCache& c, std::span<const double> q, const std::v
             Level& l = c.levels[k];
             l.lo.resize(n);
             l.hi.resize(n);
-            kernel::Box box;
             for (std::size_t i = 0; i < n; ++i) {
                 // A DOF that made its last two steps one way gets 3/4 of its box ahead of q.
                 const int run = c.direction[i];
@@ -208,13 +229,9 @@ const Level* cachedLevel(ThreadCache& c, std::span<const double> q, const std::v
                 const double centre = q[i] + 0.5 * half[i] * dir;
                 l.lo[i] = std::max(parent ? parent->lo[i] : dofs[i].lo, centre - half[i]);
                 l.hi[i] = std::min(parent ? parent->hi[i] : dofs[i].hi, centre + half[i]);
-                box.set(dims[i], kernel::Interval(l.lo[i], l.hi[i]));
             }
-            auto [r, t] = c.interval.evalAndPrune(parent ? parent->tape : full, box,
-                                                  kernel::PruneMode::Exact);
-            l.range = r;
-            l.tape = std::move(t);
-            l.code = kernel::QueryTape(l.tape, dims);
+            LevelStep step{dims, {}};
+            kernel::Division<LevelStep>(step).descend(parent ? parent->tape : full, l);
             c.depth = k;
         }
     }

@@ -1,11 +1,12 @@
-// PreciseMap::sampleSlice and sampleField by interval pruning (thesis §3.2.10, as in libfive's
-// renderer; precise_map.hpp). Both read the map's compiled tape, so the values are classify's.
+// PreciseMap::sampleSlice and sampleField by interval pruning over the kernel's division (thesis
+// §3.2.10, as in libfive's renderer; grid_division.hpp). Both read the map's compiled tape, so
+// the values are classify's.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "grid_division.hpp"
+
 #include "orienteer/kernel/eval_batch.hpp"
-#include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/interval.hpp"
-#include "orienteer/kernel/prune.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <algorithm>
@@ -16,44 +17,17 @@ namespace orienteer::mapmakers {
 
 namespace {
 
-constexpr std::size_t kLeafPoints = 64; ///< a block this small is evaluated point by point
+using detail::Columns;
+using detail::GridBlock;
+using detail::kLeafPoints;
 
-/// Columns of kLeafPoints values per map DOF, indexed for BatchEvaluator by Dimension::index();
-/// every column starts at the base configuration's value.
-struct Columns {
-    std::vector<kernel::Dimension> dims;
-    std::vector<std::vector<double>> values;
-    std::vector<const double*> coords;
-    std::vector<double> out = std::vector<double>(kLeafPoints);
-
-    Columns(const std::vector<Dof>& dofs, std::span<const double> base) {
-        std::uint32_t maxIndex = 0;
-        for (const Dof& d : dofs) {
-            dims.push_back(kernel::Dimension::named(d.fullName));
-            maxIndex = std::max(maxIndex, dims.back().index());
-        }
-        for (std::size_t k = 0; k < dims.size(); ++k)
-            values.emplace_back(kLeafPoints, base[k]);
-        coords.assign(maxIndex + 1, nullptr);
-        for (std::size_t k = 0; k < dims.size(); ++k)
-            coords[dims[k].index()] = values[k].data();
-    }
-    /// The box of the base configuration (every DOF a point).
-    kernel::Box baseBox(std::span<const double> base) const {
-        kernel::Box box;
-        for (std::size_t k = 0; k < dims.size(); ++k)
-            box.set(dims[k], kernel::Interval(base[k]));
-        return box;
-    }
-};
-
-// The slice as a quadtree over the image. A block of pixels is one box of C-space (the u and v
-// ranges of its sample points, every other DOF at the base value); interval evaluation of the
-// tape over it either proves the whole block safe, prohibited or contact — the block is filled —
-// or it does not, and the block splits with the tape pruned to the box for its children. Blocks
-// of at most kLeafPoints pixels are evaluated in one batch on their pruned tape.
+// The slice as a quadtree over the image (grid_division.hpp): a block of pixels proven safe,
+// prohibited or contact is filled; blocks of at most kLeafPoints pixels are evaluated in one batch
+// on their pruned tape.
 class SliceRaster {
   public:
+    using Block = GridBlock<2>;
+
     SliceRaster(const PreciseMap& map, std::span<const double> base, const SliceAxis& u,
                 const SliceAxis& v, std::span<Classification> out)
         : map_(map), base_(base.begin(), base.end()), uDof_(u.dof), vDof_(v.dof), nu_(u.samples),
@@ -79,69 +53,56 @@ class SliceRaster {
     }
 
     SliceRasterStats run() {
-        refine(map_.tape(), Block{0, us_.size(), 0, vs_.size()});
+        detail::GridDivision<2, SliceRaster> grid(columns_.baseBox(base_),
+                                                  {columns_.dims[uDof_], columns_.dims[vDof_]},
+                                                  {&us_, &vs_}, *this);
+        grid.run(map_.tape());
         return stats_;
     }
 
-  private:
-    struct Block {
-        std::size_t i0, i1, j0, j1; ///< pixel ranges [i0, i1) x [j0, j1)
-    };
+    // --- GridDivision's leaves ---
+    bool fill(const Block& b, const kernel::Examination& e) {
+        ++stats_.intervalBoxes;
+        const double tol = map_.tolerance();
+        const kernel::Interval range = e.range();
+        if (range.lo() > tol) return fill(b, Classification::Safe);
+        if (range.hi() < -tol) return fill(b, Classification::Prohibited);
+        if (range.lo() >= -tol && range.hi() <= tol) return fill(b, Classification::Contact);
+        return false;
+    }
 
+    void evaluate(const Block& b, const kernel::Tape& tape) {
+        std::vector<double>& cu = columns_.values[uDof_];
+        std::vector<double>& cv = columns_.values[vDof_];
+        std::size_t m = 0;
+        for (std::size_t j = b.lo[1]; j < b.hi[1]; ++j)
+            for (std::size_t i = b.lo[0]; i < b.hi[0]; ++i, ++m) {
+                cu[m] = us_[i];
+                cv[m] = vs_[j];
+            }
+        batch_.eval(tape, columns_.coords, m, columns_.out.data());
+        m = 0;
+        for (std::size_t j = b.lo[1]; j < b.hi[1]; ++j)
+            for (std::size_t i = b.lo[0]; i < b.hi[0]; ++i, ++m)
+                out_[j * nu_ + i] = classOf(columns_.out[m]);
+        stats_.evaluatedPixels += m;
+        stats_.leafTapeClauses += tape.size();
+        ++stats_.leaves;
+    }
+
+  private:
     Classification classOf(double potential) const {
         // PreciseMap::classify's rule.
         if (std::abs(potential) <= map_.tolerance()) return Classification::Contact;
         return potential < 0 ? Classification::Prohibited : Classification::Safe;
     }
 
-    void fill(Block b, Classification c) {
-        for (std::size_t j = b.j0; j < b.j1; ++j)
-            std::fill_n(out_.begin() + static_cast<std::ptrdiff_t>(j * nu_ + b.i0), b.i1 - b.i0, c);
-        stats_.filledPixels += (b.i1 - b.i0) * (b.j1 - b.j0);
-    }
-
-    void refine(const kernel::Tape& tape, Block b) {
-        const std::size_t pixels = (b.i1 - b.i0) * (b.j1 - b.j0);
-        kernel::Box box = columns_.baseBox(base_);
-        // Samples increase with their index, so the first and last bound the block's samples.
-        box.set(columns_.dims[uDof_], kernel::Interval(us_[b.i0], us_[b.i1 - 1]));
-        box.set(columns_.dims[vDof_], kernel::Interval(vs_[b.j0], vs_[b.j1 - 1]));
-        auto [range, pruned] = interval_.evalAndPrune(tape, box, kernel::PruneMode::Exact);
-        ++stats_.intervalBoxes;
-        const double tol = map_.tolerance();
-        if (range.lo() > tol) return fill(b, Classification::Safe);
-        if (range.hi() < -tol) return fill(b, Classification::Prohibited);
-        if (range.lo() >= -tol && range.hi() <= tol) return fill(b, Classification::Contact);
-        if (pixels <= kLeafPoints) return evaluateLeaf(pruned, b);
-        const std::size_t wi = b.i1 - b.i0, wj = b.j1 - b.j0;
-        // Split the longer side (both when square-ish), halving the block's pixels at least.
-        const bool splitI = wi >= 2 && 2 * wi >= wj;
-        const bool splitJ = wj >= 2 && 2 * wj >= wi;
-        const std::size_t mi = splitI ? b.i0 + wi / 2 : b.i1;
-        const std::size_t mj = splitJ ? b.j0 + wj / 2 : b.j1;
-        refine(pruned, Block{b.i0, mi, b.j0, mj});
-        if (splitI) refine(pruned, Block{mi, b.i1, b.j0, mj});
-        if (splitJ) refine(pruned, Block{b.i0, mi, mj, b.j1});
-        if (splitI && splitJ) refine(pruned, Block{mi, b.i1, mj, b.j1});
-    }
-
-    void evaluateLeaf(const kernel::Tape& tape, Block b) {
-        std::vector<double>& cu = columns_.values[uDof_];
-        std::vector<double>& cv = columns_.values[vDof_];
-        std::size_t m = 0;
-        for (std::size_t j = b.j0; j < b.j1; ++j)
-            for (std::size_t i = b.i0; i < b.i1; ++i, ++m) {
-                cu[m] = us_[i];
-                cv[m] = vs_[j];
-            }
-        batch_.eval(tape, columns_.coords, m, columns_.out.data());
-        m = 0;
-        for (std::size_t j = b.j0; j < b.j1; ++j)
-            for (std::size_t i = b.i0; i < b.i1; ++i, ++m)
-                out_[j * nu_ + i] = classOf(columns_.out[m]);
-        stats_.evaluatedPixels += m;
-        stats_.leafTapeClauses += tape.size();
-        ++stats_.leaves;
+    bool fill(const Block& b, Classification c) {
+        for (std::size_t j = b.lo[1]; j < b.hi[1]; ++j)
+            std::fill_n(out_.begin() + static_cast<std::ptrdiff_t>(j * nu_ + b.lo[0]),
+                        b.hi[0] - b.lo[0], c);
+        stats_.filledPixels += b.count();
+        return true;
     }
 
     const PreciseMap& map_;
@@ -149,7 +110,6 @@ class SliceRaster {
     std::size_t uDof_, vDof_, nu_;
     std::span<Classification> out_;
     Columns columns_;
-    kernel::IntervalEvaluator interval_;
     kernel::BatchEvaluator batch_;
     SliceRasterStats stats_;
 };
@@ -162,6 +122,8 @@ class SliceRaster {
 // block's tape, so every value the contour interpolates is the potential itself.
 class PrunedField {
   public:
+    using Block = GridBlock<3>;
+
     PrunedField(const PreciseMap& map, std::span<const double> base, const FieldGrid& grid)
         : map_(map), base_(base.begin(), base.end()), grid_(grid),
           n_(grid.n), field_{grid.dofs, n_, std::vector<double>(n_ * n_ * n_)},
@@ -174,65 +136,48 @@ class PrunedField {
     }
 
     SampledField run() {
-        refine(map_.tape(), Block{{0, 0, 0}, {n_, n_, n_}});
+        detail::GridDivision<3, PrunedField> grid(columns_.baseBox(base_),
+                                                  {columns_.dims[grid_.dofs[0]],
+                                                   columns_.dims[grid_.dofs[1]],
+                                                   columns_.dims[grid_.dofs[2]]},
+                                                  {&at_[0], &at_[1], &at_[2]}, *this);
+        grid.run(map_.tape());
         exactAtSignChanges();
         return std::move(field_);
     }
 
+    // --- GridDivision's leaves ---
+    bool fill(const Block& b, const kernel::Examination& e) {
+        const double tol = map_.tolerance();
+        const kernel::Interval range = e.range();
+        if (!(range.lo() > tol || range.hi() < -tol)) return false;
+        const double v = range.lo() > tol ? range.lo() : range.hi();
+        const auto id = static_cast<std::uint32_t>(tapes_.size());
+        tapes_.push_back(e.tape());
+        for (std::size_t c = b.lo[2]; c < b.hi[2]; ++c)
+            for (std::size_t bb = b.lo[1]; bb < b.hi[1]; ++bb)
+                for (std::size_t a = b.lo[0]; a < b.hi[0]; ++a) {
+                    field_.values[index(a, bb, c)] = v;
+                    owner_[index(a, bb, c)] = id;
+                }
+        return true;
+    }
+
+    void evaluate(const Block& b, const kernel::Tape& tape) {
+        std::vector<std::size_t>& points = points_;
+        points.clear();
+        for (std::size_t c = b.lo[2]; c < b.hi[2]; ++c)
+            for (std::size_t bb = b.lo[1]; bb < b.hi[1]; ++bb)
+                for (std::size_t a = b.lo[0]; a < b.hi[0]; ++a)
+                    points.push_back(index(a, bb, c));
+        evaluate(tape, points);
+    }
+
   private:
     static constexpr std::uint32_t kExact = ~std::uint32_t{0};
-    struct Block {
-        std::size_t lo[3], hi[3]; ///< grid index ranges [lo, hi)
-        std::size_t count() const { return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]); }
-    };
 
     std::size_t index(std::size_t a, std::size_t b, std::size_t c) const {
         return (c * n_ + b) * n_ + a;
-    }
-
-    void refine(const kernel::Tape& tape, const Block& b) {
-        kernel::Box box = columns_.baseBox(base_);
-        for (std::size_t k = 0; k < 3; ++k)
-            box.set(columns_.dims[grid_.dofs[k]],
-                    kernel::Interval(at_[k][b.lo[k]], at_[k][b.hi[k] - 1]));
-        auto [range, pruned] = interval_.evalAndPrune(tape, box, kernel::PruneMode::Exact);
-        const double tol = map_.tolerance();
-        if (range.lo() > tol || range.hi() < -tol) {
-            const double v = range.lo() > tol ? range.lo() : range.hi();
-            const auto id = static_cast<std::uint32_t>(tapes_.size());
-            tapes_.push_back(pruned);
-            for (std::size_t c = b.lo[2]; c < b.hi[2]; ++c)
-                for (std::size_t bb = b.lo[1]; bb < b.hi[1]; ++bb)
-                    for (std::size_t a = b.lo[0]; a < b.hi[0]; ++a) {
-                        field_.values[index(a, bb, c)] = v;
-                        owner_[index(a, bb, c)] = id;
-                    }
-            return;
-        }
-        if (b.count() <= kLeafPoints) {
-            std::vector<std::size_t> points;
-            for (std::size_t c = b.lo[2]; c < b.hi[2]; ++c)
-                for (std::size_t bb = b.lo[1]; bb < b.hi[1]; ++bb)
-                    for (std::size_t a = b.lo[0]; a < b.hi[0]; ++a)
-                        points.push_back(index(a, bb, c));
-            evaluate(pruned, points);
-            return;
-        }
-        // Halve every side longer than 1.
-        std::size_t mid[3];
-        for (std::size_t k = 0; k < 3; ++k)
-            mid[k] = b.hi[k] - b.lo[k] >= 2 ? b.lo[k] + (b.hi[k] - b.lo[k]) / 2 : b.hi[k];
-        for (int corner = 0; corner < 8; ++corner) {
-            Block child;
-            bool empty = false;
-            for (std::size_t k = 0; k < 3; ++k) {
-                const bool upper = (corner >> k) & 1;
-                child.lo[k] = upper ? mid[k] : b.lo[k];
-                child.hi[k] = upper ? b.hi[k] : mid[k];
-                empty = empty || child.lo[k] >= child.hi[k];
-            }
-            if (!empty) refine(pruned, child);
-        }
     }
 
     // Exact potentials at grid points (indices), kLeafPoints at a time.
@@ -285,7 +230,7 @@ class PrunedField {
     std::vector<kernel::Tape> tapes_;  ///< pruned tapes of the filled blocks
     std::array<std::vector<double>, 3> at_;
     Columns columns_;
-    kernel::IntervalEvaluator interval_;
+    std::vector<std::size_t> points_; ///< scratch: a leaf block's point indices
     kernel::BatchEvaluator batch_;
 };
 

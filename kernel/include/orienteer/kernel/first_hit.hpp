@@ -57,7 +57,6 @@ class SegmentTracer {
   private:
     Tape tape_;
     FirstHitOptions options_;
-    IntervalEvaluator intervals_;
     PointEvaluator points_;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
-// The five omnimodel projections of thesis ch. 5 (§5.6–5.10), as policies over one division
-// engine, building a CellTree.
+// The five omnimodel projections of thesis ch. 5 (§5.6–5.10), building a CellTree: policies
+// over the kernel's one division (kernel/division.hpp; src/omnimodel/projection_engine.hpp).
 //
 //   collDetPoint  grid of C-cells; each cell's centre configuration tested by workspace division
 //                 (§5.6). Not conservative.

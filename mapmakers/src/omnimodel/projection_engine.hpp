@@ -1,0 +1,165 @@
+#pragma once
+// The projections' engine (projection.hpp): four division policies over the kernel's one
+// divide-and-prune recursion (kernel/division.hpp), sharing the resolution, the box count and
+// the progress report.
+//
+//   WorkspacePolicy  a C-box's workspace division (§5.6.1 steps 1–5, §5.7.1): prohibited as soon
+//                    as one workspace box is proven solid, safe when every one is proven air;
+//                    led by the predivModel for L-collDetBSD (§5.10.1).
+//   PredivPolicy     L-collDetBSD's predivModel: the workspace divided once over all C-space.
+//   CSpacePolicy     collDetPoint/Box (a grid) and collDetBSD/L-collDetBSD (adaptive): C-space
+//                    division, each C-box classified by WorkspacePolicy.
+//   IsoPolicy        isotropicBSD (§5.9.1): every dimension divided alike, the known map carried
+//                    down the division.
+//
+// All four share one Box, narrowed before a child descends and restored after it (no copies on
+// the sequential path); the parallel C-space levels give each side its own copy.
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
+
+#include "orienteer/kernel/division.hpp"
+#include "orienteer/kernel/tape.hpp"
+
+#include <oneapi/tbb/enumerable_thread_specific.h>
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace orienteer::mapmakers::detail {
+
+using Kind = CellTree::Kind;
+
+// The map under construction: a persistent binary tree (isotropicBSD hands halves of its known
+// map to its children, §5.9.1), flattened into a CellTree at the end.
+struct CellNode;
+using CellPtr = std::shared_ptr<const CellNode>;
+struct CellNode {
+    Kind kind = Kind::Safe;
+    std::uint32_t dof = 0;
+    double at = 0;
+    CellPtr lo, hi;
+};
+
+/// The predivModel of L-collDetBSD (§5.10.1): the workspace divided once over the whole C-space.
+struct PredivNode {
+    enum class State { Free, Mixed, Possible } state = State::Possible;
+    kernel::Tape tape; ///< pruned to this workspace box × the whole C-space
+    int dim = -1;      ///< workspace dimension split (index into ws), -1 for a leaf
+    double at = 0;     ///< split coordinate
+    std::int32_t lo = -1, hi = -1;
+};
+
+/// Tapes shorter than this are evaluated as they are (measured on the Appendix B spheres:
+/// pruning a ~20-clause tape costs more than evaluating it unpruned below).
+constexpr std::size_t kPruneMinClauses = 32;
+
+class Engine {
+  public:
+    Engine(const Omnimodel& om, const ProjectionOptions& opt, const Resolution& res);
+
+    unsigned threads() const { return threads_; }
+    std::uint64_t boxesExamined() const;
+    /// Builds the map (in a oneTBB arena of threads() threads).
+    CellPtr run();
+
+    // --- the policies (kernel/division.hpp) ---------------------------------------------------
+    struct WorkspacePolicy {
+        struct Region {
+            kernel::Box* box;
+            int k;                    ///< workspace dimension to halve (index into ws_), or -1
+            const PredivNode* lead;   ///< L-collDetBSD: the predivModel node of this workspace box
+            kernel::Tape* rootPruned; ///< receives the tape pruned to an undecided root box
+        };
+        using Result = Classification;
+        Engine& en;
+        const kernel::Box& box(const Region& r) const { return *r.box; }
+        kernel::Examine examine(Region& r) const;
+        Result divide(const kernel::Division<WorkspacePolicy>& d, Region& r,
+                      const kernel::Examination& e);
+    };
+    struct PredivPolicy {
+        struct Region {
+            kernel::Box* box;
+        };
+        using Result = std::int32_t; ///< index into prediv_
+        Engine& en;
+        const kernel::Box& box(const Region& r) const { return *r.box; }
+        kernel::Examine examine(Region&) const { return kernel::Examine::Prune; }
+        Result divide(const kernel::Division<PredivPolicy>& d, Region& r,
+                      const kernel::Examination& e);
+    };
+    struct CSpacePolicy {
+        struct Region {
+            kernel::Box* box;
+            int depth;
+            int k = -1; ///< C dimension to halve (index into c_), set by examine()
+        };
+        using Result = CellPtr;
+        Engine& en;
+        const kernel::Box& box(const Region& r) const { return *r.box; }
+        kernel::Examine examine(Region& r) const;
+        Result divide(const kernel::Division<CSpacePolicy>& d, Region& r,
+                      const kernel::Examination& e);
+    };
+    struct IsoPolicy {
+        struct Region {
+            kernel::Box* box;
+            CellPtr known; ///< the map known so far over this box's C-space (§5.9.1)
+            int depth;
+            int kw = -1, kc = -1;  ///< workspace / C dimension to halve, set by examine()
+            double rw = 0, rc = 0; ///< their width-to-resolution ratios
+        };
+        using Result = CellPtr;
+        Engine& en;
+        const kernel::Box& box(const Region& r) const { return *r.box; }
+        kernel::Examine examine(Region& r) const;
+        Result divide(const kernel::Division<IsoPolicy>& d, Region& r,
+                      const kernel::Examination& e);
+    };
+
+  private:
+    /// The dimension (index into dims) to halve next: largest width / resolution above 1.
+    static int splitDim(const kernel::Box& b, const std::vector<kernel::Dimension>& dims,
+                        const std::vector<double>& res, double* ratio = nullptr);
+    /// Share of the whole box's volume (over the listed dimensions) that b has.
+    double share(const kernel::Box& b, bool withWorkspace) const;
+    void report(double add, bool final = false);
+    void counted() { ++counts_.local(); }
+    CellPtr emit(Kind k, const kernel::Box& b);
+    /// The tape a workspace box led by node starts from: the node's when it is shorter.
+    static const kernel::Tape& ledTape(const PredivNode* node, const kernel::Tape& t);
+    /// Workspace division of the C-box of b (collDetBox, collDetBSD, L-collDetBSD when led).
+    Classification classifyWorkspace(const kernel::Tape& t, kernel::Box& b, bool led,
+                                     kernel::Tape* rootPruned);
+    Kind gridCell(const kernel::Tape& t, kernel::Box& b);
+    /// Calls child(box) on the lower then the upper half of dimension d of b, restoring b.
+    template <class Child> static auto halves(kernel::Box& b, kernel::Dimension d, Child&& child);
+
+    const ProjectionOptions& opt_;
+    kernel::Tape root_;
+    kernel::Box box_;
+    std::vector<kernel::Dimension> ws_, c_;
+    std::vector<double> wsRes_, cRes_, totalWidth_;
+    unsigned threads_ = 1;
+    int parallelDepth_ = 0;
+    std::vector<PredivNode> prediv_;
+    WorkspacePolicy workspace_{*this};
+    PredivPolicy predivPolicy_{*this};
+    CSpacePolicy cspace_{*this};
+    IsoPolicy iso_{*this};
+    kernel::Division<WorkspacePolicy> workspaceDivision_;
+    kernel::Division<PredivPolicy> predivDivision_;
+    kernel::Division<CSpacePolicy> cspaceDivision_;
+    kernel::Division<IsoPolicy> isoDivision_;
+    oneapi::tbb::enumerable_thread_specific<std::uint64_t> counts_{0};
+    std::atomic<double> done_{0}, reported_{0};
+    std::mutex progressMutex_;
+};
+
+/// The CellTree nodes of a finished map, depth first, lower child first.
+void flatten(const CellPtr& c, std::vector<CellTree::Node>& out);
+
+} // namespace orienteer::mapmakers::detail
