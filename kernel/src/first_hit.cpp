@@ -137,7 +137,7 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b) 
     // A leaf whose box (slightly wider than the segment) reaches the surface while no sample on
     // the segment does is only a candidate: the search goes on for a confirmed hit within
     // kConfirmWindow leaves, which is then reported with the candidate's proven-AIR bound.
-    HitSearch search{segment, options_, surface, points_, {}, {}, {}};
+    HitSearch search{segment, options_, surface, points_, {}, {}, {}, {}};
     search.hitAt = hitAt;
     DivisionSettings settings;
     settings.mode = mode;

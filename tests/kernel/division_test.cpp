@@ -112,8 +112,11 @@ TEST(Division, DiscLeavesPartitionTheBoxAndAreRight) {
         for (int k = 0; k < 10; ++k) {
             const Point p = gen.pointIn(l.box);
             const double v = evaluate(s, p);
-            if (l.membership == Membership::Solid) EXPECT_LT(v, 0);
-            if (l.membership == Membership::Air) EXPECT_GT(v, 0);
+            if (l.membership == Membership::Solid) {
+                EXPECT_LT(v, 0);
+            } else if (l.membership == Membership::Air) {
+                EXPECT_GT(v, 0);
+            }
             EXPECT_EQ(PointEvaluator(l.tape).eval(p), v); // Exact pruning keeps every value
         }
     }

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <stdexcept>
-#include <tuple>
 
 namespace orienteer::mapmakers::detail {
 
@@ -178,6 +177,27 @@ template <class Child> auto Engine::halves(Box& b, Dimension d, Child&& child) {
     return std::make_pair(std::move(lower), std::move(upper));
 }
 
+template <class Policy, class Make>
+std::pair<CellPtr, CellPtr> Engine::cspaceHalves(const Division<Policy>& d, const Tape& t, Box& b,
+                                                 Dimension dim, int depth, Make&& make) {
+    if (depth >= parallelDepth_)
+        return halves(b, dim, [&](bool lower) {
+            auto c = make(&b, lower);
+            return d.descend(t, c);
+        });
+    const Interval whole = b[dim];
+    Box lb = b, hb = b;
+    lb.set(dim, Interval(whole.lo(), whole.mid()));
+    hb.set(dim, Interval(whole.mid(), whole.hi()));
+    auto lr = make(&lb, true);
+    auto hr = make(&hb, false);
+    CellPtr lo, hi;
+    oneapi::tbb::parallel_invoke([&] { lo = d.descend(t, lr); }, [&] { hi = d.descend(t, hr); });
+    // An exception elsewhere cancels the task group: a branch may never have run.
+    if (!lo || !hi) throw kernel::Cancelled();
+    return {std::move(lo), std::move(hi)};
+}
+
 const Tape& Engine::ledTape(const PredivNode* node, const Tape& t) {
     return node && node->state == PredivNode::State::Possible && node->tape.size() < t.size()
                ? node->tape
@@ -306,22 +326,9 @@ CellPtr Engine::CSpacePolicy::divide(const Division<CSpacePolicy>& d, Region& r,
     const Dimension dim = en.c_[static_cast<std::size_t>(r.k)];
     const Interval whole = b[dim];
     const double mid = whole.mid();
-    CellPtr lo, hi;
-    if (r.depth < en.parallelDepth_) {
-        Box lb = b, hb = b;
-        lb.set(dim, Interval(whole.lo(), mid));
-        hb.set(dim, Interval(mid, whole.hi()));
-        Region lr{&lb, r.depth + 1}, hr{&hb, r.depth + 1};
-        oneapi::tbb::parallel_invoke([&] { lo = d.descend(next, lr); },
-                                     [&] { hi = d.descend(next, hr); });
-        // An exception elsewhere cancels the task group: a branch may never have run.
-        if (!lo || !hi) throw kernel::Cancelled();
-    } else {
-        std::tie(lo, hi) = halves(b, dim, [&](bool) {
-            Region c{&b, r.depth + 1};
-            return d.descend(next, c);
-        });
-    }
+    auto [lo, hi] = en.cspaceHalves(d, next, b, dim, r.depth, [&](Box* box, bool) {
+        return Region{box, r.depth + 1};
+    });
     return join(static_cast<std::uint32_t>(r.k), mid, std::move(lo), std::move(hi), en.opt_.merge);
 }
 
@@ -371,21 +378,9 @@ CellPtr Engine::IsoPolicy::divide(const Division<IsoPolicy>& d, Region& r, const
         kl = r.known->lo;
         kh = r.known->hi;
     }
-    CellPtr lo, hi;
-    if (r.depth < en.parallelDepth_) {
-        Box lb = b, hb = b;
-        lb.set(dim, Interval(whole.lo(), mid));
-        hb.set(dim, Interval(mid, whole.hi()));
-        Region lr{&lb, kl, r.depth + 1}, hr{&hb, kh, r.depth + 1};
-        oneapi::tbb::parallel_invoke([&] { lo = d.descend(e.tape(), lr); },
-                                     [&] { hi = d.descend(e.tape(), hr); });
-        if (!lo || !hi) throw kernel::Cancelled();
-    } else {
-        std::tie(lo, hi) = halves(b, dim, [&](bool lower) {
-            Region c{&b, lower ? kl : kh, r.depth + 1};
-            return d.descend(e.tape(), c);
-        });
-    }
+    auto [lo, hi] = en.cspaceHalves(d, e.tape(), b, dim, r.depth, [&](Box* box, bool lower) {
+        return Region{box, lower ? kl : kh, r.depth + 1};
+    });
     return join(static_cast<std::uint32_t>(r.kc), mid, std::move(lo), std::move(hi), true);
 }
 

@@ -137,6 +137,13 @@ class Engine {
     Kind gridCell(const kernel::Tape& t, kernel::Box& b);
     /// Calls child(box) on the lower then the upper half of dimension d of b, restoring b.
     template <class Child> static auto halves(kernel::Box& b, kernel::Dimension d, Child&& child);
+    /// The two C-space halves of b in dimension dim, each descended as the region make(box,
+    /// lower) gives: on two threads (each half its own box) above parallelDepth_, else in turn
+    /// on b itself.
+    template <class Policy, class Make>
+    std::pair<CellPtr, CellPtr> cspaceHalves(const kernel::Division<Policy>& d,
+                                             const kernel::Tape& t, kernel::Box& b,
+                                             kernel::Dimension dim, int depth, Make&& make);
 
     const ProjectionOptions& opt_;
     kernel::Tape root_;
