@@ -4,10 +4,27 @@
 # knows nothing of Qt or VTK.
 # qhull (reentrant C library) computes 3-D convex hulls of body pieces (convex_pieces.cpp).
 find_package(Qhull REQUIRED)
+# Assimp reads mesh files (src/scene/mesh_reader.cpp); CGAL (header-only, exact kernel over GMP
+# and MPFR) decomposes them exactly (src/scene/mesh_solid_3d.cpp, mesh_footprint_2d.cpp).
+find_package(assimp REQUIRED)
+find_package(CGAL REQUIRED)
 file(GLOB_RECURSE ORIENTEER_MAPMAKERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(orienteer_mapmakers STATIC ${ORIENTEER_MAPMAKERS_SOURCES})
+# The CGAL translation units build apart, so that CGAL's flags (-frounding-math) and its compile
+# time stay with them; no other source includes CGAL.
+set(ORIENTEER_CGAL_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/mesh_solid_3d.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/mesh_footprint_2d.cpp)
+list(REMOVE_ITEM ORIENTEER_MAPMAKERS_SOURCES ${ORIENTEER_CGAL_SOURCES})
+add_library(orienteer_mesh_cgal OBJECT ${ORIENTEER_CGAL_SOURCES})
+target_include_directories(orienteer_mesh_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(orienteer_mesh_cgal PRIVATE CGAL::CGAL Eigen3::Eigen orienteer_warnings)
+# GCC 12 misreads CGAL's self-intersection traversal as using an uninitialised value.
+target_compile_options(orienteer_mesh_cgal PRIVATE -Wno-maybe-uninitialized)
+set_target_properties(orienteer_mesh_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(orienteer_mapmakers STATIC ${ORIENTEER_MAPMAKERS_SOURCES}
+  $<TARGET_OBJECTS:orienteer_mesh_cgal>)
 add_library(orienteer::mapmakers ALIAS orienteer_mapmakers)
 target_include_directories(orienteer_mapmakers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orienteer_mapmakers
   PUBLIC orienteer::kernel nlohmann_json::nlohmann_json
-  PRIVATE fcl Qhull::qhull_r TBB::tbb orienteer_warnings)
+  PRIVATE fcl Qhull::qhull_r TBB::tbb assimp::assimp gmp mpfr orienteer_warnings)

@@ -2,6 +2,7 @@
 
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene/geometry_2d.hpp"
+#include "orienteer/mapmakers/scene/mesh.hpp"
 
 namespace orienteer::mapmakers {
 
@@ -93,6 +94,12 @@ Set build(const Shape& s, const Eigen::Isometry3d& t, int dims, const FrameDims&
         return difference(build(s.children[0], t, dims, f), build(s.children[1], t, dims, f));
     case Shape::Kind::Transform:
         return build(s.children.front(), t * s.transform(), dims, f);
+    case Shape::Kind::Mesh: { // a union of its convex pieces, each an intersection of flats
+        std::vector<Set> pieces;
+        for (const auto& piece : s.mesh->pieces)
+            pieces.push_back(hullOf(piece, t, dims, f));
+        return Set::unite(pieces);
+    }
     }
     return Set::none();
 }

@@ -1,6 +1,7 @@
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 
 #include "orienteer/mapmakers/scene/geometry_2d.hpp"
+#include "orienteer/mapmakers/scene/mesh.hpp"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -203,6 +204,12 @@ class Builder {
         }
         case Shape::Kind::Transform:
             return build(s.children.front(), t * s.transform());
+        case Shape::Kind::Mesh: { // decomposed by the loader (scene/mesh.hpp)
+            std::vector<Raw> out;
+            for (const auto& piece : s.mesh->pieces)
+                out.push_back(fromPoints(piece, t));
+            return out;
+        }
         }
         return {};
     }

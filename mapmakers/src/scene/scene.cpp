@@ -48,4 +48,33 @@ double Scene::size() const {
     return (boxHi - boxLo).head(dims).maxCoeff();
 }
 
+bool Scene::hasConservativeGeometry() const {
+    for (const auto& o : obstacles)
+        if (o.shape.hasConservativeMesh()) return true;
+    for (const auto& ref : movingBodies())
+        if (movingShape(ref).hasConservativeMesh()) return true;
+    return false;
+}
+
+bool Scene::hasGoal() const {
+    for (const auto& n : nomads)
+        if (n.goal) return true;
+    for (const auto& m : manipulators)
+        if (m.goal) return true;
+    return false;
+}
+
+std::vector<double> Scene::goalValues() const {
+    std::vector<double> out;
+    for (const auto& n : nomads) {
+        const auto& v = n.goal ? *n.goal : n.initial;
+        out.insert(out.end(), v.begin(), v.end());
+    }
+    for (const auto& m : manipulators) {
+        const auto& v = m.goal ? *m.goal : m.initial;
+        out.insert(out.end(), v.begin(), v.end());
+    }
+    return out;
+}
+
 } // namespace orienteer::mapmakers

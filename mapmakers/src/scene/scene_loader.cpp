@@ -2,6 +2,7 @@
 
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/geometry_2d.hpp"
+#include "orienteer/mapmakers/scene/mesh.hpp"
 
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
@@ -10,7 +11,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -30,7 +35,9 @@ constexpr long kMaxShapeDepth = 100;
 
 class Loader {
   public:
-    explicit Loader(std::string file) : file_(std::move(file)) {}
+    explicit Loader(std::string file) : file_(std::move(file)) {
+        baseDir_ = std::filesystem::path(file_).parent_path();
+    }
 
     [[noreturn]] void fail(const std::string& path, const std::string& what) const {
         throw SceneError(file_ + ": " + (path.empty() ? std::string("(top level)") : path) + ": " +
@@ -214,12 +221,74 @@ class Loader {
                 }
             }
             s.children.push_back(shape(value["shape"], join(p, "shape"), dims));
+        } else if (key == "mesh") {
+            s.kind = Shape::Kind::Mesh;
+            s.mesh = mesh(value, p, dims);
         } else {
             fail(p, "unknown shape kind '" + key +
                         "' (expected hull, box, polygon, halfspace, ball, "
-                        "union, intersection, difference or transform)");
+                        "union, intersection, difference, transform or mesh)");
         }
         return s;
+    }
+
+    // A mesh file, relative to the scene file; read once per load however often it is named,
+    // and repaired and decomposed once per scale and decompose mode (scene/mesh.hpp).
+    std::shared_ptr<const MeshData> mesh(const json& j, const std::string& p, int dims) const {
+        keys(j, p, {"file", "scale", "decompose"}, {"file"});
+        const std::string pf = join(p, "file");
+        if (!j["file"].is_string() || j["file"].get<std::string>().empty())
+            fail(pf, "expected a mesh file name (non-empty string), got " + describe(j["file"]));
+        const std::string file = j["file"].get<std::string>();
+        Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+        if (j.contains("scale")) {
+            const std::string ps = join(p, "scale");
+            const json& sj = j["scale"];
+            if (sj.is_number()) {
+                scale.setConstant(number(sj, ps));
+            } else if (sj.is_array() && sj.size() == 3) {
+                for (int k = 0; k < 3; ++k)
+                    scale[k] = number(sj[k], index(ps, k));
+            } else {
+                fail(ps, "expected a number or [sx, sy, sz], got " + describe(sj));
+            }
+            if (!(scale.minCoeff() > 0))
+                fail(ps, "expected a positive scale (a mirror would turn the mesh inside out), "
+                         "got " + describe(sj));
+        }
+        MeshDecompose mode = MeshDecompose::Exact;
+        if (j.contains("decompose")) {
+            const json& d = j["decompose"];
+            if (d == "exact")
+                mode = MeshDecompose::Exact;
+            else if (d == "auto")
+                mode = MeshDecompose::Auto;
+            else if (d == "hull")
+                mode = MeshDecompose::Hull;
+            else
+                fail(join(p, "decompose"),
+                     "expected \"exact\", \"auto\" or \"hull\", got " + describe(d));
+        }
+        const std::filesystem::path path = std::filesystem::path(file).is_absolute()
+                                               ? std::filesystem::path(file)
+                                               : baseDir_ / file;
+        const std::string resolved = path.lexically_normal().string();
+        try {
+            auto& raw = rawMeshes_[resolved];
+            if (!raw) raw = std::make_shared<const RawMesh>(readMeshFile(resolved));
+            std::ostringstream key;
+            key.precision(17);
+            key << resolved << '|' << scale.transpose() << '|' << static_cast<int>(mode);
+            auto& built = builtMeshes_[key.str()];
+            if (!built) {
+                built = buildMesh(*raw, file, scale, mode, dims);
+                for (const auto& line : built->report)
+                    notes_.push_back(p + " (" + file + "): " + line);
+            }
+            return built;
+        } catch (const MeshError& e) {
+            fail(p, file + ": " + e.what());
+        }
     }
 
     std::vector<Eigen::Vector3d> points(const json& j, const std::string& path, int dims,
@@ -259,7 +328,8 @@ class Loader {
     }
 
     Dof dof(const json& j, const std::string& path, int dims, const std::string& body) const {
-        keys(j, path, {"name", "type", "axis", "range"}, {"name", "type", "axis", "range"});
+        keys(j, path, {"name", "type", "axis", "range", "periodic"},
+             {"name", "type", "axis", "range"});
         Dof d;
         d.name = name(j["name"], join(path, "name"));
         d.fullName = body + "." + d.name;
@@ -274,11 +344,27 @@ class Loader {
             fail(join(path, "type"), "expected \"translate\" or \"rotate\", got " + describe(type));
         }
         std::tie(d.lo, d.hi) = range(j["range"], join(path, "range"));
+        // docs/scene-format.md "Periodic DOFs": a rotate DOF spanning a full turn wraps unless
+        // the file opts out; asking for wrapping on a shorter range is an error.
+        const bool fullTurn = d.type == DofType::Rotate && d.hi - d.lo >= 2 * std::numbers::pi;
+        d.periodic = fullTurn;
+        if (j.contains("periodic")) {
+            const std::string pp = join(path, "periodic");
+            if (!j["periodic"].is_boolean())
+                fail(pp, "expected true or false, got " + describe(j["periodic"]));
+            const bool want = j["periodic"].get<bool>();
+            if (want && d.type != DofType::Rotate)
+                fail(pp, "only a rotate DOF can be periodic");
+            if (want && !fullTurn)
+                fail(pp, "a periodic DOF's range must span a full turn (hi - lo >= 2 pi), got [" +
+                             fmt(d.lo) + ", " + fmt(d.hi) + "]");
+            d.periodic = want;
+        }
         return d;
     }
 
     std::vector<double> initial(const json* j, const std::string& path,
-                                const std::vector<Dof>& dofs) const {
+                                const std::vector<Dof>& dofs, const char* what = "initial") const {
         std::vector<double> values;
         for (const auto& d : dofs)
             values.push_back(std::clamp(0.0, d.lo, d.hi));
@@ -291,10 +377,10 @@ class Loader {
             const std::string pk = join(path, key);
             auto it =
                 std::find_if(dofs.begin(), dofs.end(), [&](const Dof& d) { return d.name == key; });
-            if (it == dofs.end()) fail(pk, "unknown DOF '" + key + "' in initial");
+            if (it == dofs.end()) fail(pk, "unknown DOF '" + key + "' in " + what);
             const double v = number(value, pk);
             if (!it->contains(v))
-                fail(pk, "initial value " + describe(value) + " outside the range [" + fmt(it->lo) +
+                fail(pk, std::string(what) + " value " + describe(value) + " outside the range [" + fmt(it->lo) +
                              ", " + fmt(it->hi) + "]");
             values[static_cast<std::size_t>(it - dofs.begin())] = v;
         }
@@ -356,7 +442,7 @@ class Loader {
             for (std::size_t i = 0; i < root["nomads"].size(); ++i) {
                 const std::string p = index("nomads", i);
                 const json& o = root["nomads"][i];
-                keys(o, p, {"name", "shape", "dofs", "initial"}, {"name", "shape", "dofs"});
+                keys(o, p, {"name", "shape", "dofs", "initial", "goal"}, {"name", "shape", "dofs"});
                 Nomad n;
                 n.name = name(o["name"], join(p, "name"));
                 checkUnique(n.name, join(p, "name"));
@@ -373,6 +459,8 @@ class Loader {
                 }
                 n.initial = initial(o.contains("initial") ? &o["initial"] : nullptr,
                                     join(p, "initial"), n.dofs);
+                if (o.contains("goal"))
+                    n.goal = initial(&o["goal"], join(p, "goal"), n.dofs, "goal");
                 sc.nomads.push_back(std::move(n));
             }
         }
@@ -381,7 +469,7 @@ class Loader {
             for (std::size_t i = 0; i < root["manipulators"].size(); ++i) {
                 const std::string p = index("manipulators", i);
                 const json& o = root["manipulators"][i];
-                keys(o, p, {"name", "base", "links", "self_collision", "initial"},
+                keys(o, p, {"name", "base", "links", "self_collision", "initial", "goal"},
                      {"name", "links"});
                 Manipulator m;
                 m.name = name(o["name"], join(p, "name"));
@@ -443,6 +531,8 @@ class Loader {
                 }
                 m.initial = initial(o.contains("initial") ? &o["initial"] : nullptr,
                                     join(p, "initial"), linkDofs);
+                if (o.contains("goal"))
+                    m.goal = initial(&o["goal"], join(p, "goal"), linkDofs, "goal");
                 sc.manipulators.push_back(std::move(m));
             }
         }
@@ -474,17 +564,23 @@ class Loader {
                       l.joint.type == JointType::Revolute ? DofType::Rotate : DofType::Translate,
                       l.joint.axis,
                       l.joint.lo,
-                      l.joint.hi};
+                      l.joint.hi,
+                      false};
                 sc.dofs.push_back(d);
                 sc.dofRefs.push_back({DofRef::Owner::Manipulator, i, k});
             }
         }
+        sc.notes = notes_;
         return sc;
     }
 
   private:
     std::string file_;
+    std::filesystem::path baseDir_;
     std::set<std::string> bodyNames_;
+    mutable std::map<std::string, std::shared_ptr<const RawMesh>> rawMeshes_;
+    mutable std::map<std::string, std::shared_ptr<const MeshData>> builtMeshes_;
+    mutable std::vector<std::string> notes_;
 };
 
 std::string fnv1a64(const std::string& s) {

@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/scene/shape.hpp"
 
+#include "orienteer/mapmakers/scene/mesh.hpp"
+
 #include <array>
 #include <cmath>
 #include <vector>
@@ -58,6 +60,7 @@ Cones recession(const Shape& s, int dims) {
     case Shape::Kind::Box:
     case Shape::Kind::Polygon:
     case Shape::Kind::Ball:
+    case Shape::Kind::Mesh:
         return {};
     case Shape::Kind::Halfspace:
         return {Cone{s.normal}};
@@ -150,6 +153,13 @@ bool Shape::isBounded(int dims) const {
     return true;
 }
 
+bool Shape::hasConservativeMesh() const {
+    if (kind == Kind::Mesh) return mesh && mesh->conservative;
+    for (const auto& c : children)
+        if (c.hasConservativeMesh()) return true;
+    return false;
+}
+
 bool Shape::isCurved() const {
     if (kind == Kind::Ball) return true;
     for (const auto& c : children)
@@ -175,6 +185,9 @@ Eigen::AlignedBox3d Shape::bounds(int dims) const {
         break;
     }
     case Kind::Halfspace:
+        break;
+    case Kind::Mesh:
+        if (mesh) box = mesh->bounds;
         break;
     case Kind::Union:
         for (const auto& c : children)
@@ -224,6 +237,8 @@ const char* Shape::kindName(Kind kind) {
         return "difference";
     case Kind::Transform:
         return "transform";
+    case Kind::Mesh:
+        return "mesh";
     }
     return "?";
 }

@@ -1,5 +1,6 @@
 #include "body_cells.hpp"
 
+#include "orienteer/mapmakers/scene/mesh.hpp"
 #include "orienteer/mapmakers/truth/polygon_triangulation.hpp"
 
 #include <algorithm>
@@ -50,8 +51,8 @@ struct Raw {
 
 class Builder {
   public:
-    Builder(int dims, const Eigen::AlignedBox3d& clip)
-        : dims_(dims), clipPlanes_(boxPlanes(clip, dims)) {}
+    Builder(int dims, const Eigen::AlignedBox3d& clip, std::vector<MeshSurface>& meshes)
+        : dims_(dims), clipPlanes_(boxPlanes(clip, dims)), meshes_(&meshes) {}
 
     std::vector<Raw> build(const Shape& s, const Eigen::Isometry3d& t) const {
         using K = Shape::Kind;
@@ -97,7 +98,25 @@ class Builder {
             }
             return out;
         }
+        case K::Mesh: {
+            const MeshData& m = *s.mesh;
+            if (dims_ == 3) {
+                meshes_->push_back(meshSurface(m.vertices, m.triangles, m.componentOf, t));
+                return {};
+            }
+            // 2-D: the footprint is the union of the projected triangles, each one cell.
+            std::vector<Raw> out;
+            for (const auto& tri : m.triangles) {
+                std::vector<Eigen::Vector3d> pts;
+                for (int i : tri)
+                    pts.push_back(m.vertices[i]);
+                auto c = cellFromPoints(placed(pts, t), dims_);
+                if (c) out.push_back({std::move(*c), true});
+            }
+            return out;
+        }
         case K::Intersection: {
+            const std::size_t meshesBefore = meshes_->size();
             std::vector<Raw> acc = build(s.children.front(), t);
             for (std::size_t i = 1; i < s.children.size(); ++i) {
                 const std::vector<Raw> other = build(s.children[i], t);
@@ -113,11 +132,15 @@ class Builder {
                     }
                 acc = std::move(next);
             }
+            noMeshSince(meshesBefore, "an intersection");
             return acc;
         }
         case K::Difference: {
+            const std::size_t meshesBefore = meshes_->size();
             std::vector<Raw> acc = build(s.children[0], t);
-            for (const auto& b : build(s.children[1], t)) {
+            const std::vector<Raw> cut = build(s.children[1], t);
+            noMeshSince(meshesBefore, "a difference");
+            for (const auto& b : cut) {
                 std::vector<Raw> next;
                 for (const auto& a : acc) {
                     if (a.cell.isBall || b.cell.isBall)
@@ -150,6 +173,20 @@ class Builder {
     }
 
   private:
+    void noMeshSince(std::size_t before, const char* where) const {
+        if (meshes_->size() != before)
+            throw CellError(std::string("a 3-D mesh inside ") + where +
+                            " (the checker tests mesh surfaces whole)");
+    }
+
+    static std::vector<Eigen::Vector3d> placed(const std::vector<Eigen::Vector3d>& pts,
+                                               const Eigen::Isometry3d& t) {
+        std::vector<Eigen::Vector3d> moved;
+        for (const auto& p : pts)
+            moved.push_back(t * p);
+        return moved;
+    }
+
     Raw fromPoints(const std::vector<Eigen::Vector3d>& pts, const Eigen::Isometry3d& t,
                    const char* what) const {
         std::vector<Eigen::Vector3d> moved;
@@ -163,6 +200,7 @@ class Builder {
 
     int dims_;
     std::vector<Plane> clipPlanes_;
+    std::vector<MeshSurface>* meshes_;
 };
 
 // Bounds of every bounded leaf (hull, box, polygon, ball) of the shape, placed.
@@ -184,6 +222,10 @@ void leafBounds(const Shape& s, const Eigen::Isometry3d& t, int dims, Eigen::Ali
         break;
     case K::Halfspace:
         break;
+    case K::Mesh:
+        for (const auto& v : s.mesh->vertices)
+            box.extend(t * v);
+        break;
     case K::Transform:
         leafBounds(s.children.front(), t * placement(s), dims, box);
         break;
@@ -195,11 +237,13 @@ void leafBounds(const Shape& s, const Eigen::Isometry3d& t, int dims, Eigen::Ali
 
 } // namespace
 
-std::vector<ConvexCell> obstacleCells(const Scene& scene, std::size_t index) {
+std::vector<ConvexCell> obstacleCells(const Scene& scene, std::size_t index,
+                                      std::vector<MeshSurface>& meshes) {
     const int dims = scene.dims;
     Eigen::AlignedBox3d box(scene.boxLo, scene.boxHi);
     if (dims == 2) box.min().z() = box.max().z() = 0;
-    const Builder builder(dims, box);
+    const std::size_t meshesBefore = meshes.size();
+    const Builder builder(dims, box, meshes);
     const double slack = 1e-12 * scene.size();
     std::vector<ConvexCell> out;
     for (auto& r : builder.build(scene.obstacles.at(index).shape, Eigen::Isometry3d::Identity())) {
@@ -217,10 +261,20 @@ std::vector<ConvexCell> obstacleCells(const Scene& scene, std::size_t index) {
             out.push_back(std::move(*c));
         }
     }
+    // A surface is not clipped: it must lie in the box, up to a sliver far thinner than any
+    // body (OMPL.app's volumes cut their meshes' outer walls by ~1e-6 of the scene's size).
+    const double allowance = 1e-5 * scene.size();
+    for (std::size_t m = meshesBefore; m < meshes.size(); ++m)
+        for (const auto& v : meshes[m].vertices)
+            if (box.exteriorDistance(v) > allowance)
+                throw CellError("a 3-D mesh reaching out of the workspace box (by " +
+                                std::to_string(box.exteriorDistance(v)) +
+                                "; the checker does not clip mesh surfaces)");
     return out;
 }
 
-std::vector<ConvexCell> movingCells(const Shape& shape, int dims) {
+std::vector<ConvexCell> movingCells(const Shape& shape, int dims,
+                                    std::vector<MeshSurface>& meshes) {
     // Clip by a box well outside every bounded leaf: a cell that reaches it came from an
     // unbounded part of the shape.
     Eigen::AlignedBox3d box;
@@ -237,7 +291,7 @@ std::vector<ConvexCell> movingCells(const Shape& shape, int dims) {
         }
         return Eigen::AlignedBox3d(lo, hi);
     };
-    const Builder builder(dims, grown(pad));
+    const Builder builder(dims, grown(pad), meshes);
     const Eigen::AlignedBox3d inner = grown(0.5 * pad);
     std::vector<ConvexCell> out;
     for (auto& r : builder.build(shape, Eigen::Isometry3d::Identity())) {

@@ -6,6 +6,8 @@
 #include "orienteer/mapmakers/scene/scene.hpp"
 #include "orienteer/mapmakers/truth/convex_cell.hpp"
 
+#include "mesh_surface.hpp"
+
 #include <stdexcept>
 #include <vector>
 
@@ -18,10 +20,14 @@ class CellError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// The cells of obstacle `index`: its shape intersected with the workspace box.
-std::vector<ConvexCell> obstacleCells(const Scene& scene, std::size_t index);
+/// The cells of obstacle `index`: its shape intersected with the workspace box. A 2-D mesh gives
+/// one cell per projected triangle; a 3-D mesh goes to `meshes` as its surface (it may not sit
+/// inside an intersection or difference, and must lie in the box: the checker does not clip
+/// surfaces).
+std::vector<ConvexCell> obstacleCells(const Scene& scene, std::size_t index,
+                                      std::vector<MeshSurface>& meshes);
 
-/// The cells of a moving body's shape in the body's own frame.
-std::vector<ConvexCell> movingCells(const Shape& shape, int dims);
+/// The cells of a moving body's shape in the body's own frame; 3-D meshes as for obstacles.
+std::vector<ConvexCell> movingCells(const Shape& shape, int dims, std::vector<MeshSurface>& meshes);
 
 } // namespace orienteer::mapmakers::truth

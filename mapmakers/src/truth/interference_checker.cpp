@@ -2,6 +2,7 @@
 
 #include "body_cells.hpp"
 #include "body_poses.hpp"
+#include "mesh_surface.hpp"
 #include "orienteer/mapmakers/truth/separating_axis.hpp"
 
 #include <fcl/geometry/shape/convex.h>
@@ -31,11 +32,14 @@ struct CellGeometry {
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); ///< FCL frame in the body frame
     Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero();  ///< in the body frame
     double sphereRadius = 0;
+    /// 3-D scenes with meshes: the cell's boundary, to test against mesh surfaces.
+    std::optional<truth::MeshSurface> surface;
 };
 
 struct BodyGeometry {
     std::string name;
     std::vector<CellGeometry> cells;
+    std::vector<truth::MeshSurface> meshes; ///< 3-D mesh surfaces, in the body frame
     Eigen::Vector3d sphereCenter = Eigen::Vector3d::Zero(); ///< bounds every cell's sphere
     double sphereRadius = 0;
 };
@@ -91,22 +95,31 @@ CellGeometry makeCell(ConvexCell cell, int dims, double halfHeight, double toler
     return out;
 }
 
-BodyGeometry makeBody(const std::string& name, std::vector<ConvexCell> cells, int dims,
+BodyGeometry makeBody(const std::string& name, std::vector<ConvexCell> cells,
+                      std::vector<truth::MeshSurface> meshes, bool withSurfaces, int dims,
                       double halfHeight, double tolerance) {
     BodyGeometry body;
     body.name = name;
-    for (auto& c : cells)
+    for (auto& c : cells) {
         body.cells.push_back(makeCell(std::move(c), dims, halfHeight, tolerance));
-    if (body.cells.empty()) return body;
+        if (withSurfaces && !body.cells.back().cell.isBall)
+            body.cells.back().surface = truth::cellSurface(body.cells.back().cell);
+    }
+    body.meshes = std::move(meshes);
+    std::vector<std::pair<Eigen::Vector3d, double>> spheres;
+    for (const auto& c : body.cells)
+        spheres.emplace_back(c.sphereCenter, c.sphereRadius);
+    for (const auto& m : body.meshes)
+        spheres.emplace_back(m.sphereCenter, m.sphereRadius);
+    if (spheres.empty()) return body;
     Eigen::AlignedBox3d box;
-    for (const auto& c : body.cells) {
-        box.extend(c.sphereCenter + Eigen::Vector3d::Constant(c.sphereRadius));
-        box.extend(c.sphereCenter - Eigen::Vector3d::Constant(c.sphereRadius));
+    for (const auto& [c, r] : spheres) {
+        box.extend(c + Eigen::Vector3d::Constant(r));
+        box.extend(c - Eigen::Vector3d::Constant(r));
     }
     body.sphereCenter = box.center();
-    for (const auto& c : body.cells)
-        body.sphereRadius = std::max(body.sphereRadius,
-                                     (c.sphereCenter - body.sphereCenter).norm() + c.sphereRadius);
+    for (const auto& [c, r] : spheres)
+        body.sphereRadius = std::max(body.sphereRadius, (c - body.sphereCenter).norm() + r);
     return body;
 }
 
@@ -146,6 +159,7 @@ struct InterferenceChecker::Impl {
     std::vector<BodyGeometry> moving;
     std::vector<truth::BodyPair> pairs;
     mutable std::atomic<std::size_t> disagreements{0};
+    mutable std::atomic<std::size_t> containments{0};
 
     struct CellResult {
         bool prohibited = false;
@@ -209,6 +223,52 @@ struct InterferenceChecker::Impl {
         return lo;
     }
 
+    // Two surfaces, one at least a mesh's (mesh_surface.hpp). Crossing faces: FCL's triangle
+    // tests give each crossing a local depth, and an overlap deeper than the tolerance is
+    // prohibited, a shallower one contact. Surfaces that do not cross overlap as solids only when
+    // one holds the other, which a vertex of each component decides; that case is counted, as it
+    // is the one FCL's surface test alone would miss. The depth then reported is the surfaces'
+    // distance, a lower bound.
+    struct SurfaceResult {
+        bool prohibited = false;
+        double distance = 0, depth = 0;
+    };
+    SurfaceResult surfacePair(const truth::MeshSurface& a, const Eigen::Isometry3d& ta,
+                              const truth::MeshSurface& b, const Eigen::Isometry3d& tb,
+                              bool full) const {
+        const double gap = (ta * a.sphereCenter - tb * b.sphereCenter).norm() - a.sphereRadius -
+                           b.sphereRadius;
+        if (!full && gap > 2 * tolerance) return {false, gap, 0};
+        const fcl::Transform3d fa(ta), fb(tb);
+        fcl::CollisionRequestd request;
+        request.enable_contact = true;
+        request.num_max_contacts = 256;
+        fcl::CollisionResultd result;
+        fcl::collide(a.bvh.get(), fa, b.bvh.get(), fb, request, result);
+        if (result.isCollision()) {
+            double depth = 0;
+            for (std::size_t i = 0; i < result.numContacts(); ++i)
+                depth = std::max(depth, result.getContact(i).penetration_depth);
+            if (depth > tolerance) return {true, 0, depth};
+            return {false, 0, 0};
+        }
+        fcl::DistanceRequestd dRequest;
+        fcl::DistanceResultd dResult;
+        fcl::distance(a.bvh.get(), fa, b.bvh.get(), fb, dRequest, dResult);
+        const double d = std::max(0.0, dResult.min_distance);
+        const Eigen::Isometry3d aInB = tb.inverse() * ta, bInA = aInB.inverse();
+        bool held = false;
+        for (int v : a.representatives)
+            held = held || b.contains(aInB * a.vertices[v]);
+        for (int v : b.representatives)
+            held = held || a.contains(bInA * b.vertices[v]);
+        if (held && d > tolerance) {
+            containments.fetch_add(1, std::memory_order_relaxed);
+            return {true, 0, d};
+        }
+        return {false, d, 0};
+    }
+
     struct PairResult {
         bool prohibited = false;
         double distance = std::numeric_limits<double>::infinity(); ///< 0 when overlapping
@@ -250,6 +310,28 @@ struct InterferenceChecker::Impl {
                 r.distance = std::min(r.distance, c.distance);
             }
         }
+        if (a.meshes.empty() && b.meshes.empty()) return r;
+        auto surfaces = [](const BodyGeometry& g) {
+            std::vector<std::pair<const truth::MeshSurface*, bool>> out; // (surface, is a mesh)
+            for (const auto& m : g.meshes)
+                out.emplace_back(&m, true);
+            for (const auto& c : g.cells)
+                if (c.surface) out.emplace_back(&*c.surface, false);
+            return out;
+        };
+        for (const auto& [sa, meshA] : surfaces(a))
+            for (const auto& [sb, meshB] : surfaces(b)) {
+                if (!meshA && !meshB) continue; // two cells: decided above
+                const SurfaceResult s = surfacePair(*sa, ta, *sb, tb, full);
+                if (s.prohibited) {
+                    r.prohibited = true;
+                    r.distance = 0;
+                    r.depth = std::max(r.depth, s.depth);
+                    if (!full) return r;
+                    continue;
+                }
+                r.distance = std::min(r.distance, s.distance);
+            }
         return r;
     }
 
@@ -300,25 +382,46 @@ InterferenceChecker::InterferenceChecker(const Scene& scene, double tolerance)
     m.gjkTolerance = 1e-3 * m.tolerance;
     m.dims = scene.dims;
     m.halfHeight = scene.size();
+    // In 3-D a mesh is a surface; every other cell then also needs its surface to meet it.
+    std::vector<std::vector<truth::MeshSurface>> obstacleMeshes(scene.obstacles.size());
+    std::vector<std::vector<ConvexCell>> obstacleCells(scene.obstacles.size());
+    const auto bodies = truth::movingBodiesOf(scene);
+    std::vector<std::vector<truth::MeshSurface>> movingMeshes(bodies.size());
+    std::vector<std::vector<ConvexCell>> movingCells(bodies.size());
+    bool anyMesh = false;
+    for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+        try {
+            obstacleCells[i] = truth::obstacleCells(scene, i, obstacleMeshes[i]);
+        } catch (const truth::CellError& e) {
+            throw CheckerError("obstacle '" + scene.obstacles[i].name +
+                               "': not supported by the checker: " + e.what());
+        }
+        anyMesh = anyMesh || !obstacleMeshes[i].empty();
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+        try {
+            movingCells[i] = truth::movingCells(*bodies[i].shape, m.dims, movingMeshes[i]);
+        } catch (const truth::CellError& e) {
+            throw CheckerError("body '" + bodies[i].name +
+                               "': not supported by the checker: " + e.what());
+        }
+        anyMesh = anyMesh || !movingMeshes[i].empty();
+    }
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
         const std::string& name = scene.obstacles[i].name;
         try {
-            m.obstacles.push_back(
-                makeBody(name, truth::obstacleCells(scene, i), m.dims, m.halfHeight, m.tolerance));
+            m.obstacles.push_back(makeBody(name, std::move(obstacleCells[i]),
+                                           std::move(obstacleMeshes[i]), anyMesh, m.dims,
+                                           m.halfHeight, m.tolerance));
         } catch (const truth::CellError& e) {
             throw CheckerError("obstacle '" + name +
                                "': not supported by the checker: " + e.what());
         }
     }
-    for (const auto& body : truth::movingBodiesOf(scene)) {
-        try {
-            m.moving.push_back(makeBody(body.name, truth::movingCells(*body.shape, m.dims), m.dims,
-                                        m.halfHeight, m.tolerance));
-        } catch (const truth::CellError& e) {
-            throw CheckerError("body '" + body.name +
-                               "': not supported by the checker: " + e.what());
-        }
-    }
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+        m.moving.push_back(makeBody(bodies[i].name, std::move(movingCells[i]),
+                                    std::move(movingMeshes[i]), anyMesh, m.dims, m.halfHeight,
+                                    m.tolerance));
     m.pairs = truth::bodyPairs(scene);
 }
 
@@ -340,6 +443,10 @@ double InterferenceChecker::tolerance() const {
 
 std::size_t InterferenceChecker::solverDisagreements() const {
     return impl_->disagreements.load(std::memory_order_relaxed);
+}
+
+std::size_t InterferenceChecker::containmentsFound() const {
+    return impl_->containments.load(std::memory_order_relaxed);
 }
 
 } // namespace orienteer::mapmakers

@@ -28,6 +28,10 @@ struct Dof {
     DofType type = DofType::Translate;
     Axis axis = Axis::X;
     double lo = 0, hi = 0; ///< range, lo ≤ hi
+    /// A rotate DOF that wraps round (docs/scene-format.md "Periodic DOFs"): its range spans a
+    /// full turn and the file did not say `"periodic": false`. Recorded only: no map, trace or
+    /// slider wraps yet.
+    bool periodic = false;
     bool contains(double v) const { return v >= lo && v <= hi; }
 };
 
@@ -36,6 +40,7 @@ struct Nomad {
     Shape shape; ///< in the nomad's frame
     std::vector<Dof> dofs;
     std::vector<double> initial; ///< one value per dof (missing in the file: 0 clamped)
+    std::optional<std::vector<double>> goal; ///< "goal", same form as initial, when given
 };
 
 enum class JointType { Revolute, Prismatic };
@@ -61,6 +66,7 @@ struct Manipulator {
     std::vector<Link> links;
     SelfCollision selfCollision = SelfCollision::NonAdjacent;
     std::vector<double> initial; ///< one value per link (optional "initial" object; 0 clamped)
+    std::optional<std::vector<double>> goal; ///< "goal", same form as initial, when given
 };
 
 /// Where a DOF of the C-space comes from.
@@ -94,6 +100,9 @@ struct Scene {
     MapmakerSettings mapmaker;
     std::string path;        ///< file it was loaded from ("" when parsed from text)
     std::string contentHash; ///< 16 hex digits, FNV-1a 64 of the canonical (sorted, compact) JSON
+    /// What the loader did to the file's meshes (repairs, decomposition, hulls), one line each,
+    /// prefixed by the JSON path and the mesh file; `cspace info` and `cspace map` print them.
+    std::vector<std::string> notes;
 
     /// Every DOF in C-space order (docs/scene-format.md "Configuration names"): nomads first (their
     /// dofs in file order), then manipulators (their links in order). Built by the loader.
@@ -111,6 +120,14 @@ struct Scene {
     const Shape& movingShape(const MovingRef& ref) const;
     /// Largest extent of the workspace box (the scene's length scale).
     double size() const;
+    /// True when a mesh of some body was replaced in part by convex hulls: every map of the
+    /// scene is then conservative (it may call safe configurations prohibited), not precise.
+    bool hasConservativeGeometry() const;
+    /// True when some nomad or manipulator has a goal.
+    bool hasGoal() const;
+    /// The goal configuration in C-space order: each body's goal, or its initial values when it
+    /// has none. Only meaningful when hasGoal().
+    std::vector<double> goalValues() const;
 };
 
 } // namespace orienteer::mapmakers

@@ -7,10 +7,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace orienteer::mapmakers {
+
+struct MeshData; // scene/mesh.hpp
 
 using kernel::Axis; // one definition for scenes and the kernel's sweeps (kernel/axis.hpp)
 
@@ -31,7 +34,8 @@ struct Shape {
         Union,
         Intersection,
         Difference,
-        Transform
+        Transform,
+        Mesh
     };
     Kind kind = Kind::Box;
 
@@ -53,6 +57,9 @@ struct Shape {
     /// radians).
     Eigen::Vector3d translate = Eigen::Vector3d::Zero();
     std::vector<kernel::AxisRotation<double>> rotate;
+    /// Mesh: the file read, repaired and decomposed once per load (scene/mesh.hpp), shared by
+    /// every shape that names the same file with the same scale and decompose mode.
+    std::shared_ptr<const MeshData> mesh;
 
     /// Transform only: the rigid map of this node.
     Eigen::Isometry3d transform() const;
@@ -62,6 +69,9 @@ struct Shape {
     bool isBounded(int dims) const;
     /// True when any ball occurs in the tree (the precise mapmaker maps polytopes only).
     bool isCurved() const;
+    /// True when some mesh in the tree was replaced in part by convex hulls, so that the pieces
+    /// hold more than the mesh (docs/scene-format.md "Meshes").
+    bool hasConservativeMesh() const;
     /// Axis-aligned bounding box in the shape's frame; only meaningful when isBounded().
     Eigen::AlignedBox3d bounds(int dims) const;
 

@@ -39,6 +39,9 @@ class InterferenceChecker {
     /// Cell pairs on which the two GJK solvers disagreed, over every classify() and check() so
     /// far.
     std::size_t solverDisagreements() const;
+    /// 3-D meshes: pairs found overlapping only because one solid holds the other while their
+    /// surfaces do not cross (FCL's surface test alone misses these), over every query so far.
+    std::size_t containmentsFound() const;
 
   private:
     struct Impl;
