@@ -27,6 +27,8 @@ Usage:
       Pose the bodies and test them for interference directly (the ground truth).
   cspace info SCENE|MAP
       Describe a scene (bodies, DOFs, C-space dimension) or a map (method, size, statistics).
+  cspace import PROBLEM.cfg -o SCENE.json
+      Turn an OMPL.app rigid-body problem (.cfg and its meshes) into a scene.
   cspace --help
       This text.
 
@@ -46,6 +48,7 @@ const std::map<std::string, Command>& commands() {
     static const std::map<std::string, Command> table = {
         {"map", runMap},           {"classify", runClassify}, {"trace", runTrace},
         {"validate", runValidate}, {"check", runCheck},       {"info", runInfo},
+        {"import", runImport},
     };
     return table;
 }

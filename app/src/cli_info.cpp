@@ -108,8 +108,25 @@ int runInfo(const Args& args, std::ostream& out, std::ostream&) {
     out << "DOFs:\n";
     for (const auto& d : scene.dofs)
         out << "  " << d.fullName << " " << dofTypeName(d.type) << " " << axisName(d.axis) << " ["
-            << num(d.lo) << ", " << num(d.hi) << "]\n";
+            << num(d.lo) << ", " << num(d.hi) << "]" << (d.periodic ? " periodic" : "") << "\n";
+    if (scene.hasGoal()) {
+        const auto goal = scene.goalValues();
+        out << "goal:";
+        for (std::size_t i = 0; i < goal.size(); ++i)
+            out << (i ? "," : " ") << scene.dofs[i].fullName << "=" << num(goal[i]);
+        out << "\n";
+    }
     out << "mapmaker: " << scene.mapmaker.json << "\n";
+    if (!scene.notes.empty()) {
+        out << "meshes:\n";
+        for (const auto& note : scene.notes)
+            out << "  " << note << "\n";
+        out << "geometry: "
+            << (scene.hasConservativeGeometry()
+                    ? "conservative, not precise (convex hulls replace some mesh components)"
+                    : "precise (every mesh split exactly into convex pieces)")
+            << "\n";
+    }
     return kExitOk;
 }
 

@@ -91,6 +91,8 @@ int runMap(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     if (!output || output->empty())
         throw CliError(std::string("-o MAP is required (usage: ") + kUsage + ")");
     const Scene scene = loadSceneArg(p.positional.front());
+    for (const auto& note : scene.notes)
+        err << "cspace map: " << note << "\n";
     std::string method = "analytic";
     if (auto m = p.get("--method"))
         method = *m;
@@ -119,7 +121,16 @@ int runMap(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     };
     try {
         const PreciseMap map = PreciseMap::build(scene, options);
-        map.save(*output, scene.contentHash);
+        if (scene.hasConservativeGeometry()) {
+            // docs/maps.md: hulls grew some mesh, so this map is conservative, not precise.
+            const std::string staging = *output + ".unmarked";
+            map.save(staging, scene.contentHash);
+            copyMapWithParameters(staging, *output, {{"geometry", "conservative"}});
+            err << "cspace map: the map is conservative, not precise (convex hulls replace some "
+                   "mesh components)\n";
+        } else {
+            map.save(*output, scene.contentHash);
+        }
         out << "wrote " << *output << ": analytic map of " << scene.dofs.size() << " DOFs, "
             << map.obstacle().flatCount() << " flats, " << map.obstacle().nodeCount()
             << " nodes, built in " << std::setprecision(3) << map.buildInfo().buildSeconds

@@ -268,6 +268,15 @@ std::unique_ptr<CSpaceMap> loadMap(const std::string& path,
     fail(path, "maps of method '" + c.header.method + "' cannot be loaded by this build");
 }
 
+void copyMapWithParameters(const std::string& from, const std::string& to,
+                           const std::vector<std::pair<std::string, std::string>>& extra) {
+    MapFileContents c = readMapFile(from);
+    for (const auto& kv : extra)
+        c.header.parameters.push_back(kv);
+    writeMapFile(to, c.header, c.payload);
+    std::remove(from.c_str());
+}
+
 std::vector<std::string> describeMap(const std::string& path) {
     const MapFileContents c = readMapFile(path);
     std::vector<std::string> lines;
@@ -285,8 +294,13 @@ std::vector<std::string> describeMap(const std::string& path) {
     for (const Dof& d : c.header.dofs)
         lines.push_back("dof: " + d.fullName + " " + typeName(d.type) + " " + axisName(d.axis) +
                         " [" + num(d.lo) + ", " + num(d.hi) + "]");
+    if (c.header.method == "analytic")
+        lines.push_back(c.header.parameter("geometry") == "conservative"
+                            ? "geometry: conservative, not precise (convex hulls replaced mesh "
+                              "components: safe answers hold, prohibited ones may not)"
+                            : "geometry: precise");
     for (const auto& [k, v] : c.header.parameters)
-        lines.push_back(k + ": " + v);
+        if (k != "geometry") lines.push_back(k + ": " + v);
     if (c.header.method == "analytic") {
         const PreciseMap m = PreciseMap::fromContents(c, path);
         lines.push_back("set-tree nodes: " + std::to_string(m.obstacle().nodeCount()));

@@ -41,7 +41,8 @@ void build2d(const RawMesh& raw, const Eigen::Vector3d& scale, MeshData& out) {
         std::array<Eigen::Vector2d, 3> q;
         for (int k = 0; k < 3; ++k)
             q[k] = raw.vertices[t[k]].cwiseProduct(scale).head<2>();
-        const double area2 = (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
+        const double area2 =
+            (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
         if (area2 == 0) {
             ++flat;
             continue;
@@ -61,12 +62,10 @@ void build2d(const RawMesh& raw, const Eigen::Vector3d& scale, MeshData& out) {
                          " faces projected along z (" + std::to_string(flat) +
                          " edge-on faces left out), union of " + std::to_string(fp.polygons) +
                          " polygons with " + std::to_string(fp.holes) + " holes, area " +
-                         fmt(fp.area) + ", " + std::to_string(fp.pieces.size()) +
-                         " convex pieces");
+                         fmt(fp.area) + ", " + std::to_string(fp.pieces.size()) + " convex pieces");
 }
 
-void build3d(const RawMesh& raw, const Eigen::Vector3d& scale, MeshDecompose mode,
-             MeshData& out) {
+void build3d(const RawMesh& raw, const Eigen::Vector3d& scale, MeshDecompose mode, MeshData& out) {
     std::vector<Eigen::Vector3d> scaled;
     scaled.reserve(raw.vertices.size());
     for (const auto& v : raw.vertices)
@@ -84,8 +83,7 @@ void build3d(const RawMesh& raw, const Eigen::Vector3d& scale, MeshDecompose mod
     for (const auto& v : r.vertices)
         box.extend(v);
     const double size = box.sizes().maxCoeff();
-    std::size_t exactPieces = 0, convexComponents = 0, hulled = 0, hulledNonConvex = 0,
-                dropped = 0;
+    std::size_t exactPieces = 0, convexComponents = 0, hulled = 0, hulledNonConvex = 0, dropped = 0;
     std::vector<std::string> hullNotes;
     out.componentSolid.assign(nc, false);
     for (std::size_t c = 0; c < nc; ++c) {

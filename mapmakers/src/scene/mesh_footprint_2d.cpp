@@ -82,7 +82,8 @@ std::vector<Point> merged(const std::vector<Point>& a, const std::vector<Point>&
                           const Point& v) {
     const auto ia = std::find(a.begin(), a.end(), u) - a.begin();
     const auto ib = std::find(b.begin(), b.end(), v) - b.begin();
-    const auto na = static_cast<std::ptrdiff_t>(a.size()), nb = static_cast<std::ptrdiff_t>(b.size());
+    const auto na = static_cast<std::ptrdiff_t>(a.size()),
+               nb = static_cast<std::ptrdiff_t>(b.size());
     if (ia == na || ib == nb || a[(ia + 1) % na] != v || b[(ib + 1) % nb] != u) return {};
     std::vector<Point> out;
     for (std::ptrdiff_t k = 0; k < na; ++k) // v, …, u along a

@@ -66,10 +66,9 @@ RawMesh readMeshFile(const std::string& path) {
     Assimp::Importer importer;
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                                 aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const aiScene* scene =
-        importer.ReadFile(path, aiProcess_GenNormals | aiProcess_Triangulate |
-                                    aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                                    aiProcess_OptimizeGraph);
+    const aiScene* scene = importer.ReadFile(
+        path, aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                  aiProcess_SortByPType | aiProcess_OptimizeGraph);
     if (!scene || !scene->mRootNode) {
         std::string why = importer.GetErrorString();
         if (why.empty()) why = "unknown reason";

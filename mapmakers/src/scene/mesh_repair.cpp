@@ -39,7 +39,8 @@ class PointGrid {
     }
     void insert(const Eigen::Vector3d& p, int id) { cells_[hash(key(p))].push_back(id); }
     /// Ids in the cells that a box [lo, hi] touches (a superset of the points in it).
-    template <typename F> void visit(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F f) const {
+    template <typename F>
+    void visit(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F f) const {
         const auto a = key(lo), b = key(hi);
         for (auto x = a[0]; x <= b[0]; ++x)
             for (auto y = a[1]; y <= b[1]; ++y)
@@ -221,8 +222,8 @@ Repaired repair(std::vector<Eigen::Vector3d> vertices, std::vector<std::array<in
             continue;
         }
         const double area2 = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).norm();
-        const double longest = std::max({(v[t[1]] - v[t[0]]).norm(), (v[t[2]] - v[t[1]]).norm(),
-                                         (v[t[0]] - v[t[2]]).norm()});
+        const double longest = std::max(
+            {(v[t[1]] - v[t[0]]).norm(), (v[t[2]] - v[t[1]]).norm(), (v[t[0]] - v[t[2]]).norm()});
         if (!(area2 > eps * longest)) {
             ++counts.degenerate;
             continue;
@@ -253,7 +254,10 @@ Repaired repair(std::vector<Eigen::Vector3d> vertices, std::vector<std::array<in
 
     for (const auto& [e, faces] : edgeFaces(tris))
         if (faces.size() == 1) ++counts.boundaryBeforeSplit;
-    counts.tJunctionSplits = splitTJunctions(v, tris, eps);
+    // A T-junction's vertex lies on the other edge only up to the file's own rounding: formats
+    // such as COLLADA store single-precision text (about 1e-7 of each coordinate), far coarser
+    // than the weld distance. 1e-6 × the mesh size stays far below any feature of a real body.
+    counts.tJunctionSplits = splitTJunctions(v, tris, 1e-6 * size);
 
     // Components over shared edges, then orientation by breadth-first search across the edges
     // of exactly two faces.

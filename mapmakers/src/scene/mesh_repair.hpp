@@ -15,16 +15,18 @@ struct ComponentDefects {
     std::size_t nonManifoldEdges = 0;  ///< edges of three or more faces
     std::size_t inconsistentEdges = 0; ///< left inconsistent by orientation (non-orientable)
     double volume = 0;                 ///< signed volume after orientation (> 0 outward)
-    bool bounds() const { return boundaryEdges == 0 && nonManifoldEdges == 0 && inconsistentEdges == 0; }
+    bool bounds() const {
+        return boundaryEdges == 0 && nonManifoldEdges == 0 && inconsistentEdges == 0;
+    }
     std::string describe() const; ///< "12 boundary edges, 3 non-manifold edges", "" when none
 };
 
 struct RepairCounts {
     std::size_t welded = 0, degenerate = 0, duplicate = 0, doubleSided = 0, tJunctionSplits = 0;
-    std::size_t boundaryBeforeSplit = 0;   ///< boundary edges before T-junction splitting
-    std::size_t inconsistentBefore = 0;    ///< edges whose two faces disagreed before orienting
-    std::size_t flipped = 0;               ///< faces turned to agree with their component
-    std::size_t componentsInverted = 0;    ///< closed components turned outward
+    std::size_t boundaryBeforeSplit = 0; ///< boundary edges before T-junction splitting
+    std::size_t inconsistentBefore = 0;  ///< edges whose two faces disagreed before orienting
+    std::size_t flipped = 0;             ///< faces turned to agree with their component
+    std::size_t componentsInverted = 0;  ///< closed components turned outward
 };
 
 struct Repaired {

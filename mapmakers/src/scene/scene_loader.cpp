@@ -254,7 +254,8 @@ class Loader {
             }
             if (!(scale.minCoeff() > 0))
                 fail(ps, "expected a positive scale (a mirror would turn the mesh inside out), "
-                         "got " + describe(sj));
+                         "got " +
+                             describe(sj));
         }
         MeshDecompose mode = MeshDecompose::Exact;
         if (j.contains("decompose")) {
@@ -353,8 +354,7 @@ class Loader {
             if (!j["periodic"].is_boolean())
                 fail(pp, "expected true or false, got " + describe(j["periodic"]));
             const bool want = j["periodic"].get<bool>();
-            if (want && d.type != DofType::Rotate)
-                fail(pp, "only a rotate DOF can be periodic");
+            if (want && d.type != DofType::Rotate) fail(pp, "only a rotate DOF can be periodic");
             if (want && !fullTurn)
                 fail(pp, "a periodic DOF's range must span a full turn (hi - lo >= 2 pi), got [" +
                              fmt(d.lo) + ", " + fmt(d.hi) + "]");
@@ -380,8 +380,8 @@ class Loader {
             if (it == dofs.end()) fail(pk, "unknown DOF '" + key + "' in " + what);
             const double v = number(value, pk);
             if (!it->contains(v))
-                fail(pk, std::string(what) + " value " + describe(value) + " outside the range [" + fmt(it->lo) +
-                             ", " + fmt(it->hi) + "]");
+                fail(pk, std::string(what) + " value " + describe(value) + " outside the range [" +
+                             fmt(it->lo) + ", " + fmt(it->hi) + "]");
             values[static_cast<std::size_t>(it - dofs.begin())] = v;
         }
         return values;

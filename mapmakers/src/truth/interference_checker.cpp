@@ -236,8 +236,8 @@ struct InterferenceChecker::Impl {
     SurfaceResult surfacePair(const truth::MeshSurface& a, const Eigen::Isometry3d& ta,
                               const truth::MeshSurface& b, const Eigen::Isometry3d& tb,
                               bool full) const {
-        const double gap = (ta * a.sphereCenter - tb * b.sphereCenter).norm() - a.sphereRadius -
-                           b.sphereRadius;
+        const double gap =
+            (ta * a.sphereCenter - tb * b.sphereCenter).norm() - a.sphereRadius - b.sphereRadius;
         if (!full && gap > 2 * tolerance) return {false, gap, 0};
         const fcl::Transform3d fa(ta), fb(tb);
         fcl::CollisionRequestd request;

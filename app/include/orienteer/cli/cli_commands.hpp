@@ -29,5 +29,6 @@ int runTrace(const Args& args, std::ostream& out, std::ostream& err);
 int runValidate(const Args& args, std::ostream& out, std::ostream& err);
 int runCheck(const Args& args, std::ostream& out, std::ostream& err);
 int runInfo(const Args& args, std::ostream& out, std::ostream& err);
+int runImport(const Args& args, std::ostream& out, std::ostream& err);
 
 } // namespace orienteer::cli

@@ -73,4 +73,11 @@ loadMap(const std::string& path,
 /// own statistics (for analytic maps: set-tree nodes, flats, build time).
 std::vector<std::string> describeMap(const std::string& path);
 
+/// Copies the map file `from` to `to` (atomically, as writeMapFile) with `extra` parameters
+/// appended to its header, then removes `from`. `cspace map` records so that a map of a scene
+/// whose meshes were partly replaced by hulls is conservative (`geometry=conservative`,
+/// docs/maps.md "Precise maps"), without the mapmaker knowing.
+void copyMapWithParameters(const std::string& from, const std::string& to,
+                           const std::vector<std::pair<std::string, std::string>>& extra);
+
 } // namespace orienteer::mapmakers

@@ -57,7 +57,7 @@ struct MeshData {
     /// out. In the mesh's own frame, scale applied.
     std::vector<Eigen::Vector3d> vertices;
     std::vector<std::array<int, 3>> triangles;
-    std::vector<int> componentOf; ///< 3-D: connected component of each triangle
+    std::vector<int> componentOf;     ///< 3-D: connected component of each triangle
     std::vector<bool> componentSolid; ///< 3-D: whether each component bounds a solid
 
     /// Convex pieces for the mapmakers: each the convex hull of its points (2-D: z = 0). Their

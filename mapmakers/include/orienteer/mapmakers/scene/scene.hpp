@@ -39,7 +39,7 @@ struct Nomad {
     std::string name;
     Shape shape; ///< in the nomad's frame
     std::vector<Dof> dofs;
-    std::vector<double> initial; ///< one value per dof (missing in the file: 0 clamped)
+    std::vector<double> initial;             ///< one value per dof (missing in the file: 0 clamped)
     std::optional<std::vector<double>> goal; ///< "goal", same form as initial, when given
 };
 
