@@ -43,6 +43,10 @@ find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fcl REQUIRED)
 find_package(TBB REQUIRED)
+# urdfdom reads URDF robot descriptions (mapmakers/src/scene/urdf_reader.cpp); console_bridge is
+# its logger, whose messages the reader turns into errors.
+find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
 
 add_subdirectory(kernel)
 add_subdirectory(mapmakers)

@@ -10,4 +10,5 @@ add_library(orienteer::mapmakers ALIAS orienteer_mapmakers)
 target_include_directories(orienteer_mapmakers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orienteer_mapmakers
   PUBLIC orienteer::kernel nlohmann_json::nlohmann_json
-  PRIVATE fcl Qhull::qhull_r TBB::tbb orienteer_warnings)
+  PRIVATE fcl Qhull::qhull_r TBB::tbb urdfdom::urdfdom_model console_bridge::console_bridge
+          orienteer_warnings)

@@ -99,10 +99,27 @@ int runInfo(const Args& args, std::ostream& out, std::ostream&) {
                          : m.selfCollision == SelfCollision::None ? "none"
                                                                   : "non_adjacent";
         out << "  " << m.name << ": " << m.links.size() << " links, self_collision " << sc << "\n";
-        for (const auto& l : m.links)
-            out << "    " << m.name << "." << l.name << ": " << pieces(l.shape, scene.dims, nullptr)
-                << ", " << (l.joint.type == JointType::Revolute ? "revolute" : "prismatic")
-                << " joint about " << axisName(l.joint.axis) << "\n";
+        if (!m.urdf.empty()) out << "    read from URDF " << m.urdf << "\n";
+        bool round = false;
+        for (const auto& l : m.links) {
+            round = round || l.shape.hasRoundSolid();
+            out << "    " << m.name << "." << l.name << ": " << pieces(l.shape, scene.dims, nullptr);
+            if (l.joint.type == JointType::Fixed) {
+                out << ", fixed to the base (no DOF)";
+            } else {
+                out << ", "
+                    << (l.joint.type == JointType::Prismatic ? "prismatic joint along "
+                        : l.joint.continuous                 ? "continuous joint about "
+                                                             : "revolute joint about ")
+                    << l.joint.axisLabel();
+            }
+            if (l.hasOrigin()) out << ", with a fixed origin";
+            out << "\n";
+        }
+        // docs/scene-format.md: say that the analytic map of such an arm is conservative.
+        if (round && m.polygonise > 0)
+            out << "    analytic: cylinders and spheres polygonised with " << m.polygonise
+                << " sides (circumscribed: an analytic map is conservative, not precise)\n";
     }
     out << "C-space dimension: " << scene.dimension() << "\n";
     out << "DOFs:\n";

@@ -37,6 +37,60 @@ Set rotateBy(const Set& s, int dims, Axis axis, Dimension angle) {
     return kernel::sweepRotateAxes(s, xyz, {kernel::AxisRotation<Dimension>{axis, angle}});
 }
 
+/// The body under the linear map p ↦ M p, M a rotation: S(p) = B(Mᵀ p), every world coordinate
+/// replaced by its affine expression (a flat stays linear in the coordinates).
+Set rotateFixed(const Set& s, int dims, const Eigen::Matrix3d& m) {
+    if (m.isIdentity(0)) return s;
+    const auto xyz = worldAxes();
+    std::vector<std::pair<Dimension, Set>> subs;
+    for (int i = 0; i < dims; ++i) {
+        std::optional<Set> e;
+        for (int j = 0; j < dims; ++j)
+            if (m(j, i) != 0) {
+                const Set term = Set::constant(m(j, i)) * Set::var(xyz[j]);
+                e = e ? *e + term : term;
+            }
+        subs.emplace_back(xyz[i], e ? *e : Set::constant(0));
+    }
+    return kernel::substitute(s, subs);
+}
+
+/// The body turned by q about the unit vector a through the origin: S(p, q) = B(R(q)ᵀ p) with
+/// R(q)ᵀ = R(−q) = (I + K²) − cos q K² − sin q K (Rodrigues, K the cross-product matrix of a).
+Set rotateAboutVector(const Set& s, const Eigen::Vector3d& a, Dimension angle) {
+    const auto xyz = worldAxes();
+    Eigen::Matrix3d k;
+    k << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    const Eigen::Matrix3d k2 = k * k, fixed = Eigen::Matrix3d::Identity() + k2;
+    const Set c = cos(Set::var(angle)), sn = sin(Set::var(angle));
+    std::vector<std::pair<Dimension, Set>> subs;
+    for (int i = 0; i < 3; ++i) {
+        std::optional<Set> e;
+        for (int j = 0; j < 3; ++j) {
+            std::optional<Set> coef;
+            auto add = [&](const Set& t) { coef = coef ? *coef + t : t; };
+            if (fixed(i, j) != 0) add(Set::constant(fixed(i, j)));
+            if (k2(i, j) != 0) add(Set::constant(-k2(i, j)) * c);
+            if (k(i, j) != 0) add(Set::constant(-k(i, j)) * sn);
+            if (!coef) continue;
+            const Set term = *coef * Set::var(xyz[j]);
+            e = e ? *e + term : term;
+        }
+        subs.emplace_back(xyz[i], e ? *e : Set::constant(0));
+    }
+    return kernel::substitute(s, subs);
+}
+
+/// The body moved by q along the vector a: S(p, q) = B(p − q a).
+Set translateAlong(const Set& s, int dims, const Eigen::Vector3d& a, Dimension q) {
+    const auto xyz = worldAxes();
+    std::vector<std::pair<Dimension, Set>> subs;
+    for (int k = 0; k < dims; ++k)
+        if (a[k] != 0)
+            subs.emplace_back(xyz[k], Set::var(xyz[k]) - Set::constant(a[k]) * Set::var(q));
+    return kernel::substitute(s, subs);
+}
+
 /// The body moved by the fixed vector v: S(p) = B(p − v).
 Set translateFixed(const Set& s, int dims, const Eigen::Vector3d& v) {
     const auto xyz = worldAxes();
@@ -50,6 +104,7 @@ Set translateFixed(const Set& s, int dims, const Eigen::Vector3d& v) {
 double boundingRadius(const Shape& shape, int dims) {
     const Eigen::AlignedBox3d b = shape.bounds(dims);
     double r = 0;
+    if (b.isEmpty()) return r; // a link without geometry (URDF)
     for (int c = 0; c < 8; ++c) {
         Eigen::Vector3d p;
         for (int k = 0; k < 3; ++k)
@@ -94,6 +149,7 @@ Eigen::AlignedBox3d reach(const Scene& scene, const MovingRef& ref) {
         for (std::size_t j = 0; j <= ref.link; ++j) {
             const Link& l = arm.links[j];
             if (j < ref.link) r += l.next.norm();
+            r += l.originTranslate.norm();
             if (l.joint.type == JointType::Prismatic)
                 r += std::max(std::abs(l.joint.lo), std::abs(l.joint.hi));
         }
@@ -128,23 +184,36 @@ Set planarLinkSweep(const Set& body, const Manipulator& arm, std::size_t link) {
     };
     for (std::size_t j = 0; j <= link; ++j) {
         const Link& l = arm.links[j];
+        const auto turn = [&](const Set& by) {
+            phi = phi ? *phi + by : by;
+            c = cos(*phi);
+            s = sin(*phi);
+        };
         if (j > 0) {
             const Eigen::Vector3d& n = arm.links[j - 1].next;
             addRotated(Set::constant(n.x()), Set::constant(n.y()));
         }
+        // The origin O_j: its translation, then its constant turn (about z only in 2-D).
+        const Eigen::Vector3d& o = l.originTranslate;
+        if (o.x() != 0 || o.y() != 0) addRotated(Set::constant(o.x()), Set::constant(o.y()));
+        double alpha = 0;
+        for (const auto& step : l.originRotate) {
+            if (step.axis != Axis::Z) throw std::invalid_argument("2-D rotation must be about z");
+            alpha += step.angle;
+        }
+        if (alpha != 0) turn(Set::constant(alpha));
+        if (l.joint.type == JointType::Fixed) continue;
         const Set q = Set::var(Dimension::named(arm.name + "." + l.name));
         if (l.joint.type == JointType::Revolute) {
-            if (l.joint.axis != Axis::Z)
+            if (l.joint.axis != Eigen::Vector3d::UnitZ())
                 throw std::invalid_argument("2-D rotation must be about z");
-            phi = phi ? *phi + q : q;
-            c = cos(*phi);
-            s = sin(*phi);
+            turn(q);
         } else {
-            if (l.joint.axis == Axis::Z)
+            const Eigen::Vector3d& a = l.joint.axis;
+            if (a.z() != 0)
                 throw std::invalid_argument("2-D prismatic joint " + arm.name + "." + l.name +
-                                            " must slide along x or y");
-            const Set zero = Set::constant(0);
-            l.joint.axis == Axis::X ? addRotated(q, zero) : addRotated(zero, q);
+                                            " must slide in the xy plane");
+            addRotated(Set::constant(a.x()) * q, Set::constant(a.y()) * q);
         }
     }
     const Set dx = Set::var(xyz[0]) - ox, dy = Set::var(xyz[1]) - oy;
@@ -185,14 +254,20 @@ Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
     }
     const Manipulator& arm = scene.manipulators[ref.body];
     if (dims == 2 && closedFormIsTighter(arm, ref.link)) return planarLinkSweep(s, arm, ref.link);
-    // F_i = Trans(base) J_0 Trans(next_0) J_1 ... Trans(next_(i-1)) J_i, applied innermost first.
+    // F_i = Trans(base) O_0 J_0 Trans(next_0) O_1 J_1 ... Trans(next_(i-1)) O_i J_i, applied
+    // innermost first; O_j = Trans(t_j) R_j turns before it translates.
     for (std::size_t j = ref.link + 1; j-- > 0;) {
         const Link& l = arm.links[j];
         const Dimension q = Dimension::named(arm.name + "." + l.name);
+        const auto coordinate = l.joint.coordinateAxis();
         if (l.joint.type == JointType::Revolute)
-            s = rotateBy(s, dims, l.joint.axis, q);
-        else
-            s = kernel::sweepTranslate(s, xyz[static_cast<int>(l.joint.axis)], q);
+            s = coordinate ? rotateBy(s, dims, *coordinate, q)
+                           : rotateAboutVector(s, l.joint.axis, q);
+        else if (l.joint.type == JointType::Prismatic)
+            s = coordinate ? kernel::sweepTranslate(s, xyz[static_cast<int>(*coordinate)], q)
+                           : translateAlong(s, dims, l.joint.axis, q);
+        s = rotateFixed(s, dims, l.originRotation());
+        s = translateFixed(s, dims, l.originTranslate);
         s = translateFixed(s, dims, j > 0 ? Eigen::Vector3d(arm.links[j - 1].next) : arm.base);
     }
     return s;

@@ -14,12 +14,14 @@
 #include "orienteer/kernel/set.hpp"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -171,7 +173,7 @@ class Algebra {
                             transDims_.push_back(d);
         // Rotations merge with their like neighbours in the rotation-only sequence (two
         // z-rotations separated by a translation are one cumulative angle for R, §8.3).
-        std::vector<std::pair<Axis, LinearExpr>> sequence;
+        std::vector<std::pair<Eigen::Vector3d, LinearExpr>> sequence;
         t_ = {Expr(transDims_.size()), Expr(transDims_.size()), Expr(transDims_.size())};
         for (const ChainElement& e : motion.chain.elements()) {
             if (e.kind == ChainElement::Kind::Rotate) {
@@ -230,14 +232,43 @@ class Algebra {
         return {static_cast<int>(factors_.size() - 1), sign};
     }
 
-    PolyMat matrixOf(const std::vector<std::pair<Axis, LinearExpr>>& sequence) {
+    PolyMat matrixOf(const std::vector<std::pair<Eigen::Vector3d, LinearExpr>>& sequence) {
         PolyMat r = identityMat();
         for (const auto& [axis, angle] : sequence) {
-            const auto [f, sign] = internFactor(angle);
-            const Mono c = withFactor(0, f, 1, 0), s = withFactor(0, f, 0, 1);
             PolyMat m;
             auto put = [&](int i, int j, Mono mono, double v) { m[i][j][mono] = v; };
-            switch (axis) {
+            if (angle.isConstant()) {
+                // A fixed origin's turn: a constant matrix, no factor.
+                const Eigen::Matrix3d k = Eigen::AngleAxisd(angle.constant, axis).toRotationMatrix();
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j)
+                        if (k(i, j) != 0) put(i, j, 0, k(i, j));
+                r = mulMat(r, m);
+                continue;
+            }
+            const auto [f, sign] = internFactor(angle);
+            const Mono c = withFactor(0, f, 1, 0), s = withFactor(0, f, 0, 1);
+            std::optional<Axis> coordinate;
+            for (Axis a : {Axis::X, Axis::Y, Axis::Z})
+                if (axis == axisVector(a)) coordinate = a;
+            if (!coordinate) {
+                // Rodrigues: R(φ) = (I + K²) − cos φ K² + sin φ K for the unit axis, K its
+                // cross-product matrix; the normalised angle is sign × factor, and only the sin
+                // term is odd in it.
+                Eigen::Matrix3d k;
+                k << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
+                const Eigen::Matrix3d k2 = k * k;
+                const Eigen::Matrix3d fixed = Eigen::Matrix3d::Identity() + k2;
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j) {
+                        if (fixed(i, j) != 0) put(i, j, 0, fixed(i, j));
+                        if (k2(i, j) != 0) put(i, j, c, -k2(i, j));
+                        if (k(i, j) != 0) put(i, j, s, sign * k(i, j));
+                    }
+                r = mulMat(r, m);
+                continue;
+            }
+            switch (*coordinate) {
             case Axis::X:
                 put(0, 0, 0, 1);
                 put(1, 1, c, 1), put(1, 2, s, -sign);

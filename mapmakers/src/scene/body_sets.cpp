@@ -82,6 +82,21 @@ Set build(const Shape& s, const Eigen::Isometry3d& t, int dims, const FrameDims&
         }
         return sqrt(sum) - Set::constant(s.radius);
     }
+    case Shape::Kind::Cylinder: {
+        // Exact: the distance to the placed axis a through c, less the radius, intersected with
+        // the slab |a·(p − c)| ≤ length/2. The distance is written with two unit vectors u, v
+        // across the axis (√((u·d)² + (v·d)²)), never as |d|² − (a·d)², which rounding can make
+        // negative under the root.
+        const Eigen::Vector3d a = (t.linear() * Eigen::Vector3d::UnitZ()).normalized();
+        const Eigen::Vector3d c = t * s.center;
+        const Eigen::Vector3d u = a.unitOrthogonal(), v = a.cross(u);
+        const Set across = sqrt(pow(flatOf({u, -u.dot(c)}, dims, f), 2) +
+                                pow(flatOf({v, -v.dot(c)}, dims, f), 2)) -
+                           Set::constant(s.radius);
+        const std::vector<Set> parts{across, flatOf({a, -a.dot(c) - s.length / 2}, dims, f),
+                                     flatOf({-a, a.dot(c) - s.length / 2}, dims, f)};
+        return Set::intersect(parts);
+    }
     case Shape::Kind::Union:
     case Shape::Kind::Intersection: {
         std::vector<Set> parts;

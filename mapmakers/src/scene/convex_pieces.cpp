@@ -1,6 +1,7 @@
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 
 #include "orienteer/mapmakers/scene/geometry_2d.hpp"
+#include "orienteer/mapmakers/scene/polygonise.hpp"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -119,6 +120,12 @@ std::vector<Halfspace> boxHalfspaces(const Eigen::AlignedBox3d& box, int dims) {
     return hs;
 }
 
+std::vector<Eigen::Vector3d> shifted(std::vector<Eigen::Vector3d> pts, const Shape& s) {
+    for (auto& p : pts)
+        p += s.center;
+    return pts;
+}
+
 class Builder {
   public:
     Builder(int dims, const Eigen::AlignedBox3d& clip) : dims_(dims), clip_(clip) {}
@@ -146,12 +153,18 @@ class Builder {
             return {r};
         }
         case Shape::Kind::Ball: {
+            if (s.sides > 0) return {fromPoints(shifted(circumscribedSphere(s.radius, s.sides), s), t)};
             Raw r;
             r.isBall = true;
             r.center = t * s.center;
             r.radius = s.radius;
             return {r};
         }
+        case Shape::Kind::Cylinder:
+            // Only its circumscribed prism has a convex-piece form (polygonise.hpp).
+            if (s.sides == 0)
+                throw PieceError("a cylinder has no convex-piece form without a polygonisation");
+            return {fromPoints(shifted(circumscribedCylinder(s.radius, s.length, s.sides), s), t)};
         case Shape::Kind::Union: {
             std::vector<Raw> out;
             for (const auto& c : s.children) {

@@ -24,13 +24,17 @@ std::vector<Eigen::Isometry3d> linkPoses(const Manipulator& arm, const double* v
     std::vector<Eigen::Isometry3d> frames;
     Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
     f.translate(arm.base);
+    std::size_t dof = 0;
     for (std::size_t i = 0; i < arm.links.size(); ++i) {
+        const Link& l = arm.links[i];
         if (i > 0) f.translate(arm.links[i - 1].next);
-        const Joint& j = arm.links[i].joint;
+        f.translate(l.originTranslate); // O_i = Trans(t) R_origin
+        f.rotate(l.originRotation());
+        const Joint& j = l.joint;
         if (j.type == JointType::Revolute)
-            f.rotate(Eigen::AngleAxisd(values[i], axisVector(j.axis)));
-        else
-            f.translate(values[i] * axisVector(j.axis));
+            f.rotate(Eigen::AngleAxisd(values[dof++], j.axis));
+        else if (j.type == JointType::Prismatic)
+            f.translate(values[dof++] * j.axis);
         frames.push_back(f);
     }
     return frames;
@@ -49,7 +53,7 @@ std::vector<Eigen::Isometry3d> movingPoses(const Scene& scene, const Configurati
     for (const auto& m : scene.manipulators) {
         auto frames = linkPoses(m, q.values.data() + offset);
         poses.insert(poses.end(), frames.begin(), frames.end());
-        offset += m.links.size();
+        offset += m.dofCount();
     }
     return poses;
 }

@@ -2,6 +2,8 @@
 
 #include "orienteer/mapmakers/scene/shape.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -102,11 +104,21 @@ void PoseChain::push(ChainElement e) {
 }
 
 void PoseChain::rotate(Axis axis, const LinearExpr& angle) {
+    rotate(axisVector(axis), angle);
+}
+
+void PoseChain::rotate(const Eigen::Vector3d& unitAxis, const LinearExpr& angle) {
     ChainElement e;
     e.kind = ChainElement::Kind::Rotate;
-    e.axis = axis;
+    e.axis = unitAxis;
     e.angle = angle;
     push(std::move(e));
+}
+
+std::optional<Axis> ChainElement::coordinateAxis() const {
+    for (Axis a : {Axis::X, Axis::Y, Axis::Z})
+        if (axis == axisVector(a)) return a;
+    return std::nullopt;
 }
 
 void PoseChain::translate(const std::array<LinearExpr, 3>& shift) {
@@ -143,17 +155,24 @@ PoseChain PoseChain::link(const Manipulator& arm, const std::vector<Dof>& armDof
                           std::size_t link) {
     PoseChain c;
     c.translate(arm.base);
+    std::size_t dof = 0;
     for (std::size_t i = 0; i <= link; ++i) {
+        const Link& l = arm.links[i];
         if (i > 0) c.translate(arm.links[i - 1].next);
-        const Dof& d = armDofs.at(i);
+        c.translate(l.originTranslate); // O_i: constant translation, then constant rotations
+        for (const auto& step : l.originRotate)
+            c.rotate(step.axis, LinearExpr::value(step.angle));
+        const Joint& j = l.joint;
+        if (j.type == JointType::Fixed) continue;
+        const Dof& d = armDofs.at(dof++);
         const Dimension dim = Dimension::named(d.fullName);
         c.setRange(dim, d.lo, d.hi);
-        const Joint& j = arm.links[i].joint;
         if (j.type == JointType::Revolute) {
             c.rotate(j.axis, LinearExpr::of(dim));
         } else {
             std::array<LinearExpr, 3> t;
-            t[static_cast<int>(j.axis)] = LinearExpr::of(dim);
+            for (int k = 0; k < 3; ++k)
+                t[k] = LinearExpr::of(dim, j.axis[k]);
             c.translate(t);
         }
     }
@@ -238,7 +257,7 @@ PoseChain::evaluate(const std::map<Dimension, double>& values) const {
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
     for (const ChainElement& e : elements_) {
         if (e.kind == ChainElement::Kind::Rotate) {
-            r = r * axisRotation(e.axis, at(e.angle));
+            r = r * Eigen::AngleAxisd(at(e.angle), e.axis).toRotationMatrix();
         } else {
             t += r * Eigen::Vector3d(at(e.shift[0]), at(e.shift[1]), at(e.shift[2]));
         }

@@ -2,7 +2,36 @@
 
 #include "orienteer/mapmakers/scene/configuration.hpp"
 
+#include <algorithm>
+#include <sstream>
+
 namespace orienteer::mapmakers {
+
+std::optional<Axis> Joint::coordinateAxis() const {
+    for (Axis a : {Axis::X, Axis::Y, Axis::Z})
+        if (axis == axisVector(a)) return a;
+    return std::nullopt;
+}
+
+Eigen::Matrix3d Link::originRotation() const {
+    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+    for (const auto& step : originRotate)
+        r = r * axisRotation(step.axis, step.angle);
+    return r;
+}
+
+std::size_t Manipulator::dofCount() const {
+    return static_cast<std::size_t>(std::count_if(links.begin(), links.end(), [](const Link& l) {
+        return l.joint.type != JointType::Fixed;
+    }));
+}
+
+std::string Joint::axisLabel() const {
+    if (const auto a = coordinateAxis()) return axisName(*a);
+    std::ostringstream s;
+    s << '[' << axis.x() << ", " << axis.y() << ", " << axis.z() << ']';
+    return s.str();
+}
 
 std::size_t Scene::dofIndex(const std::string& name) const {
     for (std::size_t i = 0; i < dofs.size(); ++i)

@@ -2,6 +2,7 @@
 
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/geometry_2d.hpp"
+#include "orienteer/mapmakers/scene/urdf_reader.hpp"
 
 #include <Eigen/SVD>
 #include <nlohmann/json.hpp>
@@ -10,7 +11,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -313,6 +316,156 @@ class Loader {
                        "(moving bodies must be bounded)");
     }
 
+    // --- manipulators (docs/scene-format.md "Manipulators") ------------------------------
+    static Dof linkDof(const Manipulator& m, const Link& l) {
+        Dof d;
+        d.name = l.name;
+        d.fullName = m.name + "." + l.name;
+        d.type = l.joint.type == JointType::Prismatic ? DofType::Translate : DofType::Rotate;
+        const auto coordinate = l.joint.coordinateAxis();
+        Eigen::Index nearest = 0;
+        l.joint.axis.cwiseAbs().maxCoeff(&nearest);
+        d.axis = coordinate ? *coordinate : static_cast<Axis>(nearest);
+        d.lo = l.joint.lo;
+        d.hi = l.joint.hi;
+        return d;
+    }
+
+    // A joint axis: a coordinate axis by name, or (3-D; 2-D prismatic in the plane) a vector,
+    // normalised. 2-D revolute joints turn about z only.
+    Eigen::Vector3d jointAxis(const json& j, const std::string& path, int dims,
+                              bool revolute) const {
+        if (j.is_string())
+            return axisVector(revolute ? rotationAxis(j, path, dims) : axis(j, path, dims));
+        if (dims == 2 && revolute)
+            fail(path, "a 2-D workspace rotates about z only, got " + describe(j));
+        if (!j.is_array())
+            fail(path, std::string("expected an axis (") +
+                           (dims == 3 ? "\"x\", \"y\", \"z\"" : "\"x\", \"y\"") +
+                           " or a vector of " + std::to_string(dims) + " numbers), got " +
+                           describe(j));
+        const Eigen::Vector3d v = vec(j, path, dims);
+        const double len = v.norm();
+        if (!(len > 0) || !std::isfinite(len)) fail(path, "expected a non-zero axis vector");
+        return v / len;
+    }
+
+    void links(const json& list, const std::string& pl, int dims, Manipulator& m) const {
+        array(list, pl, "a non-empty list of links");
+        if (list.empty()) fail(pl, "expected a non-empty list of links");
+        for (std::size_t k = 0; k < list.size(); ++k) {
+            const std::string pk = index(pl, k);
+            const json& l = list[k];
+            keys(l, pk, {"name", "shape", "next", "origin", "joint"}, {"name", "shape", "joint"});
+            Link link;
+            link.name = name(l["name"], join(pk, "name"));
+            for (const auto& e : m.links)
+                if (e.name == link.name)
+                    fail(join(pk, "name"), "duplicate link name '" + link.name + "'");
+            link.shape = shape(l["shape"], join(pk, "shape"), dims);
+            checkBounded(link.shape, join(pk, "shape"), dims);
+            if (l.contains("next")) link.next = vec(l["next"], join(pk, "next"), dims);
+            if (l.contains("origin")) {
+                const std::string po = join(pk, "origin");
+                const json& o = l["origin"];
+                keys(o, po, {"translate", "rotate"}, {});
+                if (o.contains("translate"))
+                    link.originTranslate = vec(o["translate"], join(po, "translate"), dims);
+                if (o.contains("rotate")) link.originRotate = rotations(o["rotate"], join(po, "rotate"), dims);
+            }
+            const std::string pj = join(pk, "joint");
+            const json& jt = l["joint"];
+            const bool continuous = jt.is_object() && jt.contains("type") && jt["type"] == "continuous";
+            keys(jt, pj, {"type", "axis", "range"},
+                 continuous ? std::initializer_list<const char*>{"type", "axis"}
+                            : std::initializer_list<const char*>{"type", "axis", "range"});
+            if (jt["type"] == "revolute" || continuous) {
+                link.joint.type = JointType::Revolute;
+                link.joint.axis = jointAxis(jt["axis"], join(pj, "axis"), dims, true);
+            } else if (jt["type"] == "prismatic") {
+                link.joint.type = JointType::Prismatic;
+                link.joint.axis = jointAxis(jt["axis"], join(pj, "axis"), dims, false);
+            } else {
+                fail(join(pj, "type"), "expected \"revolute\", \"continuous\" or \"prismatic\", got " +
+                                           describe(jt["type"]));
+            }
+            if (continuous) {
+                // No limits: one full turn, [−π, π] (docs/scene-format.md).
+                if (jt.contains("range"))
+                    fail(join(pj, "range"), "a continuous joint has no limits (its range is "
+                                            "[-pi, pi]); use a revolute joint for a range");
+                link.joint.continuous = true;
+                link.joint.lo = -std::numbers::pi;
+                link.joint.hi = std::numbers::pi;
+            } else {
+                std::tie(link.joint.lo, link.joint.hi) = range(jt["range"], join(pj, "range"));
+            }
+            m.links.push_back(std::move(link));
+        }
+    }
+
+    std::vector<kernel::AxisRotation<double>> rotations(const json& list, const std::string& pr,
+                                                        int dims) const {
+        array(list, pr, "a list of {\"axis\", \"angle\"}");
+        std::vector<kernel::AxisRotation<double>> out;
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const std::string pi = index(pr, i);
+            const json& r = list[i];
+            keys(r, pi, {"axis", "angle"}, {"axis", "angle"});
+            out.push_back({rotationAxis(r["axis"], join(pi, "axis"), dims),
+                           number(r["angle"], join(pi, "angle"))});
+        }
+        return out;
+    }
+
+    // A URDF manipulator: the file is read by urdf_reader.cpp, relative paths against the scene
+    // file's folder.
+    void urdfLinks(const json& o, const std::string& p, int dims, Manipulator& m) const {
+        if (dims != 3) fail(join(p, "urdf"), "a URDF manipulator needs a 3-D workspace");
+        if (!o["urdf"].is_string() || o["urdf"].get<std::string>().empty())
+            fail(join(p, "urdf"), "expected a file name (string), got " + describe(o["urdf"]));
+        UrdfOptions u;
+        u.file = relativeToScene(o["urdf"].get<std::string>());
+        if (o.contains("package_path")) {
+            const std::string pp = join(p, "package_path");
+            array(o["package_path"], pp, "a list of folders");
+            for (std::size_t i = 0; i < o["package_path"].size(); ++i) {
+                const json& d = o["package_path"][i];
+                if (!d.is_string() || d.get<std::string>().empty())
+                    fail(index(pp, i), "expected a folder (string), got " + describe(d));
+                u.packagePath.push_back(relativeToScene(d.get<std::string>()));
+            }
+        }
+        if (o.contains("polygonise")) {
+            const json& n = o["polygonise"];
+            if (!n.is_number_integer() || n.get<long long>() < 3 || n.get<long long>() > 1024)
+                fail(join(p, "polygonise"),
+                     "expected a number of sides from 3 to 1024, got " + describe(n));
+            u.polygonise = n.get<int>();
+        }
+        u.where = file_ + ": " + join(p, "urdf");
+        u.parseShape = [this](const std::string& text, const std::string& path) {
+            return shape(json::parse(text), path, 3);
+        };
+        m.urdf = u.file;
+        m.polygonise = u.polygonise;
+        m.links = readUrdfLinks(u);
+        for (const Link& l : m.links) {
+            try {
+                name(l.name, join(p, "urdf"));
+            } catch (const SceneError&) {
+                fail(join(p, "urdf"), u.file + ": joint or link name '" + l.name +
+                                          "' may not contain '.', ',', '=', quotes or spaces");
+            }
+        }
+    }
+
+    std::string relativeToScene(const std::string& file) const {
+        const std::filesystem::path f(file);
+        if (f.is_absolute()) return file;
+        return (std::filesystem::path(file_).parent_path() / f).lexically_normal().string();
+    }
+
     Scene scene(const json& root) {
         keys(
             root, "",
@@ -381,8 +534,15 @@ class Loader {
             for (std::size_t i = 0; i < root["manipulators"].size(); ++i) {
                 const std::string p = index("manipulators", i);
                 const json& o = root["manipulators"][i];
-                keys(o, p, {"name", "base", "links", "self_collision", "initial"},
-                     {"name", "links"});
+                const bool urdf = o.is_object() && o.contains("urdf");
+                if (urdf)
+                    keys(o, p,
+                         {"name", "urdf", "base", "package_path", "polygonise", "self_collision",
+                          "initial"},
+                         {"name", "urdf"});
+                else
+                    keys(o, p, {"name", "base", "links", "self_collision", "initial"},
+                         {"name", "links"});
                 Manipulator m;
                 m.name = name(o["name"], join(p, "name"));
                 checkUnique(m.name, join(p, "name"));
@@ -400,47 +560,13 @@ class Loader {
                              "expected \"all\", \"non_adjacent\" or \"none\", got " +
                                  describe(sc2));
                 }
-                const std::string pl = join(p, "links");
-                array(o["links"], pl, "a non-empty list of links");
-                if (o["links"].empty()) fail(pl, "expected a non-empty list of links");
+                if (urdf)
+                    urdfLinks(o, p, dims, m);
+                else
+                    links(o["links"], join(p, "links"), dims, m);
                 std::vector<Dof> linkDofs;
-                for (std::size_t k = 0; k < o["links"].size(); ++k) {
-                    const std::string pk = index(pl, k);
-                    const json& l = o["links"][k];
-                    keys(l, pk, {"name", "shape", "next", "joint"}, {"name", "shape", "joint"});
-                    Link link;
-                    link.name = name(l["name"], join(pk, "name"));
-                    for (const auto& e : m.links)
-                        if (e.name == link.name)
-                            fail(join(pk, "name"), "duplicate link name '" + link.name + "'");
-                    link.shape = shape(l["shape"], join(pk, "shape"), dims);
-                    checkBounded(link.shape, join(pk, "shape"), dims);
-                    if (l.contains("next")) link.next = vec(l["next"], join(pk, "next"), dims);
-                    const std::string pj = join(pk, "joint");
-                    const json& jt = l["joint"];
-                    keys(jt, pj, {"type", "axis", "range"}, {"type", "axis", "range"});
-                    if (jt["type"] == "revolute") {
-                        link.joint.type = JointType::Revolute;
-                        link.joint.axis = rotationAxis(jt["axis"], join(pj, "axis"), dims);
-                    } else if (jt["type"] == "prismatic") {
-                        link.joint.type = JointType::Prismatic;
-                        link.joint.axis = axis(jt["axis"], join(pj, "axis"), dims);
-                    } else {
-                        fail(join(pj, "type"),
-                             "expected \"revolute\" or \"prismatic\", got " + describe(jt["type"]));
-                    }
-                    std::tie(link.joint.lo, link.joint.hi) = range(jt["range"], join(pj, "range"));
-                    Dof d;
-                    d.name = link.name;
-                    d.fullName = m.name + "." + link.name;
-                    d.type = link.joint.type == JointType::Revolute ? DofType::Rotate
-                                                                    : DofType::Translate;
-                    d.axis = link.joint.axis;
-                    d.lo = link.joint.lo;
-                    d.hi = link.joint.hi;
-                    linkDofs.push_back(d);
-                    m.links.push_back(std::move(link));
-                }
+                for (const Link& l : m.links)
+                    if (l.joint.type != JointType::Fixed) linkDofs.push_back(linkDof(m, l));
                 m.initial = initial(o.contains("initial") ? &o["initial"] : nullptr,
                                     join(p, "initial"), linkDofs);
                 sc.manipulators.push_back(std::move(m));
@@ -467,16 +593,11 @@ class Loader {
             }
         for (std::size_t i = 0; i < sc.manipulators.size(); ++i) {
             const auto& m = sc.manipulators[i];
-            for (std::size_t k = 0; k < m.links.size(); ++k) {
-                const auto& l = m.links[k];
-                Dof d{l.name,
-                      m.name + "." + l.name,
-                      l.joint.type == JointType::Revolute ? DofType::Rotate : DofType::Translate,
-                      l.joint.axis,
-                      l.joint.lo,
-                      l.joint.hi};
-                sc.dofs.push_back(d);
-                sc.dofRefs.push_back({DofRef::Owner::Manipulator, i, k});
+            std::size_t k = 0;
+            for (const auto& l : m.links) {
+                if (l.joint.type == JointType::Fixed) continue;
+                sc.dofs.push_back(linkDof(m, l));
+                sc.dofRefs.push_back({DofRef::Owner::Manipulator, i, k++});
             }
         }
         return sc;

@@ -58,6 +58,7 @@ Cones recession(const Shape& s, int dims) {
     case Shape::Kind::Box:
     case Shape::Kind::Polygon:
     case Shape::Kind::Ball:
+    case Shape::Kind::Cylinder:
         return {};
     case Shape::Kind::Halfspace:
         return {Cone{s.normal}};
@@ -151,9 +152,16 @@ bool Shape::isBounded(int dims) const {
 }
 
 bool Shape::isCurved() const {
-    if (kind == Kind::Ball) return true;
+    if ((kind == Kind::Ball || kind == Kind::Cylinder) && sides == 0) return true;
     for (const auto& c : children)
         if (c.isCurved()) return true;
+    return false;
+}
+
+bool Shape::hasRoundSolid() const {
+    if (kind == Kind::Ball || kind == Kind::Cylinder) return true;
+    for (const auto& c : children)
+        if (c.hasRoundSolid()) return true;
     return false;
 }
 
@@ -171,6 +179,11 @@ Eigen::AlignedBox3d Shape::bounds(int dims) const {
     case Kind::Ball: {
         Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
         if (dims == 2) r.z() = 0;
+        box = Eigen::AlignedBox3d(center - r, center + r);
+        break;
+    }
+    case Kind::Cylinder: {
+        const Eigen::Vector3d r(radius, radius, length / 2);
         box = Eigen::AlignedBox3d(center - r, center + r);
         break;
     }
@@ -216,6 +229,8 @@ const char* Shape::kindName(Kind kind) {
         return "halfspace";
     case Kind::Ball:
         return "ball";
+    case Kind::Cylinder:
+        return "cylinder";
     case Kind::Union:
         return "union";
     case Kind::Intersection:

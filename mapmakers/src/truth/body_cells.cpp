@@ -89,6 +89,11 @@ class Builder {
             r.cell.radius = s.radius;
             return {r};
         }
+        case K::Cylinder:
+            // The checker's exact separating-axis test and its penetration depths are written
+            // for polytopes and balls; a cylinder would need its own (not yet done).
+            throw CellError("a cylinder (URDF collision geometry) is not supported by the "
+                            "ground-truth checker");
         case K::Union: {
             std::vector<Raw> out;
             for (const auto& c : s.children) {

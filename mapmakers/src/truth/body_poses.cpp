@@ -1,5 +1,6 @@
 #include "body_poses.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace orienteer::mapmakers::truth {
@@ -13,6 +14,14 @@ Eigen::Vector3d unit(Axis axis) {
 // Right-handed rotation by `angle` about `axis` (counter-clockwise seen from +axis).
 Eigen::Matrix3d rotation(Axis axis, double angle) {
     return Eigen::AngleAxisd(angle, unit(axis)).toRotationMatrix();
+}
+
+// Rodrigues' formula, written out: the right-handed rotation by `angle` about the unit vector
+// a is I + sin(angle) K + (1 − cos(angle)) K², K the cross-product matrix of a (K p = a × p).
+Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& a, double angle) {
+    Eigen::Matrix3d k;
+    k << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    return Eigen::Matrix3d::Identity() + std::sin(angle) * k + (1 - std::cos(angle)) * k * k;
 }
 
 Eigen::Isometry3d translation(const Eigen::Vector3d& v) {
@@ -41,7 +50,8 @@ std::vector<Eigen::Isometry3d> bodyPoses(const Scene& scene, const Configuration
     for (const auto& n : scene.nomads)
         count += n.dofs.size();
     for (const auto& m : scene.manipulators)
-        count += m.links.size();
+        for (const auto& l : m.links)
+            count += l.joint.type == JointType::Fixed ? 0 : 1;
     if (q.size() != count)
         throw std::invalid_argument("interference check: expected " + std::to_string(count) +
                                     " DOF values, got " + std::to_string(q.size()));
@@ -61,14 +71,18 @@ std::vector<Eigen::Isometry3d> bodyPoses(const Scene& scene, const Configuration
     for (const auto& arm : scene.manipulators) {
         Eigen::Isometry3d frame = translation(arm.base);
         for (std::size_t k = 0; k < arm.links.size(); ++k) {
+            const Link& link = arm.links[k];
             if (k > 0) frame = frame * translation(arm.links[k - 1].next);
-            const Joint& j = arm.links[k].joint;
-            const double v = q[i++];
+            Eigen::Isometry3d origin = translation(link.originTranslate);
+            for (const auto& step : link.originRotate)
+                origin.linear() = origin.linear() * rotation(step.axis, step.angle);
+            frame = frame * origin;
+            const Joint& j = link.joint;
             Eigen::Isometry3d joint = Eigen::Isometry3d::Identity();
             if (j.type == JointType::Revolute)
-                joint.linear() = rotation(j.axis, v);
-            else
-                joint.translation() = v * unit(j.axis);
+                joint.linear() = rotationAbout(j.axis, q[i++]);
+            else if (j.type == JointType::Prismatic)
+                joint.translation() = q[i++] * j.axis;
             frame = frame * joint;
             poses.push_back(frame);
         }

@@ -4,8 +4,9 @@
 // mapmakers' pose code:
 //   nomad  p_world = t + R p_body, t = Σ q_i e_axis(i) over translate DOFs,
 //          R = R_1(q_1) … R_k(q_k) over rotate DOFs in listed order;
-//   links  F_0 = Trans(base) J_0(q_0), F_i = F_(i-1) Trans(next_(i-1)) J_i(q_i),
-//          revolute J = R_axis(q), prismatic J = Trans(q e_axis).
+//   links  F_0 = Trans(base) O_0 J_0(q_0), F_i = F_(i-1) Trans(next_(i-1)) O_i J_i(q_i),
+//          O_i the link's fixed origin, revolute J = rotation by q about the unit axis a
+//          (Rodrigues' formula, written out here), prismatic J = Trans(q a), fixed J = I.
 // Pairs: every moving body with every obstacle; moving bodies of different nomads or
 // manipulators; links of one manipulator as its self_collision says.
 #include "orienteer/mapmakers/scene/configuration.hpp"

@@ -15,8 +15,10 @@ namespace orienteer::mapmakers {
 /// values in its dofs order.
 Eigen::Isometry3d nomadPose(const Nomad& nomad, const double* values);
 
-/// Link frames F_0 = Trans(base) J_0(q_0), F_i = F_(i-1) Trans(next_(i-1)) J_i(q_i), revolute
-/// J = R_axis(q), prismatic J = Trans(q e_axis). `values` has one value per link.
+/// Link frames F_0 = Trans(base) O_0 J_0(q_0), F_i = F_(i-1) Trans(next_(i-1)) O_i J_i(q_i),
+/// O_i the link's fixed origin, revolute J = rotation by q about the joint's unit axis a
+/// (right-handed), prismatic J = Trans(q a), fixed J = identity. `values` has one value per DOF
+/// (Manipulator::dofCount()).
 std::vector<Eigen::Isometry3d> linkPoses(const Manipulator& arm, const double* values);
 
 /// The pose of every moving body (order of Scene::movingBodies()) at q.

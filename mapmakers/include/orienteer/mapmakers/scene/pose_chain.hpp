@@ -4,7 +4,9 @@
 // of bodies docs/scene-format.md lists (thesis ch. 6–8):
 //
 //   nomad (docs/scene-format.md)          Trans(Σ q_i e_axis) · R_1(q_1) … R_k(q_k)
-//   link i (docs/scene-format.md)         Trans(base) J_0(q_0) Trans(next_0) J_1(q_1) … J_i(q_i)
+//   link i (docs/scene-format.md)         Trans(base) O_0 J_0(q_0) Trans(next_0) O_1 J_1(q_1) … J_i(q_i)
+//                                          O_k = Trans(t_k) R_1(a_1) … a fixed origin: constant
+//                                          angles, so a constant rotation is a constant matrix
 //   body a seen from body b  F_b⁻¹ F_a, with the common prefix of the two chains cancelled
 //
 // The last line is the thesis's "change of perspective" (§7.3, §8.3): one body is kept static
@@ -21,6 +23,7 @@
 #include <Eigen/Core>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,13 +47,20 @@ struct LinearExpr {
     kernel::Set toSet() const;
 };
 
-/// A rotation about a coordinate axis by an affine angle, or a translation by an affine vector.
+/// A rotation about a unit axis by an affine angle (a constant one for a fixed origin), or a
+/// translation by an affine vector. An axis that is not a coordinate axis (a joint about a
+/// vector) is turned by Rodrigues' formula I + sin φ K + (1 − cos φ) K², still linear in cos φ
+/// and sin φ.
 struct ChainElement {
     enum class Kind { Rotate, Translate } kind = Kind::Translate;
-    Axis axis = Axis::Z;                  ///< Rotate
-    LinearExpr angle;                     ///< Rotate
-    std::array<LinearExpr, 3> shift = {}; ///< Translate
-    bool operator==(const ChainElement& o) const = default;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ(); ///< Rotate: unit vector
+    LinearExpr angle;                                ///< Rotate
+    std::array<LinearExpr, 3> shift = {};            ///< Translate
+    /// Rotate: the coordinate axis when `axis` is exactly e_x, e_y or e_z.
+    std::optional<Axis> coordinateAxis() const;
+    bool operator==(const ChainElement& o) const {
+        return kind == o.kind && axis == o.axis && angle == o.angle && shift == o.shift;
+    }
 };
 
 /// p ↦ E_1 E_2 … E_n p. Ranges of the dimensions it uses travel with it (for bounds).
@@ -68,6 +78,7 @@ class PoseChain {
     static PoseChain relative(const PoseChain& b, const PoseChain& a);
 
     void rotate(Axis axis, const LinearExpr& angle);
+    void rotate(const Eigen::Vector3d& unitAxis, const LinearExpr& angle);
     void translate(const std::array<LinearExpr, 3>& shift);
     void translate(const Eigen::Vector3d& shift);
     PoseChain inverse() const;

@@ -21,11 +21,14 @@ struct Body {
 enum class DofType { Translate, Rotate };
 
 /// One degree of freedom of the C-space. For a manipulator link the DOF is the link's joint:
-/// revolute → Rotate, prismatic → Translate; its name is the link's name.
+/// revolute and continuous → Rotate, prismatic → Translate; its name is the link's name.
 struct Dof {
     std::string name;     ///< bare name ("x", "l1")
     std::string fullName; ///< "body.dof" ("slider.x", "arm.l1")
     DofType type = DofType::Translate;
+    /// A nomad DOF's axis. For a link: its joint's axis when that is a coordinate axis, else the
+    /// coordinate axis nearest it (a label for listings and map files only; the joint's own
+    /// Joint::axis vector poses the link).
     Axis axis = Axis::X;
     double lo = 0, hi = 0; ///< range, lo ≤ hi
     bool contains(double v) const { return v >= lo && v <= hi; }
@@ -38,19 +41,39 @@ struct Nomad {
     std::vector<double> initial; ///< one value per dof (missing in the file: 0 clamped)
 };
 
-enum class JointType { Revolute, Prismatic };
+/// Continuous is a revolute joint without limits (docs/scene-format.md "Manipulators"): it
+/// turns like a revolute one over [−π, π] and Joint::continuous says the range wraps. Fixed
+/// joins a link rigidly to the one before it (or to the base): it has no DOF. Only URDF
+/// manipulators have fixed links (their root link, which carries the robot's base geometry).
+enum class JointType { Revolute, Prismatic, Fixed };
 
 struct Joint {
     JointType type = JointType::Revolute;
-    Axis axis = Axis::Z;
+    /// Unit axis: revolute J(q) = rotation by q about it (right-handed), prismatic J(q) =
+    /// Trans(q axis). A file's "x" | "y" | "z" is the unit vector itself.
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    bool continuous = false; ///< "type": "continuous" (revolute, no limits, range [−π, π])
     double lo = 0, hi = 0;
+    /// The coordinate axis when `axis` is exactly e_x, e_y or e_z; nullopt otherwise.
+    std::optional<Axis> coordinateAxis() const;
+    /// "x", "y", "z", or the vector as "[ax, ay, az]".
+    std::string axisLabel() const;
 };
 
 struct Link {
     std::string name;
     Shape shape;                                    ///< in the link's frame F_i
     Eigen::Vector3d next = Eigen::Vector3d::Zero(); ///< offset of the next joint in F_i
+    /// The fixed transform O_i = Trans(originTranslate) R_1(a_1) … R_k(a_k) applied before the
+    /// joint, F_i = F_(i−1) Trans(next_(i−1)) O_i J_i(q_i), the rotations in listed order (as a
+    /// shape transform's). Identity unless the file gives "origin". Kept as axis rotations, not
+    /// a matrix, so pose chains can merge a constant turn about z with a z joint (§8.3).
+    Eigen::Vector3d originTranslate = Eigen::Vector3d::Zero();
+    std::vector<kernel::AxisRotation<double>> originRotate;
     Joint joint;
+    bool hasOrigin() const { return !originTranslate.isZero(0) || !originRotate.empty(); }
+    /// R_1(a_1) … R_k(a_k).
+    Eigen::Matrix3d originRotation() const;
 };
 
 enum class SelfCollision { All, NonAdjacent, None };
@@ -60,14 +83,21 @@ struct Manipulator {
     Eigen::Vector3d base = Eigen::Vector3d::Zero();
     std::vector<Link> links;
     SelfCollision selfCollision = SelfCollision::NonAdjacent;
-    std::vector<double> initial; ///< one value per link (optional "initial" object; 0 clamped)
+    std::vector<double> initial; ///< one value per DOF (optional "initial" object; 0 clamped)
+    /// URDF manipulators: sides of the polytopes that stand for their cylinders and spheres in
+    /// the analytic mapmaker ("polygonise"); 0 for manipulators given link by link.
+    int polygonise = 0;
+    std::string urdf; ///< the URDF file it was read from ("" when given link by link)
+
+    /// Links that move (every joint but a fixed one): one DOF each, in link order.
+    std::size_t dofCount() const;
 };
 
 /// Where a DOF of the C-space comes from.
 struct DofRef {
     enum class Owner { Nomad, Manipulator } owner = Owner::Nomad;
     std::size_t body = 0;  ///< index into Scene::nomads or Scene::manipulators
-    std::size_t index = 0; ///< index into the nomad's dofs or the manipulator's links
+    std::size_t index = 0; ///< index into the nomad's dofs or the manipulator's DOFs (its moving links)
 };
 
 /// A moving body: a nomad, or one link of a manipulator.

@@ -28,6 +28,7 @@ struct Shape {
         Polygon,
         Halfspace,
         Ball,
+        Cylinder,
         Union,
         Intersection,
         Difference,
@@ -44,9 +45,15 @@ struct Shape {
     /// offset scaled with it).
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
     double offset = 0;
-    /// Ball: centre and radius > 0.
+    /// Ball: centre and radius > 0. Cylinder (3-D only, from URDF collision geometry): the
+    /// solid x² + y² ≤ radius², |z| ≤ length / 2 about its frame's origin (URDF's convention).
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     double radius = 0;
+    double length = 0; ///< Cylinder
+    /// Ball and cylinder: the number of sides of the circumscribed polytope that stands for the
+    /// solid in the analytic mapmaker (a URDF manipulator's "polygonise"); 0 = none, the
+    /// analytic mapmaker refuses the solid (every ball of a JSON scene).
+    int sides = 0;
     /// Union / Intersection: ≥ 1 children; Difference: exactly 2 (a minus b); Transform: 1.
     std::vector<Shape> children;
     /// Transform: p ↦ translate + R p, R the product of `rotate` in listed order (angles in
@@ -60,8 +67,13 @@ struct Shape {
     /// True when the shape's solid is bounded (halfspaces only occur bounded by intersections).
     /// `dims` is 2 or 3; in 2-D only x and y count.
     bool isBounded(int dims) const;
-    /// True when any ball occurs in the tree (the precise mapmaker maps polytopes only).
+    /// True when a curved solid the precise mapmaker cannot take occurs in the tree: a ball or
+    /// cylinder without `sides` (the precise mapmaker maps polytopes only; polygonised solids
+    /// reach it as their circumscribed polytopes, convex_pieces.hpp).
     bool isCurved() const;
+    /// True when any ball or cylinder occurs, polygonised or not (a precise map of it is then
+    /// conservative rather than exact).
+    bool hasRoundSolid() const;
     /// Axis-aligned bounding box in the shape's frame; only meaningful when isBounded().
     Eigen::AlignedBox3d bounds(int dims) const;
 
