@@ -190,6 +190,9 @@ const Expectation kExpected[] = {
     {"plunger_shaft_3d_plunger_translations", 3, 0, 0.24, 0.12},
     {"prismatic_arm_all_DOFs", 4, 0, 0.233, 0.116},
     {"rectangles_all_DOFs", 4, 0, 0.858, 0.429},
+    {"six_axis_arm_arm_shoulder_pan_shoulder_lift", 4, 0.25, 0, 0},
+    {"six_axis_arm_arm_elbow_wrist_1", 4, 0.25, 0, 0},
+    {"six_axis_arm_arm_wrist_2_wrist_3", 4, 0.25, 0, 0},
     {"six_link_arm_arm_l0_l1", 6, 0.25, 0.779, 0.389},
     {"six_link_arm_arm_l2_l3", 6, 0, 0.815, 0.407},
     {"six_link_arm_arm_l4_l5", 6, 0, 0.878, 0.439},
@@ -293,21 +296,23 @@ std::vector<Case> cases() {
             // configuration (collision-free; over a full joint range, a searched pose near a
             // collision leaves every cell contact at this depth) unless the case maps a window
             // (kExpected), where they are searched.
-            for (std::size_t j = 0; j < m.links.size(); j += 2) {
+            // The arm's DOFs (its links but fixed ones, a URDF's root).
+            const std::size_t n = m.dofCount();
+            for (std::size_t j = 0; j < n; j += 2) {
                 std::vector<std::size_t> w{first + j}, rest;
-                if (j + 1 < m.links.size()) w.push_back(first + j + 1);
-                for (std::size_t k = 0; k < m.links.size(); ++k)
+                if (j + 1 < n) w.push_back(first + j + 1);
+                for (std::size_t k = 0; k < n; ++k)
                     if (k != j && k != j + 1) rest.push_back(first + k);
                 out.push_back({f.filename().string(),
-                               m.name + " " + m.links[j].name +
-                                   (w.size() > 1 ? "+" + m.links[j + 1].name : ""),
+                               m.name + " " + s.dofs[first + j].name +
+                                   (w.size() > 1 ? "+" + s.dofs[first + j + 1].name : ""),
                                w,
                                {},
                                depthFor(s.dims, w.size(), true),
                                0,
                                rest});
             }
-            first += m.links.size();
+            first += n;
         }
     }
     std::erase_if(out, [](const Case& c) {
