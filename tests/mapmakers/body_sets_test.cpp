@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
@@ -85,8 +86,11 @@ TEST(BodySets, KernelSetsMatchConvexPiecesOnEveryScene) {
         for (const auto& ref : s.movingBodies()) {
             const auto pieces = movingPieces(s, ref);
             Eigen::AlignedBox3d box = s.movingShape(ref).bounds(s.dims);
-            box.min().array() -= 0.5;
-            box.max().array() += 0.5;
+            // A margin in proportion to the body (a URDF's links are centimetres, the thesis's
+            // bodies metres), so that samples fall inside it as well as outside.
+            const double pad = std::min(0.5, 0.5 * box.sizes().head(s.dims).maxCoeff());
+            box.min().array() -= pad;
+            box.max().array() += pad;
             compare(movingSet(s, ref, f), pieces, box, s.dims, f,
                     e.path().filename().string() + " " + s.movingName(ref));
         }

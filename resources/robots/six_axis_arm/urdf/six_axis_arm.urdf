@@ -1,8 +1,9 @@
 <?xml version="1.0"?>
 <!-- A six-axis arm of Orienteer's own, in the layout of the common industrial arms (shoulder pan
-     and lift, elbow, three wrist joints), with box and sphere collision geometry so every tool
-     can judge it (docs/scene-format.md "URDF manipulators"). Lengths in metres. The root link
-     base_link is the fixed pedestal; the tool is fixed to the last wrist link and joins it. -->
+     and lift, elbow, three wrist joints), with box collision geometry (docs/scene-format.md "URDF manipulators"). Lengths in metres. The root link
+     base_link is the fixed pedestal; the tool is fixed to the last wrist link and joins it.
+     Boxes only, so that the ground-truth checker (which has no cylinders yet) and the analytic
+     mapmaker (which would polygonise spheres and cylinders) see the same solids. -->
 <robot name="six_axis_arm">
   <link name="base_link">
     <collision>
@@ -19,7 +20,7 @@
   <link name="upper_arm_link">
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><sphere radius="0.09"/></geometry>
+      <geometry><box size="0.18 0.18 0.18"/></geometry>
     </collision>
     <collision>
       <origin xyz="0 0 0.3" rpy="0 0 0"/>
