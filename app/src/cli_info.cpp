@@ -103,7 +103,8 @@ int runInfo(const Args& args, std::ostream& out, std::ostream&) {
         bool round = false;
         for (const auto& l : m.links) {
             round = round || l.shape.hasRoundSolid();
-            out << "    " << m.name << "." << l.name << ": " << pieces(l.shape, scene.dims, nullptr);
+            out << "    " << m.name << "." << l.name << ": "
+                << pieces(l.shape, scene.dims, nullptr);
             if (l.joint.type == JointType::Fixed) {
                 out << ", fixed to the base (no DOF)";
             } else {

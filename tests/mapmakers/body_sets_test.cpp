@@ -88,7 +88,10 @@ TEST(BodySets, KernelSetsMatchConvexPiecesOnEveryScene) {
             Eigen::AlignedBox3d box = s.movingShape(ref).bounds(s.dims);
             // A margin in proportion to the body (a URDF's links are centimetres, the thesis's
             // bodies metres), so that samples fall inside it as well as outside.
-            const double pad = std::min(0.5, 0.5 * box.sizes().head(s.dims).maxCoeff());
+            double size = 0;
+            for (int k = 0; k < s.dims; ++k)
+                size = std::max(size, box.max()[k] - box.min()[k]);
+            const double pad = std::min(0.5, 0.5 * size);
             box.min().array() -= pad;
             box.max().array() += pad;
             compare(movingSet(s, ref, f), pieces, box, s.dims, f,

@@ -92,7 +92,8 @@ std::vector<Eigen::Matrix4d> spatialFrames(const std::vector<double>& q) {
     return {f0, f1, f2};
 }
 
-std::map<orienteer::kernel::Dimension, double> values(const Scene& s, const std::vector<double>& q) {
+std::map<orienteer::kernel::Dimension, double> values(const Scene& s,
+                                                      const std::vector<double>& q) {
     std::map<orienteer::kernel::Dimension, double> v;
     for (std::size_t i = 0; i < s.dofs.size(); ++i)
         v[orienteer::kernel::Dimension::named(s.dofs[i].fullName)] = q[i];
@@ -154,8 +155,9 @@ TEST(ManipulatorFrames, LoaderReadsOriginsAxesAndContinuousJoints) {
     ASSERT_EQ(arm.links[1].originRotate.size(), 1u);
     EXPECT_DOUBLE_EQ(arm.links[1].originRotate[0].angle, -0.7);
     const Scene s = parseScene(kSpatial, "spatial");
-    EXPECT_LT((s.manipulators[0].links[1].joint.axis - Eigen::Vector3d(0, 1, 1).normalized()).norm(),
-              1e-15);
+    EXPECT_LT(
+        (s.manipulators[0].links[1].joint.axis - Eigen::Vector3d(0, 1, 1).normalized()).norm(),
+        1e-15);
     EXPECT_FALSE(s.manipulators[0].links[1].joint.coordinateAxis());
     EXPECT_EQ(s.manipulators[0].links[0].joint.coordinateAxis(), Axis::Z);
 }
@@ -180,10 +182,11 @@ TEST(ManipulatorFrames, BadOriginsAndAxesAreRefusedWithTheirPath) {
         "manipulators[0].links[1].joint.axis: expected a non-zero axis vector");
     has(error("[0,1,1]", "[0,1]", kSpatial),
         "manipulators[0].links[1].joint.axis: expected a list of 3 coordinates, got 2");
-    has(error(R"("type":"continuous","axis":"z"})", R"("type":"continuous","axis":"z","range":[0,1]})",
-              kSpatial),
+    has(error(R"("type":"continuous","axis":"z"})",
+              R"("type":"continuous","axis":"z","range":[0,1]})", kSpatial),
         "manipulators[0].links[0].joint.range: a continuous joint has no limits");
-    has(error(R"("type":"continuous","axis":"z"})", R"("type":"continuous","axis":[0,1]})", kPlanar),
+    has(error(R"("type":"continuous","axis":"z"})", R"("type":"continuous","axis":[0,1]})",
+              kPlanar),
         "manipulators[0].links[0].joint.axis: a 2-D workspace rotates about z only");
     has(error(R"("rotate":[{"axis":"z","angle":-0.7}])", R"("rotate":[{"axis":"x","angle":-0.7}])",
               kPlanar),
@@ -191,15 +194,14 @@ TEST(ManipulatorFrames, BadOriginsAndAxesAreRefusedWithTheirPath) {
     has(error(R"("origin":{"translate":[0.3,0.2]})", R"("origin":{"translate":[0.3,0.2],"turn":1})",
               kPlanar),
         "manipulators[0].links[2].origin.turn: unknown key 'turn'");
-    has(error(R"("type":"revolute","axis":"z","range":[-2.5,2.5])", R"("type":"revolute","axis":"z")",
-              kPlanar),
+    has(error(R"("type":"revolute","axis":"z","range":[-2.5,2.5])",
+              R"("type":"revolute","axis":"z")", kPlanar),
         "manipulators[0].links[1].joint: missing required key 'range'");
 }
 
 namespace {
 
-void expectAgreement(const Scene& scene, const CSpaceMap& map, std::size_t samples,
-                     bool precise) {
+void expectAgreement(const Scene& scene, const CSpaceMap& map, std::size_t samples, bool precise) {
     ValidationOptions o;
     o.samples = orienteer::test::sampleBudget(samples);
     o.seed = 23;
@@ -207,11 +209,11 @@ void expectAgreement(const Scene& scene, const CSpaceMap& map, std::size_t sampl
     // Both answers occur, so the comparison can fail either way; and the map decides.
     EXPECT_GT(r.prohibited, r.samples / 50);
     EXPECT_LT(r.prohibited, r.samples - r.samples / 50);
-    const std::string first = r.kept.empty() ? std::string("-")
-                                             : formatConfiguration(scene, r.kept.front().q) +
-                                                   ": map " + std::string(toString(r.kept.front().map)) +
-                                                   ", truth " +
-                                                   std::string(toString(r.kept.front().truth));
+    const std::string first = r.kept.empty()
+                                  ? std::string("-")
+                                  : formatConfiguration(scene, r.kept.front().q) + ": map " +
+                                        std::string(toString(r.kept.front().map)) + ", truth " +
+                                        std::string(toString(r.kept.front().truth));
     EXPECT_EQ(r.wrong(), 0u) << "first " << first;
     if (precise) {
         EXPECT_LE(r.largestGap, o.band) << "first " << first;

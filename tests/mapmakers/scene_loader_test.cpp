@@ -244,7 +244,8 @@ TEST(SceneLoader, ManipulatorErrors) {
     EXPECT_ERROR(arm(""), "manipulators[0].links: expected a non-empty list of links");
     EXPECT_ERROR(
         arm(R"({"name":"l",)" + shape + R"(,"joint":{"type":"ball","axis":"z","range":[0,1]}})"),
-        "manipulators[0].links[0].joint.type: expected \"revolute\", \"continuous\" or \"prismatic\"");
+        "manipulators[0].links[0].joint.type: expected \"revolute\", \"continuous\" or "
+        "\"prismatic\"");
     EXPECT_ERROR(arm(R"({"name":"l",)" + shape +
                      R"(,"joint":{"type":"revolute","axis":"y","range":[0,1]}})"),
                  "manipulators[0].links[0].joint.axis: a 2-D workspace rotates about z only");

@@ -44,9 +44,11 @@ class UrdfFiles {
     }
     // A scene whose arm reads `urdf` (a path relative to the scene's folder).
     Scene scene(const std::string& urdf, const std::string& extra = "") const {
-        const std::string scene = write("scene.json", R"({"workspace":{"dims":3,"box":[[-4,4],[-4,4],[-4,4]]},
+        const std::string scene =
+            write("scene.json", R"({"workspace":{"dims":3,"box":[[-4,4],[-4,4],[-4,4]]},
           "obstacles":[{"name":"block","shape":{"box":[[1,2],[-0.5,0.5],[0,3]]}}],
-          "manipulators":[{"name":"bot","urdf":")" + urdf + "\"" + extra + "}]}");
+          "manipulators":[{"name":"bot","urdf":")" +
+                                    urdf + "\"" + extra + "}]}");
         return loadScene(scene);
     }
     std::string error(const std::string& urdf, const std::string& extra = "") const {
@@ -205,9 +207,11 @@ TEST(UrdfManipulator, PackageUrisResolveAgainstThePackagePathOrSayWhereTheyLooke
     const UrdfFiles f("package");
     const std::string mesh = robot(
         "<link name=\"b\"/><link name=\"m\"><collision><geometry><mesh "
-        "filename=\"package://parts/meshes/arm.stl\" scale=\"1 1 1\"/></geometry></collision></link>" +
-        joint("j", "revolute", "b", "m", "0 0 0", "0 0 0",
-              "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"));
+        "filename=\"package://parts/meshes/arm.stl\" scale=\"1 1 "
+        "1\"/></geometry></collision></link>" +
+        joint(
+            "j", "revolute", "b", "m", "0 0 0", "0 0 0",
+            "<axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>"));
     f.write("r.urdf", mesh);
     // Not found: every place tried is listed.
     std::string e = f.error("r.urdf", R"(, "package_path": ["pkgs", "more"])");
@@ -239,20 +243,21 @@ TEST(UrdfManipulator, BadUrdfsAreRefusedWithAClearError) {
                                    joint("free", "floating", "a", "b", "0 0 0", "0 0 0", "")));
     expectHas(f.error("floating.urdf"), "joint 'free' is floating: only revolute, continuous, "
                                         "prismatic and fixed joints can be read");
-    f.write("planar.urdf", robot(boxLink("a") + boxLink("b") +
-                                 joint("slide", "planar", "a", "b", "0 0 0", "0 0 0",
-                                       "<axis xyz=\"0 0 1\"/>")));
+    f.write("planar.urdf",
+            robot(boxLink("a") + boxLink("b") +
+                  joint("slide", "planar", "a", "b", "0 0 0", "0 0 0", "<axis xyz=\"0 0 1\"/>")));
     expectHas(f.error("planar.urdf"), "joint 'slide' is planar");
     f.write("tree.urdf", robot(boxLink("a") + boxLink("b") + boxLink("c") +
                                joint("ab", "revolute", "a", "b", "0 0 0", "0 0 0", limit) +
                                joint("ac", "revolute", "a", "c", "0 0 0", "0 0 0", limit)));
-    expectHas(f.error("tree.urdf"),
-              "link 'a' has two children (joints 'ab' and 'ac'): only a chain of links can be read");
+    expectHas(
+        f.error("tree.urdf"),
+        "link 'a' has two children (joints 'ab' and 'ac'): only a chain of links can be read");
     f.write("mesh.urdf", robot("<link name=\"a\"/><link name=\"b\"><collision><geometry><mesh "
                                "filename=\"meshes/gone.stl\"/></geometry></collision></link>" +
                                joint("j", "revolute", "a", "b", "0 0 0", "0 0 0", limit)));
-    expectHas(f.error("mesh.urdf"), "'meshes/gone.stl' not found (tried " +
-                                        (f.dir() / "meshes/gone.stl").string() + ")");
+    expectHas(f.error("mesh.urdf"),
+              "'meshes/gone.stl' not found (tried " + (f.dir() / "meshes/gone.stl").string() + ")");
     f.write("still.urdf", robot(boxLink("a") + boxLink("b") +
                                 joint("weld", "fixed", "a", "b", "0 0 0", "0 0 0", "")));
     expectHas(f.error("still.urdf"), "nothing moves");
@@ -269,13 +274,13 @@ TEST(UrdfManipulator, BadUrdfsAreRefusedWithAClearError) {
 TEST(UrdfManipulator, AnalyticMapOfAUrdfBoxArmAgreesWithGroundTruth) {
     const UrdfFiles f("boxarm");
     const std::string limit = "<limit lower=\"-2.5\" upper=\"2.5\" effort=\"1\" velocity=\"1\"/>";
-    f.write("arm.urdf",
-            robot(boxLink("base", "0.6 0.6 0.4", "0 0 0.2") +
-                  boxLink("upper", "0.3 0.3 2", "0 0 1") + boxLink("fore", "0.25 0.25 1.6", "0 0 0.8") +
-                  joint("pan", "revolute", "base", "upper", "0 0 0.4", "0 0 0",
-                        "<axis xyz=\"0 0 1\"/>" + limit) +
-                  joint("lift", "revolute", "upper", "fore", "0 0 2", "0.3 0 0.2",
-                        "<axis xyz=\"0 1 0\"/>" + limit)));
+    f.write("arm.urdf", robot(boxLink("base", "0.6 0.6 0.4", "0 0 0.2") +
+                              boxLink("upper", "0.3 0.3 2", "0 0 1") +
+                              boxLink("fore", "0.25 0.25 1.6", "0 0 0.8") +
+                              joint("pan", "revolute", "base", "upper", "0 0 0.4", "0 0 0",
+                                    "<axis xyz=\"0 0 1\"/>" + limit) +
+                              joint("lift", "revolute", "upper", "fore", "0 0 2", "0.3 0 0.2",
+                                    "<axis xyz=\"0 1 0\"/>" + limit)));
     const Scene s = f.scene("arm.urdf");
     const PreciseMap map = PreciseMap::build(s);
     ValidationOptions o;

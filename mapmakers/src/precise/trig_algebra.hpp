@@ -239,7 +239,8 @@ class Algebra {
             auto put = [&](int i, int j, Mono mono, double v) { m[i][j][mono] = v; };
             if (angle.isConstant()) {
                 // A fixed origin's turn: a constant matrix, no factor.
-                const Eigen::Matrix3d k = Eigen::AngleAxisd(angle.constant, axis).toRotationMatrix();
+                const Eigen::Matrix3d k =
+                    Eigen::AngleAxisd(angle.constant, axis).toRotationMatrix();
                 for (int i = 0; i < 3; ++i)
                     for (int j = 0; j < 3; ++j)
                         if (k(i, j) != 0) put(i, j, 0, k(i, j));

@@ -153,7 +153,8 @@ class Builder {
             return {r};
         }
         case Shape::Kind::Ball: {
-            if (s.sides > 0) return {fromPoints(shifted(circumscribedSphere(s.radius, s.sides), s), t)};
+            if (s.sides > 0)
+                return {fromPoints(shifted(circumscribedSphere(s.radius, s.sides), s), t)};
             Raw r;
             r.isBall = true;
             r.center = t * s.center;

@@ -371,11 +371,13 @@ class Loader {
                 keys(o, po, {"translate", "rotate"}, {});
                 if (o.contains("translate"))
                     link.originTranslate = vec(o["translate"], join(po, "translate"), dims);
-                if (o.contains("rotate")) link.originRotate = rotations(o["rotate"], join(po, "rotate"), dims);
+                if (o.contains("rotate"))
+                    link.originRotate = rotations(o["rotate"], join(po, "rotate"), dims);
             }
             const std::string pj = join(pk, "joint");
             const json& jt = l["joint"];
-            const bool continuous = jt.is_object() && jt.contains("type") && jt["type"] == "continuous";
+            const bool continuous =
+                jt.is_object() && jt.contains("type") && jt["type"] == "continuous";
             keys(jt, pj, {"type", "axis", "range"},
                  continuous ? std::initializer_list<const char*>{"type", "axis"}
                             : std::initializer_list<const char*>{"type", "axis", "range"});
@@ -386,8 +388,9 @@ class Loader {
                 link.joint.type = JointType::Prismatic;
                 link.joint.axis = jointAxis(jt["axis"], join(pj, "axis"), dims, false);
             } else {
-                fail(join(pj, "type"), "expected \"revolute\", \"continuous\" or \"prismatic\", got " +
-                                           describe(jt["type"]));
+                fail(join(pj, "type"),
+                     "expected \"revolute\", \"continuous\" or \"prismatic\", got " +
+                         describe(jt["type"]));
             }
             if (continuous) {
                 // No limits: one full turn, [−π, π] (docs/scene-format.md).

@@ -232,19 +232,21 @@ std::string resolveUrdfReference(const std::string& reference, const UrdfOptions
         }
         fail(o, "'" + reference + "' not found" +
                     (tried.empty() ? std::string(": no package_path given to resolve it against")
-                                   : " (tried " + [&] {
-                                         std::string list;
-                                         for (const auto& t : tried)
-                                             list += (list.empty() ? "" : ", ") + t;
-                                         return list;
-                                     }() + ")"));
+                                   : " (tried " +
+                                         [&] {
+                                             std::string list;
+                                             for (const auto& t : tried)
+                                                 list += (list.empty() ? "" : ", ") + t;
+                                             return list;
+                                         }() +
+                                         ")"));
     }
-    std::string path = reference.rfind(fileScheme, 0) == 0
-                           ? reference.substr(fileScheme.size())
-                           : reference;
+    std::string path =
+        reference.rfind(fileScheme, 0) == 0 ? reference.substr(fileScheme.size()) : reference;
     fs::path p(path);
     if (p.is_relative()) p = fs::path(o.file).parent_path() / p;
-    if (!fs::is_regular_file(p)) fail(o, "'" + reference + "' not found (tried " + p.string() + ")");
+    if (!fs::is_regular_file(p))
+        fail(o, "'" + reference + "' not found (tried " + p.string() + ")");
     return p.lexically_normal().string();
 }
 
@@ -270,8 +272,9 @@ std::vector<Link> readUrdfLinks(const UrdfOptions& o) {
     for (;;) {
         for (std::size_t i = 0; i < link->collision_array.size(); ++i) {
             const urdf::Collision& c = *link->collision_array[i];
-            if (!c.geometry) fail(o, "link '" + link->name + "' collision " + std::to_string(i) +
-                                         " has no geometry");
+            if (!c.geometry)
+                fail(o, "link '" + link->name + "' collision " + std::to_string(i) +
+                            " has no geometry");
             geometry.push_back(placed(fixedSince.then(placementOf(c.origin)),
                                       geometryShape(*c.geometry, link->name, i, o)));
         }
@@ -288,8 +291,9 @@ std::vector<Link> readUrdfLinks(const UrdfOptions& o) {
             j.type != urdf::Joint::PRISMATIC && j.type != urdf::Joint::FIXED)
             fail(o, jw + " is " + typeName(j.type) +
                         ": only revolute, continuous, prismatic and fixed joints can be read");
-        if (j.mimic) fail(o, jw + " mimics joint '" + j.mimic->joint_name +
-                                 "': a mimic joint is not an independent DOF and is not supported");
+        if (j.mimic)
+            fail(o, jw + " mimics joint '" + j.mimic->joint_name +
+                        "': a mimic joint is not an independent DOF and is not supported");
         link = model->getLink(j.child_link_name);
         if (!link) fail(o, jw + ": its child link '" + j.child_link_name + "' does not exist");
         if (j.type == urdf::Joint::FIXED) {

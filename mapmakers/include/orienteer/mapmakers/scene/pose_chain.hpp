@@ -4,7 +4,8 @@
 // of bodies docs/scene-format.md lists (thesis ch. 6–8):
 //
 //   nomad (docs/scene-format.md)          Trans(Σ q_i e_axis) · R_1(q_1) … R_k(q_k)
-//   link i (docs/scene-format.md)         Trans(base) O_0 J_0(q_0) Trans(next_0) O_1 J_1(q_1) … J_i(q_i)
+//   link i (docs/scene-format.md)         Trans(base) O_0 J_0(q_0) Trans(next_0) O_1 J_1(q_1) …
+//   J_i(q_i)
 //                                          O_k = Trans(t_k) R_1(a_1) … a fixed origin: constant
 //                                          angles, so a constant rotation is a constant matrix
 //   body a seen from body b  F_b⁻¹ F_a, with the common prefix of the two chains cancelled

@@ -96,8 +96,9 @@ struct Manipulator {
 /// Where a DOF of the C-space comes from.
 struct DofRef {
     enum class Owner { Nomad, Manipulator } owner = Owner::Nomad;
-    std::size_t body = 0;  ///< index into Scene::nomads or Scene::manipulators
-    std::size_t index = 0; ///< index into the nomad's dofs or the manipulator's DOFs (its moving links)
+    std::size_t body = 0; ///< index into Scene::nomads or Scene::manipulators
+    std::size_t index =
+        0; ///< index into the nomad's dofs or the manipulator's DOFs (its moving links)
 };
 
 /// A moving body: a nomad, or one link of a manipulator.
