@@ -158,7 +158,10 @@ Shape geometryShape(const urdf::Geometry& g, const std::string& link, std::size_
     }
     case urdf::Geometry::MESH: {
         const auto& m = static_cast<const urdf::Mesh&>(g);
-        const std::string file = resolveUrdfReference(m.filename, o);
+        // Absolute, so that the mesh node means the same file wherever the scene loader
+        // resolves a relative "file" from.
+        const std::string file =
+            std::filesystem::absolute(resolveUrdfReference(m.filename, o)).string();
         if (!kMeshShapes || !o.parseShape)
             fail(o, what + ": mesh collision geometry needs mesh support (" + m.filename + ")");
         std::ostringstream json;
