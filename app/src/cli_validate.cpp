@@ -42,6 +42,9 @@ prohibited. Every sample is counted in one of these lines:
                      undecided, and their share of the samples says how much that is
   contact answers    every sample the map answers contact, right or not (for an approximate
                      map: the share it leaves undecided)
+  containment test   (3-D scenes) overlaps the ground truth found because one solid holds the
+                     other while a mesh's surface and the other body's do not cross: FCL's
+                     surface test alone misses these, a winding-number test finds them
 
 The first 20 wrong answers are listed before the counts.
 "result: INVALID" when any answer is wrong. Exit status 1 when a conservative map (every method
@@ -106,6 +109,10 @@ int runValidate(const Args& args, std::ostream& out, std::ostream& err) {
         << (precise ? "; wrong answers of a precise map" : "; undecided cells") << ")\n";
     out << "contact answers: " << r.contactAnswers << " (" << percent(r.contactAnswers, n)
         << " % of samples)\n";
+    if (scene.dims == 3)
+        out << "containment test: " << checker->containmentsFound()
+            << " overlaps of a solid held inside a mesh, surfaces apart (FCL's surface test "
+               "alone misses these)\n";
     if (const std::size_t d = checker->solverDisagreements())
         out << "GJK solver disagreements: " << d
             << " cell pairs, decided by the separating-axis test\n";
