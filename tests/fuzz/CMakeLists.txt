@@ -10,7 +10,7 @@ set(src ${CMAKE_SOURCE_DIR}/mapmakers/src/scene)
 add_executable(scene_loader_fuzz scene_loader_fuzz.cpp
   ${src}/scene_loader.cpp ${src}/shape.cpp ${src}/scene.cpp ${src}/configuration.cpp
   ${src}/geometry_2d.cpp ${src}/convex_pieces.cpp ${src}/pose.cpp
-  ${src}/mesh.cpp ${src}/mesh_reader.cpp ${src}/mesh_repair.cpp ${src}/mesh_caps.cpp ${src}/mesh_solid_3d.cpp
+  ${src}/mesh.cpp ${src}/mesh_reader.cpp ${src}/mesh_repair.cpp ${src}/mesh_solid_3d.cpp
   ${src}/mesh_footprint_2d.cpp)
 target_include_directories(scene_loader_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/mapmakers/include
   ${CMAKE_SOURCE_DIR}/kernel/include)
@@ -23,7 +23,7 @@ target_link_libraries(scene_loader_fuzz PRIVATE Eigen3::Eigen nlohmann_json::nlo
 
 # Mesh files: the reader, the repair and the exact decompositions.
 add_executable(mesh_fuzz mesh_fuzz.cpp ${src}/mesh.cpp ${src}/mesh_reader.cpp
-  ${src}/mesh_repair.cpp ${src}/mesh_caps.cpp ${src}/mesh_solid_3d.cpp ${src}/mesh_footprint_2d.cpp)
+  ${src}/mesh_repair.cpp ${src}/mesh_solid_3d.cpp ${src}/mesh_footprint_2d.cpp)
 target_include_directories(mesh_fuzz PRIVATE ${CMAKE_SOURCE_DIR}/mapmakers/include)
 target_compile_options(mesh_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g)
 target_link_options(mesh_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

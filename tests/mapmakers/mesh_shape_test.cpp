@@ -230,66 +230,18 @@ TEST(MeshShape, AnInvertedSolidIsTurnedOutward) {
 
 TEST(MeshShape, AnOpenMeshIsRefusedUnlessAHullIsAllowed) {
     Solid l = lPrism();
-    // The hole of a top face and the side face next to it: its rim 5 6 10 11 is not planar.
-    const Tri top{6, 10, 11}, side{5, 6, 11};
-    std::erase(l.f, top);
-    std::erase(l.f, side);
-    ASSERT_EQ(l.f.size(), 18u);
+    l.f.pop_back();
     const std::string file = write("l_open.stl", stl(l));
     const std::string e = loadError(file);
     EXPECT_NE(e.find("obstacles[0].shape.mesh: " + file), std::string::npos) << e;
     EXPECT_NE(e.find("component 1 of 1"), std::string::npos) << e;
-    EXPECT_NE(e.find("4 boundary edges"), std::string::npos) << e;
+    EXPECT_NE(e.find("3 boundary edges"), std::string::npos) << e;
     const Scene autoScene = meshScene(file, R"(, "decompose": "auto")");
     EXPECT_TRUE(autoScene.hasConservativeGeometry());
     const PreciseMap map = PreciseMap::build(autoScene);
     // The hull fills the L's notch: conservative there, never safe inside the L.
     EXPECT_EQ(map.classify(std::array<double, 3>{1.5, 1.5, 0.5}), Classification::Prohibited);
     EXPECT_EQ(map.classify(std::array<double, 3>{0.5, 0.5, 0.5}), Classification::Prohibited);
-}
-
-TEST(MeshShape, PlanarHolesAreCappedAndTheSolidStaysExact) {
-    // The L without its whole top (an open tray) and without one bottom triangle: two holes
-    // with flat rims, the six-cornered L and a triangle.
-    Solid l = lPrism();
-    std::erase_if(l.f, [](const Tri& t) { return t[0] >= 6 && t[1] >= 6 && t[2] >= 6; });
-    std::erase(l.f, Tri{0, 2, 1});
-    ASSERT_EQ(l.f.size(), 15u);
-    const Scene scene = meshScene(write("l_tray.obj", obj(l)));
-    std::string notes;
-    for (const auto& n : scene.notes)
-        notes += n + "\n";
-    EXPECT_NE(notes.find("repair: planar holes capped: 2 (9 boundary edges before)"),
-              std::string::npos)
-        << notes;
-    EXPECT_NE(notes.find("0 replaced by their convex hull"), std::string::npos) << notes;
-    EXPECT_FALSE(scene.hasConservativeGeometry());
-    // The caps close the L exactly: its notch stays free, the truth agrees on both sides.
-    const PreciseMap map = PreciseMap::build(scene);
-    const InterferenceChecker truth(scene);
-    for (const auto& [q, want] :
-         {std::pair{std::array<double, 3>{1.5, 1.5, 0.5}, Classification::Safe},
-          std::pair{std::array<double, 3>{0.5, 0.5, 0.5}, Classification::Prohibited},
-          std::pair{std::array<double, 3>{0.5, 0.5, 1.6}, Classification::Safe}}) {
-        EXPECT_EQ(map.classify(q), want) << q[0] << "," << q[1] << "," << q[2];
-        EXPECT_EQ(truth.classify(Configuration{{q[0], q[1], q[2]}}), want)
-            << q[0] << "," << q[1] << "," << q[2];
-    }
-}
-
-TEST(MeshShape, AFlatSheetIsNotTurnedIntoASolid) {
-    // One open square: its rim is planar, but the cap would lie on the sheet itself, a closed
-    // surface of no volume. It stays what it was: flat, no interior, left out in "auto".
-    const std::string file = write("sheet.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
-                                                "v 2 2 2\nv 3 2 2\nv 2 3 2\nv 2 2 3\n"
-                                                "f 1 2 3\nf 1 3 4\n"
-                                                "f 5 7 6\nf 5 6 8\nf 5 8 7\nf 6 7 8\n");
-    const Scene scene = meshScene(file, R"(, "decompose": "auto")");
-    std::string notes;
-    for (const auto& n : scene.notes)
-        notes += n + "\n";
-    EXPECT_NE(notes.find("1 flat left out"), std::string::npos) << notes;
-    EXPECT_EQ(obstaclePieces(scene, 0).size(), 1u) << notes; // the tetrahedron only
 }
 
 TEST(MeshShape, HullModeHullsEveryComponent) {

@@ -259,17 +259,6 @@ Repaired repair(std::vector<Eigen::Vector3d> vertices, std::vector<std::array<in
     // than the weld distance. 1e-6 × the mesh size stays far below any feature of a real body.
     counts.tJunctionSplits = splitTJunctions(v, tris, 1e-6 * size);
 
-    // Holes whose rim is flat are filled, within the weld distance of their plane. (Splitting
-    // only cuts boundary edges: a surface closed before it has nothing to cap.)
-    if (counts.boundaryBeforeSplit > 0)
-        for (const auto& [e, faces] : edgeFaces(tris))
-            if (faces.size() == 1) ++counts.boundaryBeforeCaps;
-    if (counts.boundaryBeforeCaps > 0 && eps > 0) {
-        const CapResult caps = capPlanarHoles(v, tris, eps);
-        counts.capped = caps.capped;
-        counts.loopsLeftOpen = caps.loops - caps.capped;
-    }
-
     // Components over shared edges, then orientation by breadth-first search across the edges
     // of exactly two faces.
     const auto edges = edgeFaces(tris);
@@ -359,14 +348,6 @@ std::vector<std::string> describe(const RepairCounts& c) {
     if (c.tJunctionSplits > 0)
         lines.push_back("repair: T-junctions split: " + std::to_string(c.tJunctionSplits) + " (" +
                         std::to_string(c.boundaryBeforeSplit) + " boundary edges before)");
-    if (c.capped > 0 || c.loopsLeftOpen > 0)
-        lines.push_back("repair: planar holes capped: " + std::to_string(c.capped) + " (" +
-                        std::to_string(c.boundaryBeforeCaps) + " boundary edges before" +
-                        (c.loopsLeftOpen == 0
-                             ? std::string(")")
-                             : "; " + std::to_string(c.loopsLeftOpen) +
-                                   " boundary loops left open: not closed, not planar, not "
-                                   "simple or touching another)"));
     if (c.flipped > 0 || c.inconsistentBefore > 0)
         lines.push_back("repair: faces flipped to orient their component consistently: " +
                         std::to_string(c.flipped) + " (" + std::to_string(c.inconsistentBefore) +

@@ -1,9 +1,8 @@
 #pragma once
 // Mesh repair (docs/scene-format.md "Meshes"), in the order it runs: weld vertices closer than
 // 1e-9 × the mesh's size, drop degenerate faces, remove duplicate and double-sided faces, split
-// T-junctions, cap planar holes (mesh_caps.cpp), find the connected components and orient each
-// consistently (outward when it is closed). Plain double arithmetic; what each step did is counted
-// for the report.
+// T-junctions, find the connected components and orient each consistently (outward when it is
+// closed). Plain double arithmetic; what each step did is counted for the report.
 #include "orienteer/mapmakers/scene/mesh.hpp"
 
 #include <string>
@@ -25,9 +24,6 @@ struct ComponentDefects {
 struct RepairCounts {
     std::size_t welded = 0, degenerate = 0, duplicate = 0, doubleSided = 0, tJunctionSplits = 0;
     std::size_t boundaryBeforeSplit = 0; ///< boundary edges before T-junction splitting
-    std::size_t capped = 0;              ///< planar boundary loops filled with their polygon
-    std::size_t boundaryBeforeCaps = 0;  ///< boundary edges before capping
-    std::size_t loopsLeftOpen = 0;       ///< boundary loops not capped (not planar, not simple)
     std::size_t inconsistentBefore = 0;  ///< edges whose two faces disagreed before orienting
     std::size_t flipped = 0;             ///< faces turned to agree with their component
     std::size_t componentsInverted = 0;  ///< closed components turned outward
@@ -44,19 +40,6 @@ struct Repaired {
 /// Repairs `vertices`/`triangles` (already scaled). Never throws for bad geometry: defects are
 /// counted per component; only an empty result is left to the caller to refuse.
 Repaired repair(std::vector<Eigen::Vector3d> vertices, std::vector<std::array<int, 3>> triangles);
-
-struct CapResult {
-    std::size_t loops = 0;    ///< boundary loops found (open chains included)
-    std::size_t capped = 0;   ///< of them filled
-    std::size_t capEdges = 0; ///< boundary edges the caps closed
-};
-
-/// Fills every closed boundary loop of `tris` whose corners lie within `eps` of one plane, whose
-/// polygon is simple and which shares no corner with another loop: its polygon is triangulated
-/// (ear clipping) and each cap face runs its loop edge against the face across it, so the cap
-/// agrees with its neighbours. The cap faces are appended to `tris`.
-CapResult capPlanarHoles(const std::vector<Eigen::Vector3d>& v,
-                         std::vector<std::array<int, 3>>& tris, double eps);
 
 /// The repair counts as report lines (only the steps that changed something).
 std::vector<std::string> describe(const RepairCounts& counts);
