@@ -391,7 +391,17 @@ void MainWindow::setMap(std::shared_ptr<const mm::CSpaceMap> map, const QString&
 
 void MainWindow::saveMap(const QString& path) const {
     if (!model_ || !model_->map()) throw std::logic_error("there is no map to save");
-    model_->map()->save(path.toStdString(), model_->scene());
+    const mm::Scene& scene = model_->scene();
+    const mm::CSpaceMap& map = *model_->map();
+    if (map.method() == "analytic" && scene.hasConservativeGeometry()) {
+        // As `cspace map` does (docs/maps.md "Precise maps"): hulls grew some mesh, so the map
+        // is conservative, not precise, and its header says so.
+        const std::string staging = path.toStdString() + ".unmarked";
+        map.save(staging, scene);
+        mm::copyMapWithParameters(staging, path.toStdString(), {{"geometry", "conservative"}});
+        return;
+    }
+    map.save(path.toStdString(), scene);
 }
 
 bool MainWindow::startBuild(const MapBuildRequest& request) {

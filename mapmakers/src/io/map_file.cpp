@@ -4,6 +4,7 @@
 
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -271,8 +272,14 @@ std::unique_ptr<CSpaceMap> loadMap(const std::string& path,
 void copyMapWithParameters(const std::string& from, const std::string& to,
                            const std::vector<std::pair<std::string, std::string>>& extra) {
     MapFileContents c = readMapFile(from);
-    for (const auto& kv : extra)
-        c.header.parameters.push_back(kv);
+    for (const auto& kv : extra) { // a key already there takes the new value, once
+        auto it = std::find_if(c.header.parameters.begin(), c.header.parameters.end(),
+                               [&](const auto& p) { return p.first == kv.first; });
+        if (it == c.header.parameters.end())
+            c.header.parameters.push_back(kv);
+        else
+            it->second = kv.second;
+    }
     writeMapFile(to, c.header, c.payload);
     std::remove(from.c_str());
 }
