@@ -1,5 +1,7 @@
 #include "orienteer/ui/body_geometry.hpp"
 
+#include "mesh_geometry.hpp"
+
 #include "orienteer/mapmakers/scene/body_sets.hpp"
 
 #include "orienteer/kernel/eval_batch.hpp"
@@ -232,7 +234,10 @@ BodyGeometry contourSet(const kernel::Set& set, int dims, const Eigen::AlignedBo
 
 BodyGeometry obstacleGeometry(const mm::Scene& scene, std::size_t i,
                               SamplingResolution resolution) {
+    const Eigen::AlignedBox3d wsClip(scene.boxLo, scene.boxHi); // as obstaclePieces clips
     try {
+        if (auto meshed = meshBodyGeometry(scene.obstacles.at(i).shape, scene.dims, &wsClip))
+            return std::move(*meshed);
         BodyGeometry geometry;
         geometry.pieces = mm::obstaclePieces(scene, i);
         return geometry;
@@ -254,6 +259,8 @@ BodyGeometry obstacleGeometry(const mm::Scene& scene, std::size_t i,
 BodyGeometry movingGeometry(const mm::Scene& scene, const mm::MovingRef& ref,
                             SamplingResolution resolution) {
     try {
+        if (auto meshed = meshBodyGeometry(scene.movingShape(ref), scene.dims, nullptr))
+            return std::move(*meshed);
         BodyGeometry geometry;
         geometry.pieces = mm::movingPieces(scene, ref);
         return geometry;

@@ -6,6 +6,7 @@
 #include "orienteer/mapmakers/scene/pose.hpp"
 
 #include <vtkActor.h>
+#include <vtkAppendPolyData.h>
 #include <vtkCellArray.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -76,6 +77,16 @@ vtkSmartPointer<vtkActor> outlineActor(const BodyGeometry& geometry, int dims, d
     if (geometry.sampled) {
         // The sampled boundary lies at z = 0 (2-D): the actor lifts it above the bodies.
         mapper->SetInputData(geometry.outline);
+        actor->SetPosition(0, 0, lift);
+    } else if (geometry.meshOutline) {
+        // Mesh outline at z = 0 (2-D) lifted like the pieces' rings.
+        vtkNew<vtkAppendPolyData> append;
+        append->AddInputData(pieceOutlines(geometry.pieces, dims, 0));
+        append->AddInputData(geometry.meshOutline);
+        append->Update();
+        auto lines = vtkSmartPointer<vtkPolyData>::New();
+        lines->ShallowCopy(append->GetOutput());
+        mapper->SetInputData(lines);
         actor->SetPosition(0, 0, lift);
     } else {
         mapper->SetInputData(pieceOutlines(geometry.pieces, dims, lift));

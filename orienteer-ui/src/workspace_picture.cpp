@@ -90,6 +90,7 @@ vtkSmartPointer<vtkActor> bodyActor(const BodyGeometry& geometry, int dims, cons
         vtkNew<vtkAppendPolyData> append;
         for (const auto& piece : geometry.pieces)
             append->AddInputData(piecePolyData(piece, dims));
+        if (geometry.mesh) append->AddInputData(geometry.mesh); // its own triangles
         append->Update();
         mapper->SetInputData(append->GetOutput());
     }

@@ -1,5 +1,7 @@
 #pragma once
-// What the workspace view draws for one body: its exact convex pieces when it has them
+// What the workspace view draws for one body: its mesh shapes as their own triangles
+// (docs/scene-format.md "Meshes": 3-D the repaired surface, 2-D the projected faces that make up
+// the footprint), the rest as its exact convex pieces when it has them
 // (mapmakers::convexPieces), otherwise — curved intersections and differences such as the
 // bitten sphere of thesis §5.12, which no union of convex pieces represents — a contour of the
 // body's kernel set (mapmakers/body_sets.hpp) sampled on a regular grid: potential < 0 is the
@@ -29,6 +31,11 @@ struct BodyGeometry {
     std::vector<mapmakers::ConvexPiece> pieces;
     vtkSmartPointer<vtkPolyData> surface; ///< sampled: 2-D filled triangles / 3-D isosurface
     vtkSmartPointer<vtkPolyData> outline; ///< sampled: boundary lines (2-D) / sections (3-D)
+    /// The triangles of the body's mesh shapes (null when it has none; `pieces` then holds
+    /// only its other parts), and their outline: 2-D the footprint's pieces at z = 0, 3-D the
+    /// sharp and open edges.
+    vtkSmartPointer<vtkPolyData> mesh;
+    vtkSmartPointer<vtkPolyData> meshOutline;
 };
 
 /// Grid points along the longest side of a sampled body's box (2-D, 3-D).
