@@ -23,6 +23,8 @@ namespace mm = orienteer::mapmakers;
 
 namespace {
 
+constexpr int kSliderMinWidth = 100; // pixels: enough to drag through a range
+
 QString ownerName(const mm::Scene& scene, const mm::DofRef& ref) {
     if (ref.owner == mm::DofRef::Owner::Nomad)
         return QString::fromStdString("nomad " + scene.nomads[ref.body].name);
@@ -35,6 +37,10 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
     : QWidget(parent), scene_(scene), q_(mm::initialConfiguration(scene_)) {
     setFocusPolicy(Qt::StrongFocus);
     auto* outer = new QVBoxLayout(this);
+    // Compact (issue #13 item 5): with 6-12 DOFs and more, rows stay a line high and the panel
+    // scrolls (MainWindow puts it in a scroll area) instead of growing the window.
+    outer->setContentsMargins(4, 4, 4, 4);
+    outer->setSpacing(4);
 
     auto* modeRow = new QFormLayout;
     modeBox_ = new QComboBox(this);
@@ -74,6 +80,10 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
         if (!group || owner != groupName) {
             group = new QGroupBox(owner, this);
             grid = new QGridLayout(group);
+            grid->setContentsMargins(6, 2, 6, 2);
+            grid->setVerticalSpacing(1);
+            grid->setHorizontalSpacing(4);
+            grid->setColumnStretch(2, 1); // the slider takes the width
             outer->addWidget(group);
             groupName = owner;
             line = 0;
@@ -86,6 +96,7 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
                                      : ": translation, in scene units"));
         row.slider = new QSlider(Qt::Horizontal, group);
         row.slider->setRange(0, kSliderTicks);
+        row.slider->setMinimumWidth(kSliderMinWidth);
         row.slider->setObjectName(QString::fromStdString(dof.fullName) + ".slider");
         row.spin = new QDoubleSpinBox(group);
         row.spin->setObjectName(QString::fromStdString(dof.fullName) + ".spin");

@@ -8,6 +8,7 @@
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 #include "orienteer/ui/dof_panel.hpp"
+#include "orienteer/ui/scene_source.hpp"
 #include "orienteer/ui/space_mouse.hpp"
 #include "orienteer/ui/workspace_view.hpp"
 
@@ -32,6 +33,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -106,6 +108,8 @@ void MainWindow::buildMenus() {
     buildMap_ =
         file->addAction("&Build map…", QKeySequence("Ctrl+B"), this, &MainWindow::buildMapDialog);
     saveMap_ = file->addAction("&Save map…", QKeySequence::Save, this, &MainWindow::saveMapDialog);
+    saveScene_ = file->addAction("Save scene &as…", QKeySequence::SaveAs, this,
+                                 &MainWindow::saveSceneDialog);
     file->addSeparator();
     file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 
@@ -167,6 +171,8 @@ void MainWindow::setScene(const mm::Scene& scene) {
     model_ = model;
     view_ = view.release();
     setCentralWidget(view_);
+    sceneJson_.clear(); // openScene sets them again when the scene came from a file
+    sceneBaseDir_.clear();
 
     panel_ = new DofPanel(scene, this);
     if (useSettings_) {
@@ -180,6 +186,11 @@ void MainWindow::setScene(const mm::Scene& scene) {
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(panel_);
     scroll->setWidgetResizable(true);
+    // Many DOFs scroll up and down, never sideways: the dock is as wide as the rows need.
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(panel_->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width() +
+                            2 * scroll->frameWidth());
     // The docks are made with the first scene: only then can the kept layout place them.
     bool newDocks = false;
     auto* dock = findChild<QDockWidget*>("dofDock");
@@ -370,9 +381,24 @@ void MainWindow::spaceMouseDialog() {
 }
 
 void MainWindow::openScene(const QString& path) {
-    setScene(mm::loadScene(path.toStdString()));
+    SceneSource source = openSceneSource(path.toStdString());
+    setScene(source.scene);
+    sceneJson_ = std::move(source.json);
+    sceneBaseDir_ = std::move(source.baseDir);
+    refresh();
     rememberScene(path);
     sceneDir_ = QFileInfo(path).absolutePath();
+    if (source.kind != "scene file")
+        status_->setText(q(source.kind) + " " + QFileInfo(path).fileName() +
+                         " opened (File ▸ Save scene as… writes it as a scene file)");
+}
+
+void MainWindow::saveScene(const QString& path) const {
+    if (sceneJson_.empty()) throw std::logic_error("the scene came from no file to save");
+    SceneSource source;
+    source.json = sceneJson_;
+    source.baseDir = sceneBaseDir_;
+    saveSceneSource(source, path.toStdString());
 }
 
 void MainWindow::openMap(const QString& path) {
@@ -442,9 +468,26 @@ bool MainWindow::trySaveMap(const QString& path) {
     }
 }
 
+bool MainWindow::trySaveScene(const QString& path) {
+    try {
+        saveScene(path);
+        status_->setText("scene saved to " + path);
+        return true;
+    } catch (const std::exception& e) {
+        reportError("Cannot save the scene", e.what());
+        return false;
+    }
+}
+
+void MainWindow::saveSceneDialog() {
+    const QString path = QFileDialog::getSaveFileName(this, "Save scene as", sceneDir_,
+                                                      "Scene files (*.json);;All files (*)");
+    if (!path.isEmpty()) trySaveScene(path);
+}
+
 void MainWindow::openSceneDialog() {
-    const QString path = QFileDialog::getOpenFileName(this, "Open scene", sceneDir_,
-                                                      "Scenes (*.json);;All files (*)");
+    const QString path =
+        QFileDialog::getOpenFileName(this, "Open scene", sceneDir_, sceneFileFilter());
     if (!path.isEmpty()) tryOpenScene(path);
 }
 
@@ -486,6 +529,7 @@ void MainWindow::refresh() {
     openMap_->setEnabled(scene);
     buildMap_->setEnabled(scene && !job_->running());
     saveMap_->setEnabled(scene && model_->map() != nullptr);
+    saveScene_->setEnabled(scene && !sceneJson_.empty());
     if (!scene) {
         source_->setText("no scene");
         return;

@@ -20,6 +20,7 @@
 #include <QStringList>
 
 #include <memory>
+#include <string>
 
 class QAction;
 class QLabel;
@@ -43,10 +44,15 @@ class MainWindow : public QMainWindow {
     explicit MainWindow(bool useSettings = true, QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    /// Loads and shows a scene file. Throws mapmakers::SceneError, RenderError, PieceError;
-    /// the window keeps its previous scene then.
+    /// Loads and shows a scene file or an OMPL.app problem (.cfg, converted in memory as
+    /// `cspace import` does; scene_source.hpp). Throws mapmakers::SceneError, ProblemError,
+    /// RenderError, PieceError; the window keeps its previous scene then.
     void openScene(const QString& path);
+    /// Shows a scene that came from no file (File ▸ Save scene as… is then unavailable).
     void setScene(const mapmakers::Scene& scene);
+    /// Writes the open scene as a scene file (atomically; mesh paths relative to `path`'s
+    /// folder). Throws mapmakers::SceneWriteError, std::logic_error when there is no source.
+    void saveScene(const QString& path) const;
     /// Loads a map file of the current scene (its hash must match). Throws MapFileError,
     /// std::invalid_argument, std::logic_error when no scene is open.
     void openMap(const QString& path);
@@ -63,11 +69,13 @@ class MainWindow : public QMainWindow {
     bool tryOpenScene(const QString& path);
     bool tryOpenMap(const QString& path);
     bool trySaveMap(const QString& path);
+    bool trySaveScene(const QString& path);
     /// The same actions with dialogs, reporting errors instead of throwing.
     void openSceneDialog();
     void openMapDialog();
     void buildMapDialog();
     void saveMapDialog();
+    void saveSceneDialog();
     /// Requests a move of the bodies as the DOF panel does (act solid respected); the panel,
     /// the view and the status bar show the outcome.
     void requestMove(const mapmakers::Configuration& to);
@@ -135,6 +143,7 @@ class MainWindow : public QMainWindow {
     SpaceMouseMapping mouseMapping_;
     QAction* actSolid_ = nullptr;
     QAction* saveMap_ = nullptr;
+    QAction* saveScene_ = nullptr;
     QAction* buildMap_ = nullptr;
     QAction* openMap_ = nullptr;
     QMenu* recentMenu_ = nullptr;
@@ -145,6 +154,10 @@ class MainWindow : public QMainWindow {
     QString lastError_;
     QStringList recent_;
     QString sceneDir_;
+    /// The open scene as scene-file JSON and the folder its mesh paths are relative to (empty
+    /// JSON: the scene came from setScene alone).
+    std::string sceneJson_;
+    std::string sceneBaseDir_;
 };
 
 } // namespace orienteer::ui
