@@ -123,6 +123,8 @@ Usage:
   orienteer --help
       This text.
 
+SCENE is a scene file (.json) or an OMPL.app problem (.cfg), converted as "cspace import" does
+(File > Save scene as... writes it as a scene file).
 CONFIG is a comma-separated list of DOF=value, e.g. "slider.x=1.5,slider.y=0,slider.theta=0.3".
 --size WxH sets the window (or screenshot) size in pixels; default 1280x800.
 Without a display (no DISPLAY / WAYLAND_DISPLAY), use --screenshot or xvfb-run.

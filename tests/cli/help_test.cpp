@@ -43,8 +43,9 @@ TEST(CspaceHelp, NoArgumentsPrintsUsageAndFails) {
 TEST(OrienteerHelp, NamesScreenshotMode) {
     auto r = runProgram("orienteer", {"--help"}, {"QT_QPA_PLATFORM=offscreen"});
     EXPECT_EQ(r.status, 0);
-    for (const char* s : {"orienteer [SCENE [--map MAP] [--at CONFIG]]", "--at CONFIG",
-                          "--screenshot OUT.png", "--size WxH", "classification: <word>"})
+    for (const char* s :
+         {"orienteer [SCENE [--map MAP] [--at CONFIG]]", "--at CONFIG", "--screenshot OUT.png",
+          "--size WxH", "classification: <word>", "OMPL.app problem (.cfg)"})
         EXPECT_NE(r.out.find(s), std::string::npos) << "help lacks: " << s;
 }
 #endif
