@@ -1,7 +1,8 @@
 #pragma once
 // The workspace drawn with VTK: the workspace box, the obstacles (clipped to it,
-// docs/scene-format.md "Workspace") and every moving body posed at a configuration. Polytopes are
-// exact meshes of their convex pieces (docs/architecture.md "Rendering"); balls are fine polygons /
+// docs/scene-format.md "Workspace") and every moving body posed at a configuration. Mesh shapes
+// are their own triangles (docs/scene-format.md "Meshes"); other polytopes are exact meshes of
+// their convex pieces (docs/architecture.md "Rendering"); balls are fine polygons /
 // spheres; shapes with no convex pieces (curved differences) are contours of their sampled kernel
 // sets (BodyGeometry). 2-D scenes are seen from +z with a parallel camera and flat colours; 3-D
 // scenes from an oblique perspective, lit.
