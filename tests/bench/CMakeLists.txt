@@ -19,6 +19,10 @@ foreach(src ${bench_sources})
   else()
     target_link_libraries(${name} PRIVATE orienteer::mapmakers)
   endif()
+  if(name STREQUAL "mapmakers_mesh_bench")
+    # Issue #13: `cspace import` in-process, and FCL on the raw meshes as OMPL.app checks them.
+    target_link_libraries(${name} PRIVATE orienteer::cli fcl)
+  endif()
   # Peak memory columns come from the counting allocator (kernel/memory_meter.hpp).
   target_link_libraries(${name} PRIVATE benchmark::benchmark orienteer_counting_allocator
                         orienteer_warnings)
