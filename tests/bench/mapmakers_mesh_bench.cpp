@@ -29,8 +29,14 @@
 //              repair), the robot moved about its vertex mean (docs/cspace.md "cspace import"),
 //              posed per configuration by docs/scene-format.md "The pose", fcl::collide (one
 //              thread). Built here from the files; it shares nothing with the map's pieces;
+//              When the first 1000 of them, extrapolated, would take over --max-seconds, that
+//              estimate is printed ("~S est") instead, and the full batch is not run;
 //   speed-up   FCL / classify;
-//   agree %    configurations where the map and FCL agree (contact agrees with either). The raw
+//   map P%, FCL P%  of those configurations, the map's prohibited and FCL's colliding ones;
+//   flats, pairs  the map's flats (kernel::Set::flatCount) and convex piece pairs in its union
+//              (PreciseBuildInfo::piecePairs): what classify evaluates;
+//   agree %    configurations (those classified) where the map and FCL agree (contact agrees with
+//   either). The raw
 //              meshes are surfaces: FCL misses a robot wholly inside an obstacle, and in 2-D the
 //              map is of the footprint (docs/scene-format.md "2-D: the footprint").
 // Every problem runs in a forked child (fresh peak memory; a build cannot be interrupted, so the
@@ -176,6 +182,12 @@ std::map<std::string, std::string> cfgKeys(const fs::path& cfg) {
             const double s = now() - t0;
             if (rc != 0) throw std::runtime_error("import failed: " + err.str());
             send("import " + num(s));
+            if (static bool told = false; !told) { // the repairs and pieces (docs/cspace.md)
+                told = true;
+                std::istringstream notes(err.str());
+                for (std::string l; std::getline(notes, l);)
+                    send("note " + l.substr(0, 3000));
+            }
             return s;
         });
         const Scene scene = loadScene(scenePath);
@@ -218,13 +230,20 @@ std::map<std::string, std::string> cfgKeys(const fs::path& cfg) {
 
         // The analytic map, its live heap watched: past --max-mb the child stops itself.
         std::atomic<bool> building{true};
-        std::thread watch([&] {
+        // Once a second its high-water mark above the stage's start goes to the parent, so a
+        // killed build still tells how much it had taken.
+        std::thread watch([&, base = static_cast<double>(memory::liveBytes().value_or(0))] {
             const double limit = o.maxMb * 1024 * 1024;
-            while (building.load()) {
-                if (const auto b = memory::liveBytes(); b && static_cast<double>(*b) > limit) {
-                    send("overmem " + num(static_cast<double>(*b)));
-                    ::_exit(3);
+            double high = 0;
+            for (int tick = 1; building.load(); ++tick) {
+                if (const auto b = memory::liveBytes()) {
+                    high = std::max(high, static_cast<double>(*b) - base);
+                    if (static_cast<double>(*b) - base > limit) {
+                        send("overmem " + num(high));
+                        ::_exit(3);
+                    }
                 }
+                if (tick % 50 == 0) send("heap " + num(high));
                 std::this_thread::sleep_for(std::chrono::milliseconds(20));
             }
         });
@@ -238,6 +257,8 @@ std::map<std::string, std::string> cfgKeys(const fs::path& cfg) {
             const double s = now() - t0;
             const auto bytes = peak.peakBytes();
             send("map " + num(s) + " " + (bytes ? num(static_cast<double>(*bytes)) : "-1"));
+            send("size " + std::to_string(map->obstacle().flatCount()) + " " +
+                 std::to_string(map->buildInfo().piecePairs));
             return s;
         });
         building = false;
@@ -245,18 +266,41 @@ std::map<std::string, std::string> cfgKeys(const fs::path& cfg) {
 
         std::vector<Classification> out(o.n);
         send("stage classify");
-        repeat(o.reps, [&] {
-            const double t0 = now();
-            map->classifyBatch(configs, out);
-            const double s = now() - t0;
-            send("classify " + num(s));
-            return s;
-        });
-        std::size_t agree = 0;
-        for (std::size_t i = 0; i < o.n; ++i)
+        // A probe of the first 1000 configurations first: when the whole batch would not fit
+        // the budget, its extrapolation is reported (marked as such) instead of a killed run.
+        const std::size_t probe = std::min<std::size_t>(o.n, 1000);
+        double t0 = 0;
+        for (int warm = 0; warm < 2; ++warm) { // the second is timed: allocations made
+            t0 = now();
+            map->classifyBatch(std::span<const double>(configs).first(probe * d),
+                               std::span<Classification>(out).first(probe));
+        }
+        const double estimate =
+            (now() - t0) * static_cast<double>(o.n) / static_cast<double>(probe);
+        std::size_t checked = probe;
+        if (estimate > o.maxSeconds) {
+            send("classest " + num(estimate));
+        } else {
+            checked = o.n;
+            repeat(o.reps, [&] {
+                t0 = now();
+                map->classifyBatch(configs, out);
+                const double s = now() - t0;
+                send("classify " + num(s));
+                return s;
+            });
+        }
+        std::size_t agree = 0, prohibited = 0, hits = 0;
+        for (std::size_t i = 0; i < checked; ++i) {
             agree += out[i] == Classification::Contact ||
                      (out[i] == Classification::Prohibited) == static_cast<bool>(hit[i]);
-        send("agree " + num(100.0 * static_cast<double>(agree) / static_cast<double>(o.n)));
+            prohibited += out[i] == Classification::Prohibited;
+            hits += hit[i] != 0;
+        }
+        const double pct = 100.0 / static_cast<double>(checked);
+        send("agree " + num(pct * static_cast<double>(agree)) + " " +
+             num(pct * static_cast<double>(prohibited)) + " " +
+             num(pct * static_cast<double>(hits)));
         send("done");
         ::_exit(0);
     } catch (const std::exception& e) {
@@ -273,8 +317,13 @@ struct Result {
     std::map<std::string, std::vector<double>> runs; ///< stage → single-run seconds
     std::vector<double> peaks;                       ///< map peak bytes per run
     std::optional<double> agree;
+    double heapSoFar = 0;                   ///< map stage: high-water heap bytes seen while it ran
+    std::vector<std::string> notes;         ///< the import's notes: repairs, pieces
+    double mapProhibited = 0, fclHits = 0;  ///< % of the configurations classified
+    std::optional<double> classifyEstimate; ///< s for all, from 1000: the batch was over budget
     int dofs = 0;
-    std::string stalled; ///< the stage running when the budget ran out
+    std::size_t flats = 0, pairs = 0; ///< the map's flats and piece pairs (its tape's size)
+    std::string stalled;              ///< the stage running when the budget ran out
     std::string error;
     bool done = false;
 };
@@ -315,18 +364,36 @@ Result run(const Options& o, const fs::path& cfg, const fs::path& tmp) {
             std::istringstream line(buffer.substr(0, e));
             std::string key;
             line >> key;
+            if (key == "heap") { // progress, not a finished run: the deadline stands
+                double h = 0;
+                line >> h;
+                r.heapSoFar = std::max(r.heapSoFar, h);
+                continue;
+            }
             deadline = now() + o.maxSeconds; // each single run has the whole budget
+            std::fprintf(stderr, "  %s: %s\n", cfg.stem().c_str(), buffer.substr(0, e).c_str());
             if (key == "error") {
                 std::getline(line >> std::ws, r.error);
+            } else if (key == "note") {
+                std::string n;
+                std::getline(line >> std::ws, n);
+                r.notes.push_back(n);
             } else if (key == "overmem") {
+                line >> r.heapSoFar;
                 r.stalled = "map (live heap over --max-mb)";
             } else if (key == "stage") {
                 line >> stage;
             } else if (key == "dofs") {
                 line >> r.dofs;
+            } else if (key == "classest") {
+                double e = 0;
+                line >> e;
+                r.classifyEstimate = e;
+            } else if (key == "size") {
+                line >> r.flats >> r.pairs;
             } else if (key == "agree") {
                 double a = 0;
-                line >> a;
+                line >> a >> r.mapProhibited >> r.fclHits;
                 r.agree = a;
             } else if (key == "done") {
                 r.done = true;
@@ -355,8 +422,15 @@ std::vector<fs::path> problems(const Options& o) {
         for (const auto& e : fs::directory_iterator(dir, ec))
             if (e.path().extension() == ".cfg") out.push_back(e.path());
     }
-    std::sort(out.begin(), out.end(),
-              [](const fs::path& a, const fs::path& b) { return a.filename() < b.filename(); });
+    // The issue's order (2-D first), then any other problem by name.
+    auto rank = [](const fs::path& p) {
+        const std::string order[] = {"Maze_planar", "BugTrap_planar", "cubicles", "Easy",
+                                     "alpha-1.5"};
+        return std::find(std::begin(order), std::end(order), p.stem().string()) - std::begin(order);
+    };
+    std::sort(out.begin(), out.end(), [&](const fs::path& a, const fs::path& b) {
+        return std::pair(rank(a), a.filename()) < std::pair(rank(b), b.filename());
+    });
     return out;
 }
 
@@ -423,9 +497,9 @@ int main(int argc, char** argv) {
             std::printf("%-16s skipped: %s.cfg not in %s (or its 2D/, 3D/)\n", want, want,
                         o.data.c_str());
     }
-    std::printf("%-16s %4s | %8s %9s %9s %11s %10s %8s %7s | %s\n", "problem", "DOFs", "import s",
-                "map s", "peak MB", "classify s", "FCL s", "speed-up", "agree %",
-                "targets (issue #13)");
+    std::printf("%-16s %4s | %8s %9s %9s %11s %10s %8s %7s %6s %6s %7s %6s | %s\n", "problem",
+                "DOFs", "import s", "map s", "peak MB", "classify s", "FCL s", "speed-up",
+                "agree %", "map P%", "FCL P%", "flats", "pairs", "targets (issue #13)");
     for (const fs::path& cfg : found) {
         const std::string name = cfg.stem().string();
         if (!o.only.empty() && name.find(o.only) == std::string::npos) continue;
@@ -443,10 +517,17 @@ int main(int argc, char** argv) {
             if (p >= 0) peaks.push_back(p);
         const auto imp = get("import"), map = get("map"), cls = get("classify"), fc = get("fcl");
         std::string mapS = cell(map, "%.4f"), classS = cell(cls, "%.4f");
-        if (map.empty() && !r.stalled.empty()) mapS = "over budget";
+        std::string peakS = cell(peaks, "%.1f", 1.0 / 1048576);
+        if (map.empty() && !r.stalled.empty()) {
+            mapS = "over budget";
+            if (r.heapSoFar > 0) peakS = ">=" + cell({r.heapSoFar / 1048576}, "%.0f");
+        }
         if (cls.empty() && !map.empty() && !r.stalled.empty()) classS = "over budget";
+        if (r.classifyEstimate) classS = "~" + cell({*r.classifyEstimate}, "%.1f") + " est";
+        const std::optional<double> classifySeconds =
+            !cls.empty() ? std::optional<double>(median(cls)) : r.classifyEstimate;
         const std::string speed =
-            cls.empty() || fc.empty() ? "-" : cell({median(fc) / median(cls)}, "%.1fx");
+            !classifySeconds || fc.empty() ? "-" : cell({median(fc) / *classifySeconds}, "%.2fx");
         // Targets: 2-D imports and maps in < 50 ms; batch ≥ 5x the mesh FCL check; alpha mapped
         // precisely in < 60 s and < 4 GB.
         std::string targets;
@@ -459,27 +540,43 @@ int main(int argc, char** argv) {
             else
                 targets += "import+map<50ms MISSED (no map); ";
         }
-        if (!cls.empty() && !fc.empty())
-            targets += std::string(">=5x ") + mark(median(fc) / median(cls) >= 5);
+        if (classifySeconds && !fc.empty())
+            targets += std::string(">=5x ") + mark(median(fc) / *classifySeconds >= 5);
         else
             targets += ">=5x MISSED (no map)";
+        // docs/scene-format.md "Meshes": a hull stood in for an open component, so the map is
+        // conservative, not precise.
+        const bool conservative =
+            std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+                return n.find("conservative: hulls") != std::string::npos;
+            });
+        if (conservative) targets += "; map CONSERVATIVE (hulls of open components)";
         if (name.rfind("alpha", 0) == 0) {
-            if (map.empty())
-                targets += "; <60s,<4GB MISSED";
-            else
-                targets +=
-                    std::string("; <60s,<4GB ") +
-                    mark(median(map) < 60 && (peaks.empty() || median(peaks) < 4096.0 * 1048576));
+            const bool ok = !map.empty() && !conservative && median(map) < 60 &&
+                            (peaks.empty() || median(peaks) < 4096.0 * 1048576);
+            targets += std::string("; precise,<60s,<4GB ") + mark(ok);
         }
         if (!r.stalled.empty())
             targets += "; over budget in " + r.stalled + " (--max-seconds " +
                        cell({o.maxSeconds}, "%.0f") + ", --max-mb " + cell({o.maxMb}, "%.0f") + ")";
         if (!r.error.empty()) targets += "; error: " + r.error;
-        std::printf("%-16s %4d | %8s %9s %9s %11s %10s %8s %7s | %s\n", name.c_str(), r.dofs,
-                    cell(imp, "%.4f").c_str(), mapS.c_str(),
-                    cell(peaks, "%.1f", 1.0 / 1048576).c_str(), classS.c_str(),
-                    cell(fc, "%.4f").c_str(), speed.c_str(),
-                    r.agree ? cell({*r.agree}, "%.2f").c_str() : "-", targets.c_str());
+        const std::string flats = r.flats ? std::to_string(r.flats) : "-";
+        const std::string pairs = r.pairs ? std::to_string(r.pairs) : "-";
+        std::printf("%-16s %4d | %8s %9s %9s %11s %10s %8s %7s %6s %6s %7s %6s | %s\n",
+                    name.c_str(), r.dofs, cell(imp, "%.4f").c_str(), mapS.c_str(), peakS.c_str(),
+                    classS.c_str(), cell(fc, "%.4f").c_str(), speed.c_str(),
+                    r.agree ? cell({*r.agree}, "%.2f").c_str() : "-",
+                    r.agree ? cell({r.mapProhibited}, "%.1f").c_str() : "-",
+                    r.agree ? cell({r.fclHits}, "%.1f").c_str() : "-", flats.c_str(), pairs.c_str(),
+                    targets.c_str());
+        // What the map was made of (the import's decisions; the repairs are on stderr): for
+        // a map over budget or conservative, that is what blocks the target.
+        if (map.empty() || conservative)
+            for (const auto& n : r.notes)
+                if (n.find(": solid:") != std::string::npos ||
+                    n.find(": component ") != std::string::npos)
+                    std::printf("    %s\n",
+                                n.substr(n.rfind("cspace import: ", 0) == 0 ? 15 : 0).c_str());
         std::fflush(stdout);
     }
     std::error_code ec;
