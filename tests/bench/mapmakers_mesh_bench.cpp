@@ -32,6 +32,7 @@
 //              When the first 1000 of them, extrapolated, would take over --max-seconds, that
 //              estimate is printed ("~S est") instead, and the full batch is not run;
 //   speed-up   FCL / classify;
+//              FCL must find OMPL.app's start and goal free; the row says so when it does not;
 //   map P%, FCL P%  of those configurations, the map's prohibited and FCL's colliding ones;
 //   flats, pairs  the map's flats (kernel::Set::flatCount) and convex piece pairs in its union
 //              (PreciseBuildInfo::piecePairs): what classify evaluates;
@@ -212,6 +213,17 @@ std::map<std::string, std::string> cfgKeys(const fs::path& cfg) {
         const auto robot = rawBvh(robotRaw, -centre);
         const auto world = rawBvh(worldRaw, Eigen::Vector3d::Zero());
         const fcl::Transform3d identity = fcl::Transform3d::Identity();
+        // A check of the check: OMPL.app's start and goal are valid, so FCL must find them free
+        // (the pose convention and the robot's shift right) and the map should too.
+        auto fclFree = [&](const std::vector<double>& q) {
+            fcl::CollisionRequestd request;
+            fcl::CollisionResultd result;
+            fcl::collide(robot.get(), pose(dofs, q.data()), world.get(), identity, request, result);
+            return !result.isCollision();
+        };
+        const std::vector<double> goal = scene.nomads[0].goal.value_or(scene.nomads[0].initial);
+        send(std::string("endsfree ") + (fclFree(scene.nomads[0].initial) ? "1" : "0") +
+             (fclFree(goal) ? "1" : "0"));
         std::vector<char> hit(o.n);
         send("stage fcl");
         repeat(o.reps, [&] {
@@ -322,6 +334,7 @@ struct Result {
     double mapProhibited = 0, fclHits = 0;  ///< % of the configurations classified
     std::optional<double> classifyEstimate; ///< s for all, from 1000: the batch was over budget
     int dofs = 0;
+    std::string endsFree;             ///< start, goal free under FCL: "11" both
     std::size_t flats = 0, pairs = 0; ///< the map's flats and piece pairs (its tape's size)
     std::string stalled;              ///< the stage running when the budget ran out
     std::string error;
@@ -346,8 +359,7 @@ Result run(const Options& o, const fs::path& cfg, const fs::path& tmp) {
     // The stage last announced: what was running when time ran out.
     std::string buffer, stage = "import";
     double deadline = now() + o.maxSeconds;
-    bool open = true;
-    while (open) {
+    for (;;) {
         pollfd p{fd[0], POLLIN, 0};
         const double left = deadline - now();
         if (left <= 0 || ::poll(&p, 1, static_cast<int>(left * 1000) + 1) == 0) {
@@ -383,6 +395,8 @@ Result run(const Options& o, const fs::path& cfg, const fs::path& tmp) {
                 r.stalled = "map (live heap over --max-mb)";
             } else if (key == "stage") {
                 line >> stage;
+            } else if (key == "endsfree") {
+                line >> r.endsFree;
             } else if (key == "dofs") {
                 line >> r.dofs;
             } else if (key == "classest") {
@@ -412,6 +426,10 @@ Result run(const Options& o, const fs::path& cfg, const fs::path& tmp) {
     ::close(fd[0]);
     int status = 0;
     ::waitpid(pid, &status, 0);
+    if (r.stalled.empty() && !r.done && r.error.empty())
+        r.error = WIFSIGNALED(status) ? "the child died of signal " +
+                                            std::to_string(WTERMSIG(status)) + " in " + stage
+                                      : "the child stopped in " + stage;
     return r;
 }
 
@@ -467,7 +485,7 @@ int main(int argc, char** argv) {
         else if (a == "--max-mb")
             o.maxMb = std::atof(value().c_str());
         else if (a == "--n")
-            o.n = static_cast<std::size_t>(std::atof(value().c_str()));
+            o.n = std::max<std::size_t>(1, static_cast<std::size_t>(std::atof(value().c_str())));
         else if (a == "--problem")
             o.only = value();
         else if (a == "--help" || a == "-h") {
@@ -559,6 +577,8 @@ int main(int argc, char** argv) {
         if (!r.stalled.empty())
             targets += "; over budget in " + r.stalled + " (--max-seconds " +
                        cell({o.maxSeconds}, "%.0f") + ", --max-mb " + cell({o.maxMb}, "%.0f") + ")";
+        if (!r.endsFree.empty() && r.endsFree != "11")
+            targets += "; FCL finds start/goal in collision (" + r.endsFree + ")";
         if (!r.error.empty()) targets += "; error: " + r.error;
         const std::string flats = r.flats ? std::to_string(r.flats) : "-";
         const std::string pairs = r.pairs ? std::to_string(r.pairs) : "-";
