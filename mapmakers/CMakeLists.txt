@@ -20,6 +20,11 @@ target_include_directories(orienteer_mesh_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(orienteer_mesh_cgal PRIVATE CGAL::CGAL Eigen3::Eigen orienteer_warnings)
 # GCC 12 misreads CGAL's self-intersection traversal as using an uninitialised value.
 target_compile_options(orienteer_mesh_cgal PRIVATE -Wno-maybe-uninitialized)
+# CGAL's arrangement iterators downcast a face base to the face type they were built for, which
+# UBSan's vptr check reports from CGAL's own headers; every other check stays on here.
+if(ORIENTEER_SANITIZE)
+  target_compile_options(orienteer_mesh_cgal PRIVATE -fno-sanitize=vptr)
+endif()
 set_target_properties(orienteer_mesh_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(orienteer_mapmakers STATIC ${ORIENTEER_MAPMAKERS_SOURCES}
   $<TARGET_OBJECTS:orienteer_mesh_cgal>)
