@@ -100,6 +100,8 @@ int runValidate(const Args& args, std::ostream& out, std::ostream& err) {
     const bool precise = r.contactMeaning == ContactMeaning::Surface;
     out << std::setprecision(6);
     out << "samples: " << n << " (seed " << seed << ")\n";
+    out << "prohibited by the ground truth: " << r.prohibited << " (" << percent(r.prohibited, n)
+        << " %)\n";
     out << "agree: " << r.agree << " (" << percent(r.agree, n) << " %)\n";
     out << "within band (gap <= " << band << "): " << r.withinBand << ", largest gap "
         << r.largestBandGap << "\n";

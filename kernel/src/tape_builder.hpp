@@ -33,6 +33,8 @@ struct TapeBuilder {
     std::vector<Dimension> inputs;
     std::unordered_map<std::uint32_t, std::uint32_t> rowOf;         // dimension index → row
     std::vector<std::pair<std::uint64_t, std::uint32_t>> constants; // value bits → clause
+    static constexpr std::size_t kLinearConstants = 64;
+    std::unordered_map<std::uint64_t, std::uint32_t> constantIndex; // once constants outgrow it
     std::vector<std::uint32_t> rowFrom; // pruning: old tape's row → row here (kNone: not yet)
 
     std::uint32_t row(Dimension d) {
@@ -45,15 +47,24 @@ struct TapeBuilder {
         return static_cast<std::uint32_t>(clauses.size() - 1);
     }
     std::uint32_t constant(double v) {
-        // Tapes hold few distinct constants: a linear search beats hashing here.
+        // Pruned tapes hold few distinct constants, and a linear search beats hashing there;
+        // a whole map's set (millions of nodes) holds many, and the search would be quadratic.
         const auto bits = std::bit_cast<std::uint64_t>(v);
-        for (const auto& [b, k] : constants)
-            if (b == bits) return k;
+        if (constants.size() < kLinearConstants) {
+            for (const auto& [b, k] : constants)
+                if (b == bits) return k;
+        } else {
+            if (constantIndex.empty())
+                for (const auto& [b, k] : constants)
+                    constantIndex.emplace(b, k);
+            if (auto it = constantIndex.find(bits); it != constantIndex.end()) return it->second;
+        }
         Tape::Clause c{};
         c.op = Op::Constant;
         c.imm = v;
         std::uint32_t k = push(c);
         constants.emplace_back(bits, k);
+        if (!constantIndex.empty()) constantIndex.emplace(bits, k);
         return k;
     }
     std::uint32_t rowFromOld(std::uint32_t oldRow, std::span<const Dimension> oldInputs) {

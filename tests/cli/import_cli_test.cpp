@@ -1,8 +1,8 @@
 // `cspace import` (docs/cspace.md "cspace import") on OMPL.app's problems (tests/data/omplapp, with
 // their LICENSE): each imports; the planar problems' start, goal and every state of their stored
 // solution path are safe in the analytic map, and the map agrees with the ground truth at random
-// configurations; the spatial problems' states are safe by direct classification (their
-// analytic maps are six-dimensional and too slow for a unit test). Bad input names the .cfg line
+// configurations; the spatial problems' states are safe by direct classification, and cubicles'
+// analytic map agrees with the ground truth too. Bad input names the .cfg line
 // and never leaves a half-written scene.
 #include "util/run_process.hpp"
 #include "util/sample_budget.hpp"
@@ -206,4 +206,37 @@ TEST(CspaceImport, BadProblemsNameTheLineAndWriteNothing) {
     EXPECT_FALSE(fs::exists(out));
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().string().find(".importing-"), std::string::npos) << e.path();
+}
+
+// cubicles' world has two holes through a floor slab modelled without their side walls; repair
+// bridges the rims (docs/scene-format.md "Meshes"), so the world is exact and the map precise.
+TEST(CspaceImport, CubiclesMapsPreciselyAndAgreesWithTheIndependentChecker) {
+    const fs::path dir = workDir();
+    const std::string scene = import("cubicles", dir);
+    auto info = runProgram("cspace", {"info", scene});
+    ASSERT_EQ(info.status, 0) << info.err;
+    for (const char* s : {"open rims bridged", "2 pairs", "geometry: precise"})
+        EXPECT_NE(info.out.find(s), std::string::npos) << s << "\n" << info.out;
+    const std::string map = (dir / "cubicles.map").string();
+    auto built = runProgram("cspace", {"map", scene, "-o", map});
+    ASSERT_EQ(built.status, 0) << built.err;
+    // start, goal and the 211 stored solution states: safe in the map
+    const std::string csv = statesCsv("cubicles", false, dir);
+    auto c = runProgram("cspace", {"classify", map, "--batch", csv});
+    ASSERT_EQ(c.status, 0) << c.err;
+    const std::size_t lines = std::count(c.out.begin(), c.out.end(), '\n');
+    EXPECT_GT(lines, 200u);
+    EXPECT_EQ(count(c.out, "safe"), lines) << c.out;
+    const std::size_t n = orienteer::test::sampleBudget(100000);
+    auto v = runProgram("cspace", {"validate", scene, map, "--samples", std::to_string(n)});
+    EXPECT_EQ(v.status, 0) << v.out << v.err;
+    EXPECT_NE(v.out.find("wrong safe: 0, wrong prohibited: 0"), std::string::npos) << v.out;
+    EXPECT_NE(v.out.find("spurious contact (gap > 1e-06): 0 "), std::string::npos) << v.out;
+    EXPECT_NE(v.out.find("result: valid"), std::string::npos) << v.out;
+    // Both answers occur: the samples put the robot in the walls and floors as well as in air.
+    const auto p = v.out.find("prohibited by the ground truth: ");
+    ASSERT_NE(p, std::string::npos) << v.out;
+    const std::size_t prohibited = std::stoul(v.out.substr(p + 32));
+    EXPECT_GT(prohibited, n / 100) << v.out;
+    EXPECT_LT(prohibited, n - n / 100) << v.out;
 }

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -373,4 +375,93 @@ TEST(MeshShape, AMillionTrianglesLoad) {
     const auto pieces = obstaclePieces(scene, 0);
     ASSERT_EQ(pieces.size(), 1u); // a cube is convex: one piece
     EXPECT_EQ(pieces.front().vertices.size(), 8u);
+}
+
+namespace {
+// A slab z in [0, 1] of outer square [-2, 2]^2 with a hole through it, modelled as modellers
+// sometimes do: top and bottom faces with the hole cut out, but no side walls in the hole. The
+// hole is [-1, 1]^2 in the top face and [-1.2, 1.2]^2 in the bottom one.
+Solid slabWithoutHoleWalls() {
+    Solid s;
+    const double outer = 2, inner[2] = {1.2, 1}; // bottom, top
+    const int sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+    for (int z = 0; z < 2; ++z) {
+        for (int i = 0; i < 4; ++i)
+            s.v.emplace_back(outer * sx[i], outer * sy[i], z); // O: 8z + i
+        for (int i = 0; i < 4; ++i)
+            s.v.emplace_back(inner[z] * sx[i], inner[z] * sy[i], z); // I: 8z + 4 + i
+    }
+    for (int i = 0; i < 4; ++i) {
+        const int j = (i + 1) % 4;
+        // top (+z): O_i O_j I_j, O_i I_j I_i; bottom the same reversed
+        s.f.push_back({8 + i, 8 + j, 12 + j});
+        s.f.push_back({8 + i, 12 + j, 12 + i});
+        s.f.push_back({i, 4 + j, j});
+        s.f.push_back({i, 4 + i, 4 + j});
+        // outer walls
+        s.f.push_back({i, j, 8 + j});
+        s.f.push_back({i, 8 + j, 8 + i});
+    }
+    return s;
+}
+} // namespace
+
+TEST(MeshShape, AHoleWithoutSideWallsIsClosedByBridgingItsRims) {
+    const std::string file = write("slab_open_hole.obj", obj(slabWithoutHoleWalls()));
+    const Scene scene = meshScene(file);
+    std::string notes;
+    for (const auto& n : scene.notes)
+        notes += n + "\n";
+    EXPECT_NE(notes.find("open rims bridged"), std::string::npos) << notes;
+    EXPECT_NE(notes.find(": 1 pairs, 8 faces added"), std::string::npos) << notes;
+    EXPECT_FALSE(scene.hasConservativeGeometry()) << notes;
+    // The reference: the slab less the frustum between the two rims, as four convex wedges
+    // (the +x one is x >= |y|, x >= 1.2 - 0.2 z, x <= 2), each turned by a quarter turn.
+    std::string wedges;
+    for (int k = 0; k < 4; ++k) {
+        const double c = std::round(std::cos(k * M_PI / 2)), s = std::round(std::sin(k * M_PI / 2));
+        const double pts[8][3] = {{1.2, -1.2, 0}, {1.2, 1.2, 0}, {2, -2, 0}, {2, 2, 0},
+                                  {1, -1, 1},     {1, 1, 1},     {2, -2, 1}, {2, 2, 1}};
+        std::ostringstream w;
+        w << (k ? ", " : "") << "{\"hull\": [";
+        for (int p = 0; p < 8; ++p)
+            w << (p ? ", " : "") << "[" << c * pts[p][0] - s * pts[p][1] << ", "
+              << s * pts[p][0] + c * pts[p][1] << ", " << pts[p][2] << "]";
+        w << "]}";
+        wedges += w.str();
+    }
+    const Scene reference = parseScene(sceneText("{\"union\": [" + wedges + "]}"), "wedges.json");
+    const PreciseMap refMap = PreciseMap::build(reference);
+    const PreciseMap map = PreciseMap::build(scene);
+    const InterferenceChecker truth(scene);
+    // Through the hole, the cube (half-width 0.3) is free; beside it, in the slab, it is not.
+    EXPECT_EQ(map.classify(std::array<double, 3>{0, 0, 0.5}), Classification::Safe);
+    EXPECT_EQ(map.classify(std::array<double, 3>{1.6, 0, 0.5}), Classification::Prohibited);
+    EXPECT_EQ(map.classify(std::array<double, 3>{0.9, 0, 0.5}), Classification::Prohibited);
+    std::size_t safe = 0, prohibited = 0;
+    for (const auto& q : samples(orienteer::test::sampleBudget(4000))) {
+        const Classification want = refMap.classify(q);
+        EXPECT_EQ(map.classify(q), want) << q[0] << "," << q[1] << "," << q[2];
+        if (want == Classification::Contact) continue;
+        EXPECT_EQ(truth.classify(Configuration{{q[0], q[1], q[2]}}), want)
+            << "(checker) " << q[0] << "," << q[1] << "," << q[2];
+        (want == Classification::Safe ? safe : prohibited)++;
+    }
+    EXPECT_GT(prohibited, 20u);
+    EXPECT_GT(safe, 20u);
+}
+
+TEST(MeshShape, ARimWithoutAPartnerIsLeftOpen) {
+    // The L prism without its top: one open rim, with nothing to pair it with.
+    Solid l = lPrism();
+    l.f.erase(std::remove_if(l.f.begin(), l.f.end(),
+                             [](const Tri& t) { return t[0] >= 6 && t[1] >= 6 && t[2] >= 6; }),
+              l.f.end());
+    const std::string file = write("l_no_top.obj", obj(l));
+    const std::string e = loadError(file);
+    EXPECT_NE(e.find("6 boundary edges"), std::string::npos) << e;
+    const Scene autoScene = meshScene(file, R"(, "decompose": "auto")");
+    for (const auto& n : autoScene.notes)
+        EXPECT_EQ(n.find("bridged"), std::string::npos) << n;
+    EXPECT_TRUE(autoScene.hasConservativeGeometry());
 }

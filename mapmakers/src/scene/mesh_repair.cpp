@@ -1,5 +1,7 @@
 #include "mesh_repair.hpp"
 
+#include "mesh_rims.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -261,11 +263,15 @@ Repaired repair(std::vector<Eigen::Vector3d> vertices, std::vector<std::array<in
 
     // Components over shared edges, then orientation by breadth-first search across the edges
     // of exactly two faces.
-    const auto edges = edgeFaces(tris);
+    auto edges = edgeFaces(tris);
     UnionFind uf(tris.size());
-    for (const auto& [e, faces] : edges)
-        for (std::size_t i = 1; i < faces.size(); ++i)
-            uf.unite(faces[0], faces[i]);
+    auto joinComponents = [&] {
+        uf = UnionFind(tris.size());
+        for (const auto& [e, faces] : edges)
+            for (std::size_t i = 1; i < faces.size(); ++i)
+                uf.unite(faces[0], faces[i]);
+    };
+    joinComponents();
     for (const auto& [e, faces] : edges)
         if (faces.size() == 2 && direction(tris[faces[0]], e.first, e.second) ==
                                      direction(tris[faces[1]], e.first, e.second))
@@ -299,6 +305,21 @@ Repaired repair(std::vector<Eigen::Vector3d> vertices, std::vector<std::array<in
             flip(tris[f]);
             ++counts.flipped;
         }
+
+    // Open rims of a hole whose side walls are missing (mesh_rims.hpp): bridged once the faces
+    // agree, so that the band's orientation follows theirs.
+    {
+        std::vector<int> component(tris.size());
+        for (std::size_t f = 0; f < tris.size(); ++f)
+            component[f] = uf.find(static_cast<int>(f));
+        const std::size_t before = tris.size();
+        counts.rimsBridged = bridgeRims(v, tris, component, 1e-6 * size);
+        counts.bandFaces = tris.size() - before;
+        if (counts.rimsBridged > 0) {
+            edges = edgeFaces(tris);
+            joinComponents();
+        }
+    }
 
     std::map<int, int> componentIndex;
     out.componentOf.resize(tris.size());
@@ -352,6 +373,11 @@ std::vector<std::string> describe(const RepairCounts& c) {
         lines.push_back("repair: faces flipped to orient their component consistently: " +
                         std::to_string(c.flipped) + " (" + std::to_string(c.inconsistentBefore) +
                         " inconsistently oriented edges before)");
+    if (c.rimsBridged > 0)
+        lines.push_back("repair: open rims bridged (a hole's missing side walls put back as a "
+                        "ruled band): " +
+                        std::to_string(c.rimsBridged) + " pairs, " + std::to_string(c.bandFaces) +
+                        " faces added");
     add(c.componentsInverted, "closed components turned outward");
     return lines;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // Mesh repair (docs/scene-format.md "Meshes"), in the order it runs: weld vertices closer than
 // 1e-9 × the mesh's size, drop degenerate faces, remove duplicate and double-sided faces, split
-// T-junctions, find the connected components and orient each consistently (outward when it is
-// closed). Plain double arithmetic; what each step did is counted for the report.
+// T-junctions, find the connected components and orient each consistently, bridge the open rims
+// of holes whose side walls are missing (mesh_rims.hpp), and turn closed components outward. Plain
+// double arithmetic; what each step did is counted for the report.
 #include "orienteer/mapmakers/scene/mesh.hpp"
 
 #include <string>
@@ -27,6 +28,8 @@ struct RepairCounts {
     std::size_t inconsistentBefore = 0;  ///< edges whose two faces disagreed before orienting
     std::size_t flipped = 0;             ///< faces turned to agree with their component
     std::size_t componentsInverted = 0;  ///< closed components turned outward
+    std::size_t rimsBridged = 0;         ///< pairs of open rims joined by a band (mesh_rims.hpp)
+    std::size_t bandFaces = 0;           ///< faces those bands added
 };
 
 struct Repaired {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <random>
+#include <span>
 #include <stdexcept>
 
 namespace orienteer::mapmakers {
@@ -34,7 +35,13 @@ ValidationReport validateMap(const Scene& scene, const CSpaceMap& map,
             flat[i * d + k] =
                 std::uniform_real_distribution<double>(scene.dofs[k].lo, scene.dofs[k].hi)(rng);
     std::vector<Classification> answers(n), truth(n);
-    map.classifyBatch(flat, answers);
+    // The map's batches are thread-safe too; a large map's full tape is the slow side then.
+    constexpr std::size_t kBatch = 4096;
+    tbb::parallel_for(std::size_t{0}, (n + kBatch - 1) / kBatch, [&](std::size_t b) {
+        const std::size_t lo = b * kBatch, count = std::min(kBatch, n - lo);
+        map.classifyBatch(std::span<const double>(flat).subspan(lo * d, count * d),
+                          std::span<Classification>(answers).subspan(lo, count));
+    });
     auto config = [&](std::size_t i) {
         Configuration q;
         q.values.assign(flat.begin() + static_cast<std::ptrdiff_t>(i * d),
