@@ -15,7 +15,9 @@ namespace orienteer::cli {
 struct LoadedMap {
     MapFileHeader header;
     std::unique_ptr<CSpaceMap> map;
-    Scene dofScene; ///< a scene holding only the map's DOFs, for configuration parsing
+    /// A scene holding only the map's DOFs (Dof::periodic as the header says), for
+    /// configuration parsing.
+    Scene dofScene;
 };
 
 /// Loads MAP; MapFileError → CliError (exit 2) naming the file.

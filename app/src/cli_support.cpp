@@ -147,7 +147,7 @@ std::vector<Configuration> parseConfigCsv(const Scene& scene, const std::string&
             }
         }
         try {
-            checkInRange(scene, q);
+            wrapInRange(scene, q);
         } catch (const ConfigError& e) {
             throw CliError(where() + e.what());
         }

@@ -1,10 +1,14 @@
 // `cspace trace MAP --from CONFIG --to CONFIG` (docs/cspace.md "cspace trace"): the first non-safe
 // point of the straight segment, exact to the map's tolerance (kernel first hit, no fixed steps).
+// A periodic DOF turns the short way round (docs/scene-format.md "Periodic DOFs"); t is the
+// parameter of that whole segment.
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"
 
 #include "cli_map_support.hpp"
+
+#include "orienteer/mapmakers/periodic.hpp"
 
 #include <iomanip>
 
@@ -25,7 +29,7 @@ int runTrace(const Args& args, std::ostream& out, std::ostream&) {
     const Configuration b = parseConfigArg(m.dofScene, *p.get("--to"), "--to");
     TraceResult r;
     try {
-        r = m.map->trace(a.values, b.values);
+        r = traceShortWay(*m.map, m.header.dofs, a.values, b.values);
     } catch (const std::out_of_range& e) {
         throw CliError(std::string("configuration out of range: ") + e.what());
     }

@@ -41,9 +41,13 @@ std::unique_ptr<CellTree> cellTreeFromContents(const MapFileContents& contents,
         throw MapFileError(path + ": method '" + contents.header.method +
                            "' is not an omnimodel method");
     try {
-        auto map = std::make_unique<CellTree>(CellTree::deserialize(
-            contents.payload, contents.header.method, *m != ProjectionMethod::CollDetPoint));
         const auto& dofs = contents.header.dofs;
+        std::vector<bool> periodic;
+        for (const Dof& d : dofs)
+            periodic.push_back(d.periodic);
+        auto map = std::make_unique<CellTree>(
+            CellTree::deserialize(contents.payload, contents.header.method,
+                                  *m != ProjectionMethod::CollDetPoint, periodic));
         if (map->dofs().size() != dofs.size())
             throw std::runtime_error("payload has " + std::to_string(map->dofs().size()) +
                                      " DOFs, header " + std::to_string(dofs.size()));

@@ -1,6 +1,7 @@
 #include "orienteer/mapmakers/io/map_file.hpp"
 
 #include "orienteer/mapmakers/io/cell_tree_file.hpp"
+#include "orienteer/mapmakers/periodic.hpp"
 
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
@@ -44,7 +45,7 @@ const char* typeName(DofType t) {
 
 std::string serialiseHeader(const MapFileHeader& h, const std::string& payload) {
     std::ostringstream s;
-    s << kMagic << ' ' << h.version << '\n';
+    s << kMagic << ' ' << kMapFormatVersion << '\n'; // what follows is this version's form
     s << "scene-hash " << h.sceneHash << '\n';
     s << "method " << h.method << '\n';
     for (const auto& [k, v] : h.parameters) {
@@ -52,9 +53,16 @@ std::string serialiseHeader(const MapFileHeader& h, const std::string& payload) 
             throw MapFileError("map parameter '" + k + "' contains a space, '=' or newline");
         s << "param " << k << '=' << v << '\n';
     }
-    for (const Dof& d : h.dofs)
+    for (const Dof& d : h.dofs) {
+        if (d.periodic && !spansFullTurn(d.type, d.lo, d.hi))
+            throw MapFileError("map DOF " + d.fullName +
+                               " is periodic but not a rotation spanning a full turn");
         s << "dof " << d.fullName << ' ' << typeName(d.type) << ' ' << axisName(d.axis) << ' '
-          << num(d.lo) << ' ' << num(d.hi) << '\n';
+          << num(d.lo) << ' ' << num(d.hi);
+        // Version 2: every rotate DOF says whether it wraps (docs/maps.md "Map files").
+        if (d.type == DofType::Rotate) s << (d.periodic ? " periodic" : " bounded");
+        s << '\n';
+    }
     s << "payload " << payload.size() << ' ' << hex16(fnv1a64(payload)) << '\n';
     return s.str();
 }
@@ -121,10 +129,12 @@ MapFileContents parse(const std::string& path, const std::string& bytes, bool wa
             if (eq == std::string::npos) fail(path, where() + "expected 'param KEY=VALUE'");
             c.header.parameters.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
         } else if (key == "dof") {
-            std::string name, type, axis, lo, hi, extra;
-            in >> name >> type >> axis >> lo >> hi;
+            std::string name, type, axis, lo, hi, wrap, extra;
+            in >> name >> type >> axis >> lo >> hi >> wrap;
             if (hi.empty() || (in >> extra))
-                fail(path, where() + "expected 'dof NAME translate|rotate x|y|z LO HI'");
+                fail(path,
+                     where() +
+                         "expected 'dof NAME translate|rotate x|y|z LO HI [periodic|bounded]'");
             Dof d;
             d.fullName = name;
             d.name = name.substr(name.rfind('.') == std::string::npos ? 0 : name.rfind('.') + 1);
@@ -145,6 +155,22 @@ MapFileContents parse(const std::string& path, const std::string& bytes, bool wa
             d.lo = parseDouble(path, lineNo, lo);
             d.hi = parseDouble(path, lineNo, hi);
             if (!(d.lo <= d.hi)) fail(path, where() + "DOF range lo > hi");
+            // docs/maps.md: a line without the word (format version 1) takes the scene files'
+            // default rule, a rotation spanning a full turn wraps.
+            const bool fullTurn = spansFullTurn(d.type, d.lo, d.hi);
+            if (wrap.empty())
+                d.periodic = fullTurn;
+            else if (wrap == "bounded")
+                d.periodic = false;
+            else if (wrap != "periodic")
+                fail(path, where() +
+                               "expected 'periodic' or 'bounded' after the DOF range, found '" +
+                               wrap + "'");
+            else if (!fullTurn)
+                fail(path, where() + "DOF " + name +
+                               " is marked periodic but is not a rotation spanning a full turn");
+            else
+                d.periodic = true;
             c.header.dofs.push_back(d);
         } else if (key == "payload") {
             std::string size;
@@ -300,7 +326,8 @@ std::vector<std::string> describeMap(const std::string& path) {
     lines.push_back("dimension: " + std::to_string(c.header.dofs.size()));
     for (const Dof& d : c.header.dofs)
         lines.push_back("dof: " + d.fullName + " " + typeName(d.type) + " " + axisName(d.axis) +
-                        " [" + num(d.lo) + ", " + num(d.hi) + "]");
+                        " [" + num(d.lo) + ", " + num(d.hi) + "]" +
+                        (d.periodic ? " periodic" : ""));
     if (c.header.method == "analytic")
         lines.push_back(c.header.parameter("geometry") == "conservative"
                             ? "geometry: conservative, not precise (convex hulls replaced mesh "

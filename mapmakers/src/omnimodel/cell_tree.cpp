@@ -1,6 +1,7 @@
 #include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
 
 #include "orienteer/mapmakers/io/cell_tree_file.hpp"
+#include "orienteer/mapmakers/periodic.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -175,6 +176,9 @@ CellTree::CellTree(std::string method, bool conservative, std::vector<DofRange> 
     for (const DofRange& d : dofs_) {
         if (!(d.lo <= d.hi))
             throw std::invalid_argument("cell tree: DOF " + d.name + " has an empty range");
+        if (d.periodic && !(d.hi - d.lo >= kFullTurn))
+            throw std::invalid_argument("cell tree: periodic DOF " + d.name +
+                                        " spans less than a full turn");
         cell.lo.push_back(d.lo);
         cell.hi.push_back(d.hi);
     }
@@ -186,6 +190,14 @@ Classification CellTree::classify(std::span<const double> q) const {
     if (q.size() != dofs_.size())
         throw std::invalid_argument("classify: expected " + std::to_string(dofs_.size()) +
                                     " DOF values, got " + std::to_string(q.size()));
+    std::vector<double> wrapped; // docs/scene-format.md "Periodic DOFs": any turn will do
+    for (std::size_t k = 0; k < dofs_.size(); ++k) {
+        const DofRange& d = dofs_[k];
+        if (!d.periodic || (q[k] >= d.lo && q[k] <= d.hi)) continue;
+        if (wrapped.empty()) wrapped.assign(q.begin(), q.end());
+        wrapped[k] = wrapTurn(q[k], d.lo, d.hi);
+    }
+    if (!wrapped.empty()) q = wrapped;
     std::size_t i = 0;
     while (nodes_[i].kind == Kind::Split)
         i = q[nodes_[i].dof] < nodes_[i].at ? i + 1 : nodes_[i].upper;
@@ -307,7 +319,8 @@ std::string CellTree::serialize() const {
     return s;
 }
 
-CellTree CellTree::deserialize(std::string_view payload, std::string method, bool conservative) {
+CellTree CellTree::deserialize(std::string_view payload, std::string method, bool conservative,
+                               const std::vector<bool>& periodic) {
     if (payload.size() < 4 || payload.substr(0, 4) != std::string_view(kPayloadMagic, 4))
         throw std::runtime_error("cell tree payload: bad magic (not a cell-tree map)");
     Reader r{payload, 4};
@@ -321,6 +334,7 @@ CellTree CellTree::deserialize(std::string_view payload, std::string method, boo
         d.name = r.str("DOF name");
         d.lo = r.get<double>("DOF range");
         d.hi = r.get<double>("DOF range");
+        d.periodic = i < periodic.size() && periodic[i];
         dofs.push_back(std::move(d));
     }
     const auto nnodes = r.get<std::uint64_t>("node count");

@@ -304,7 +304,8 @@ Omnimodel Omnimodel::fromScene(const Scene& scene) {
         box.set(ws[k], kernel::Interval(wsBox.min()[k], wsBox.max()[k]));
     std::vector<OmniDof> dofs;
     for (const Dof& d : scene.dofs)
-        dofs.push_back(OmniDof{d.fullName, Dimension::named(d.fullName), d.type, d.lo, d.hi});
+        dofs.push_back(
+            OmniDof{d.fullName, Dimension::named(d.fullName), d.type, d.lo, d.hi, d.periodic});
     return Omnimodel(std::move(ws), std::move(box), std::move(dofs), Set::unite(pieces));
 }
 

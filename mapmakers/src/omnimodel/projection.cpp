@@ -123,7 +123,7 @@ std::unique_ptr<CellTree> project(const Omnimodel& om, const ProjectionOptions& 
 
     std::vector<CellTree::DofRange> dofs;
     for (const OmniDof& d : om.dofs())
-        dofs.push_back({d.name, d.lo, d.hi});
+        dofs.push_back({d.name, d.lo, d.hi, d.periodic});
     return std::make_unique<CellTree>(std::string(methodName(options.method)),
                                       options.method != ProjectionMethod::CollDetPoint,
                                       std::move(dofs), std::move(nodes), std::move(extra));

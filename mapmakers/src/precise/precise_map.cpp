@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/mapmakers/periodic.hpp"
+
 #include "orienteer/kernel/division.hpp"
 #include "orienteer/kernel/eval_batch.hpp"
 #include "orienteer/kernel/evaluate.hpp"
@@ -153,15 +155,32 @@ PreciseMap::~PreciseMap() = default;
 PreciseMap::PreciseMap(PreciseMap&&) noexcept = default;
 PreciseMap& PreciseMap::operator=(PreciseMap&&) noexcept = default;
 
-void PreciseMap::checkRange(std::span<const double> q) const {
+std::span<const double> PreciseMap::inRange(std::span<const double> q,
+                                            std::vector<double>& scratch) const {
+    if (!checkRange(q, true)) return q;
+    scratch.assign(q.begin(), q.end());
+    // docs/scene-format.md "Periodic DOFs": one configuration, whichever turn it is given in.
+    for (std::size_t i = 0; i < dofs_.size(); ++i)
+        scratch[i] = wrapValue(dofs_[i], scratch[i]);
+    return scratch;
+}
+
+bool PreciseMap::checkRange(std::span<const double> q, bool periodicWraps) const {
     if (q.size() != dofs_.size())
         throw std::out_of_range("configuration has " + std::to_string(q.size()) +
                                 " values, the map has " + std::to_string(dofs_.size()) + " DOFs");
+    bool wrap = false;
     for (std::size_t i = 0; i < q.size(); ++i)
-        if (!(q[i] >= dofs_[i].lo && q[i] <= dofs_[i].hi))
+        if (!(q[i] >= dofs_[i].lo && q[i] <= dofs_[i].hi)) {
+            if (periodicWraps && dofs_[i].periodic && std::isfinite(q[i])) {
+                wrap = true;
+                continue;
+            }
             throw std::out_of_range(dofs_[i].fullName + "=" + formatDouble(q[i]) +
                                     " is outside its range [" + formatDouble(dofs_[i].lo) + ", " +
                                     formatDouble(dofs_[i].hi) + "]");
+        }
+    return wrap;
 }
 
 Classification PreciseMap::fromPotential(double v) const {
@@ -240,14 +259,16 @@ const Level* cachedLevel(ThreadCache& c, std::span<const double> q, const std::v
 } // namespace
 
 double PreciseMap::potential(std::span<const double> q) const {
-    checkRange(q);
+    std::vector<double> scratch;
+    q = inRange(q, scratch);
     ThreadCache& c = cache;
     const Level* l = cachedLevel(c, q, dofs_, eval_->dims, eval_->range, eval_->tape, eval_->id);
     return (l ? l->code : eval_->full).eval(q.data(), c.slots);
 }
 
 Classification PreciseMap::classify(std::span<const double> q) const {
-    checkRange(q);
+    std::vector<double> scratch;
+    q = inRange(q, scratch);
     ThreadCache& c = cache;
     const Level* l = cachedLevel(c, q, dofs_, eval_->dims, eval_->range, eval_->tape, eval_->id);
     // A box whose whole range is beyond the tolerance has one answer everywhere (the range
@@ -272,8 +293,16 @@ void PreciseMap::classifyBatch(std::span<const double> configs,
     const std::size_t n = dofs_.size();
     if (configs.size() != out.size() * n)
         throw std::invalid_argument("classifyBatch: configs must hold out.size() configurations");
+    bool wrap = false;
     for (std::size_t i = 0; i < out.size(); ++i)
-        checkRange(configs.subspan(i * n, n));
+        wrap = checkRange(configs.subspan(i * n, n), true) || wrap;
+    std::vector<double> scratch;
+    if (wrap) {
+        scratch.assign(configs.begin(), configs.end());
+        for (std::size_t i = 0; i < scratch.size(); ++i)
+            scratch[i] = wrapValue(dofs_[i % n], scratch[i]);
+        configs = scratch;
+    }
     // Structure of arrays: one column per DOF, indexed by Dimension::index().
     std::uint32_t maxIndex = 0;
     for (auto d : eval_->dims)
@@ -321,15 +350,15 @@ TraceResult firstHitOn(const kernel::Set& set, const std::vector<kernel::Dimensi
 } // namespace
 
 TraceResult PreciseMap::trace(std::span<const double> from, std::span<const double> to) const {
-    checkRange(from);
-    checkRange(to);
+    checkRange(from, false);
+    checkRange(to, false);
     return firstHitOn(eval_->prunable, eval_->dims, from, to, tolerance_);
 }
 
 TraceResult PreciseMap::traceProhibited(std::span<const double> from,
                                         std::span<const double> to) const {
-    checkRange(from);
-    checkRange(to);
+    checkRange(from, false);
+    checkRange(to, false);
     // Potential v: contact |v| ≤ tol, prohibited v < −tol; (v + 2 tol) ≤ tol ⇔ v ≤ −tol.
     return firstHitOn(eval_->prunable + kernel::Set::constant(2 * tolerance_), eval_->dims, from,
                       to, tolerance_);

@@ -3,6 +3,8 @@
 // the values are classify's.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "orienteer/mapmakers/periodic.hpp"
+
 #include "grid_division.hpp"
 
 #include "orienteer/kernel/eval_batch.hpp"
@@ -251,6 +253,10 @@ void PreciseMap::sampleSlice(std::span<const double> base, const SliceAxis& u, c
         if (stats) *stats = {};
         return;
     }
+    std::vector<double> wrapped(base.begin(), base.end()); // periodic.hpp: any turn will do
+    for (std::size_t k = 0; k < wrapped.size(); ++k)
+        wrapped[k] = wrapValue(dofs_[k], wrapped[k]);
+    base = wrapped;
     SliceRaster raster(*this, base, u, v, out);
     raster.checkRanges();
     const SliceRasterStats s = raster.run();
@@ -259,6 +265,10 @@ void PreciseMap::sampleSlice(std::span<const double> base, const SliceAxis& u, c
 
 SampledField PreciseMap::sampleField(std::span<const double> base, const FieldGrid& grid) const {
     checkFieldGrid(dofs_.size(), base, grid);
+    std::vector<double> wrapped(base.begin(), base.end()); // periodic.hpp: any turn will do
+    for (std::size_t k = 0; k < wrapped.size(); ++k)
+        wrapped[k] = wrapValue(dofs_[k], wrapped[k]);
+    base = wrapped;
     // classify throws for a configuration outside the DOF ranges; so does this.
     for (std::size_t k = 0; k < dofs_.size(); ++k) {
         double lo = base[k], hi = base[k];

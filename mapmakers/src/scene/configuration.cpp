@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/scene/configuration.hpp"
 
+#include "orienteer/mapmakers/periodic.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <iomanip>
@@ -67,6 +69,11 @@ void checkInRange(const Scene& scene, const Configuration& q) {
     }
 }
 
+void wrapInRange(const Scene& scene, Configuration& q) {
+    if (q.size() == scene.dofs.size()) wrapConfiguration(scene.dofs, q.values);
+    checkInRange(scene, q);
+}
+
 Configuration parseConfiguration(const Scene& scene, std::string_view text, MissingDofs missing) {
     Configuration q = initialConfiguration(scene);
     std::vector<bool> given(q.size(), false);
@@ -99,7 +106,7 @@ Configuration parseConfiguration(const Scene& scene, std::string_view text, Miss
             if (!given[i]) absent += (absent.empty() ? "" : ", ") + scene.dofs[i].fullName;
         if (!absent.empty()) throw ConfigError("configuration lacks DOF " + absent);
     }
-    checkInRange(scene, q);
+    wrapInRange(scene, q);
     return q;
 }
 

@@ -412,7 +412,7 @@ class Loader {
         d.axis = coordinate ? *coordinate : static_cast<Axis>(nearest);
         d.lo = l.joint.lo;
         d.hi = l.joint.hi;
-        d.periodic = l.joint.continuous; // docs/scene-format.md "Periodic DOFs": recorded only
+        d.periodic = l.joint.continuous; // docs/scene-format.md "Periodic DOFs"
         return d;
     }
 

@@ -34,7 +34,8 @@ Configuration parseConfigArg(const Scene& scene, const std::string& text,
 /// Reads a CSV of configurations: a header row of DOF names (full or unambiguous bare names, any
 /// order, every DOF exactly once), then one configuration a line. Blank lines and lines starting
 /// with '#' are skipped. Errors name the file and line: unknown / ambiguous / duplicate / missing
-/// columns, wrong number of fields, malformed numbers, values out of range.
+/// columns, wrong number of fields, malformed numbers, values out of range. Periodic values are
+/// wrapped into their range (docs/scene-format.md "Periodic DOFs"), as parseConfigArg's.
 std::vector<Configuration> readConfigCsv(const Scene& scene, const std::string& path);
 /// The same from text; `sourceName` stands for the file in messages.
 std::vector<Configuration> parseConfigCsv(const Scene& scene, const std::string& text,

@@ -6,7 +6,10 @@
 //   scene-hash <16 hex digits>\n          (Scene::contentHash of the scene it maps)
 //   method <name>\n                       ("analytic", "collDetBox", ...)
 //   param <key>=<value>\n ...             (method parameters, e.g. tolerance)
-//   dof <full name> <translate|rotate> <x|y|z> <lo> <hi>\n ...   (C-space order)
+//   dof <full name> <translate|rotate> <x|y|z> <lo> <hi> [periodic|bounded]\n ...
+//                                         (C-space order; the last word on rotate DOFs only,
+//                                          since version 2: without it, the scene files' rule —
+//                                          a rotation spanning a full turn is periodic)
 //   payload <byte count> <FNV-1a 64 of the payload, 16 hex digits>\n
 //   <payload bytes>
 //
@@ -34,15 +37,16 @@ class MapFileError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-inline constexpr int kMapFormatVersion = 1;
+/// 2: rotate DOFs say periodic or bounded. Version 1 files (no such word) still load.
+inline constexpr int kMapFormatVersion = 2;
 
 struct MapFileHeader {
-    int version = kMapFormatVersion;
+    int version = kMapFormatVersion; ///< as read; writeMapFile always writes kMapFormatVersion
     std::string sceneHash;
     std::string method;
     std::vector<std::pair<std::string, std::string>> parameters; ///< in file order
-    std::vector<Dof>
-        dofs; ///< name/fullName (bare name = text after the last '.'), type, axis, range
+    /// name/fullName (bare name = text after the last '.'), type, axis, range, periodic
+    std::vector<Dof> dofs;
     std::optional<std::string> parameter(const std::string& key) const;
 };
 

@@ -33,6 +33,9 @@ class CellTree : public CSpaceMap {
     struct DofRange {
         std::string name; ///< full DOF name
         double lo = 0, hi = 0;
+        /// Dof::periodic: classify takes the value modulo 2π (periodic.hpp). Not in the payload:
+        /// the map file's header carries it.
+        bool periodic = false;
         bool operator==(const DofRange&) const = default;
     };
 
@@ -45,6 +48,8 @@ class CellTree : public CSpaceMap {
     std::size_t dofCount() const override { return dofs_.size(); }
     bool conservative() const override { return conservative_; }
     ContactMeaning contactMeaning() const override { return ContactMeaning::Undecided; }
+    /// A periodic DOF's value outside its range is wrapped into it first; the cell at any other
+    /// value outside is the nearest boundary cell's.
     Classification classify(std::span<const double> q) const override;
     /// Walks the cells the segment crosses in order (exact segment–box intersections) and
     /// returns the entry parameter of the first non-safe cell.
@@ -70,8 +75,10 @@ class CellTree : public CSpaceMap {
 
     /// Method-specific payload for a map file: DOF ranges, nodes, stats. Little-endian binary.
     std::string serialize() const;
-    /// Inverse of serialize(). Throws std::runtime_error naming what is malformed.
-    static CellTree deserialize(std::string_view payload, std::string method, bool conservative);
+    /// Inverse of serialize(). Throws std::runtime_error naming what is malformed. `periodic`
+    /// gives DofRange::periodic of the first DOFs (the map file header's flags).
+    static CellTree deserialize(std::string_view payload, std::string method, bool conservative,
+                                const std::vector<bool>& periodic = {});
 
     /// Kind → Classification (Split is not a classification).
     static Classification toClassification(Kind k);

@@ -30,6 +30,7 @@ struct OmniDof {
     kernel::Dimension dim;
     DofType type = DofType::Translate;
     double lo = 0, hi = 0;
+    bool periodic = false; ///< Dof::periodic (the cell tree's classify wraps it)
 };
 
 class Omnimodel {

@@ -103,8 +103,11 @@ class PreciseMap final : public CSpaceMap {
     bool conservative() const override { return true; }
     ContactMeaning contactMeaning() const override { return ContactMeaning::Surface; }
 
-    /// Throws std::out_of_range for a configuration outside the DOF ranges (or of wrong size).
+    /// A periodic DOF's value outside its range is taken modulo 2π (periodic.hpp). Throws
+    /// std::out_of_range for any other value outside the DOF ranges (or a wrong size).
     Classification classify(std::span<const double> q) const override;
+    /// The straight segment, both ends inside the DOF ranges (std::out_of_range otherwise, a
+    /// periodic DOF included): traceShortWay (periodic.hpp) cuts a short-way segment into such.
     TraceResult trace(std::span<const double> from, std::span<const double> to) const override;
     /// The kernel first hit of the obstacle raised by twice the tolerance, whose non-AIR points
     /// are those of potential ≤ −tolerance: the prohibited ones, boundary included.
@@ -135,7 +138,11 @@ class PreciseMap final : public CSpaceMap {
 
   private:
     struct Evaluators;
-    void checkRange(std::span<const double> q) const;
+    /// std::out_of_range for a value outside its DOF's range, unless periodicWraps and the DOF
+    /// is periodic; returns whether such a periodic value was met.
+    bool checkRange(std::span<const double> q, bool periodicWraps) const;
+    /// q, or q with its periodic values wrapped into range held in `scratch`.
+    std::span<const double> inRange(std::span<const double> q, std::vector<double>& scratch) const;
     Classification fromPotential(double v) const;
 
     std::vector<Dof> dofs_;

@@ -31,17 +31,23 @@ enum class MissingDofs { Error, UseInitial };
 Configuration initialConfiguration(const Scene& scene);
 
 /// Parses "slider.x=1.5,y=0,slider.theta=0.3" (full names, or bare names where unambiguous;
-/// spaces around tokens allowed). Throws ConfigError naming the offending token for unknown or
-/// ambiguous names, a DOF given twice, malformed numbers, values outside the DOF's range, and
-/// (with MissingDofs::Error) DOFs not given.
+/// spaces around tokens allowed). A periodic DOF's value is wrapped into its range (modulo 2π,
+/// docs/scene-format.md "Periodic DOFs"). Throws ConfigError naming the offending token for
+/// unknown or ambiguous names, a DOF given twice, malformed numbers, values outside the DOF's
+/// range (other DOFs), and (with MissingDofs::Error) DOFs not given.
 Configuration parseConfiguration(const Scene& scene, std::string_view text,
                                  MissingDofs missing = MissingDofs::Error);
 
 /// Parses one number in full (no trailing garbage, finite). Throws ConfigError naming `what`.
 double parseNumber(std::string_view text, const std::string& what);
 
-/// Throws ConfigError when a value is outside its DOF's range (or the size is wrong).
+/// Throws ConfigError when a value is outside its DOF's range (or the size is wrong). Strict:
+/// a periodic value must be wrapped first (wrapInRange).
 void checkInRange(const Scene& scene, const Configuration& q);
+
+/// Wraps every periodic value of q into its range (periodic.hpp wrapConfiguration), then
+/// checkInRange: what every configuration read from the user goes through.
+void wrapInRange(const Scene& scene, Configuration& q);
 
 /// "slider.x=1.5,slider.y=0,..." with full names and round-trip precision.
 std::string formatConfiguration(const Scene& scene, const Configuration& q);

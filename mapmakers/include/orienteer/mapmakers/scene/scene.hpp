@@ -32,8 +32,8 @@ struct Dof {
     Axis axis = Axis::X;
     double lo = 0, hi = 0; ///< range, lo ≤ hi
     /// A rotate DOF that wraps round (docs/scene-format.md "Periodic DOFs"): its range spans a
-    /// full turn and the file did not say `"periodic": false`. Recorded only: no map, trace or
-    /// slider wraps yet.
+    /// full turn and the file did not say `"periodic": false`. Its values are taken modulo 2π
+    /// and segments turn it the short way round (periodic.hpp).
     bool periodic = false;
     bool contains(double v) const { return v >= lo && v <= hi; }
 };
