@@ -18,8 +18,8 @@ Usage:
   cspace classify MAP --at CONFIG | --batch CONFIGS.csv
       Print safe, prohibited or contact for each configuration, one word a line.
   cspace trace MAP --from CONFIG --to CONFIG
-      Print "t=<t> <classification>" for the first non-safe point of the straight segment,
-      or "t=1 safe" when the whole segment is safe.
+      Print "t=<t> <classification>" for the first non-safe point of the straight segment
+      (the short way round a periodic DOF), or "t=1 safe" when the whole segment is safe.
   cspace validate SCENE MAP [--samples N] [--seed S] [--band B]
       Compare the map with direct interference tests at random configurations; exit 1 when a
       conservative map answers wrong (cspace validate --help explains the report).
@@ -33,8 +33,9 @@ Usage:
       This text.
 
 CONFIG is a comma-separated list of DOF=value, e.g. "slider.x=1.5,slider.y=0,slider.theta=0.3";
-a DOF's full name is body.dof, the bare name is accepted where unambiguous. CONFIGS.csv has a
-header row of DOF names, then one configuration a line.
+a DOF's full name is body.dof, the bare name is accepted where unambiguous; a periodic DOF's
+value (a rotation spanning a full turn) is taken modulo 2 pi. CONFIGS.csv has a header row of
+DOF names, then one configuration a line.
 
 Exit status: 0 success, 2 bad input (the message names the file, key or line), 1 other failure.
 )";

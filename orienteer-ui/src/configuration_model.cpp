@@ -1,5 +1,7 @@
 #include "orienteer/ui/configuration_model.hpp"
 
+#include "orienteer/mapmakers/periodic.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -8,23 +10,12 @@ namespace orienteer::ui {
 
 namespace mm = orienteer::mapmakers;
 
-namespace {
-
-mm::Configuration along(const mm::Configuration& a, const mm::Configuration& b, double t) {
-    mm::Configuration q = a;
-    for (std::size_t i = 0; i < q.size(); ++i)
-        q[i] = a[i] + t * (b[i] - a[i]);
-    return q;
+// Every step is the short-way segment (docs/scene-format.md "Periodic DOFs"): a periodic DOF
+// turns the short way round, across its seam if need be; t is the parameter of that segment.
+mm::Configuration ConfigurationModel::along(const mm::Configuration& a, const mm::Configuration& b,
+                                            double t) const {
+    return mm::Configuration{mm::shortWayPoint(scene_.dofs, a.values, b.values, t)};
 }
-
-double distance(const mm::Configuration& a, const mm::Configuration& b) {
-    double sum = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        sum += (b[i] - a[i]) * (b[i] - a[i]);
-    return std::sqrt(sum);
-}
-
-} // namespace
 
 ConfigurationModel::ConfigurationModel(mm::Scene scene, QObject* parent)
     : QObject(parent), scene_(std::move(scene)), q_(mm::initialConfiguration(scene_)) {
@@ -77,8 +68,10 @@ mm::Configuration ConfigurationModel::clamped(const mm::Configuration& q) const 
                                     " values for a scene of " + std::to_string(scene_.dimension()) +
                                     " DOFs");
     mm::Configuration c = q;
-    for (std::size_t i = 0; i < c.size(); ++i)
-        c[i] = std::clamp(c[i], scene_.dofs[i].lo, scene_.dofs[i].hi);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+        const mm::Dof& d = scene_.dofs[i];
+        c[i] = d.periodic ? mm::wrapValue(d, c[i]) : std::clamp(c[i], d.lo, d.hi);
+    }
     return c;
 }
 
@@ -107,7 +100,7 @@ void ConfigurationModel::reset() {
 
 MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
     const mm::Configuration from = q_;
-    const double length = distance(from, to);
+    const double length = mm::shortWayLength(scene_.dofs, from.values, to.values);
     if (length == 0) return {};
     if (classification_ == mm::Classification::Prohibited) {
         // Inside an obstacle there is no contact to stop at: judge the target alone (the
@@ -122,7 +115,8 @@ MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
         // region stops them. A "stop" closer than `negligible` is no move at all (the step
         // pushes straight in).
         if (map_->contactMeaning() == mm::ContactMeaning::Surface) {
-            const mm::TraceResult hit = map_->traceProhibited(from.values, to.values);
+            const mm::TraceResult hit =
+                mm::traceProhibitedShortWay(*map_, scene_.dofs, from.values, to.values);
             if (hit.classification == mm::Classification::Safe && hit.t >= 1) {
                 moveTo(to);
                 return {};
@@ -149,7 +143,7 @@ MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
             return {};
         }
         // Leaving: trace from the probe, stopping at the next contact.
-        const mm::TraceResult hit = map_->trace(probe.values, to.values);
+        const mm::TraceResult hit = mm::traceShortWay(*map_, scene_.dofs, probe.values, to.values);
         if (hit.classification == mm::Classification::Safe && hit.t >= 1) {
             moveTo(to);
             return {};
@@ -158,7 +152,7 @@ MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
         moveTo(along(probe, to, t));
         return {MoveOutcome::Kind::Stopped, eps + (1 - eps) * t};
     }
-    const mm::TraceResult hit = map_->trace(from.values, to.values);
+    const mm::TraceResult hit = mm::traceShortWay(*map_, scene_.dofs, from.values, to.values);
     if (hit.classification == mm::Classification::Safe && hit.t >= 1) {
         moveTo(to);
         return {};

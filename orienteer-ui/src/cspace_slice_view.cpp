@@ -121,8 +121,9 @@ QPoint CSpaceSliceView::pixelOf(double u, double v) const {
     const mm::Dof& dv = model_->scene().dofs[v_];
     const double fu = du.hi > du.lo ? (u - du.lo) / (du.hi - du.lo) : 0.5;
     const double fv = dv.hi > dv.lo ? (v - dv.lo) / (dv.hi - dv.lo) : 0.5;
-    return QPoint(static_cast<int>(std::floor(fu * width())),
-                  static_cast<int>(std::floor((1 - fv) * height())));
+    // A value at its range's end (a periodic DOF on its seam, ±π) is on the image's last pixel.
+    return QPoint(std::clamp(static_cast<int>(std::floor(fu * width())), 0, width() - 1),
+                  std::clamp(static_cast<int>(std::floor((1 - fv) * height())), 0, height() - 1));
 }
 
 void CSpaceSliceView::valuesAt(QPoint pixel, double& u, double& v) const {

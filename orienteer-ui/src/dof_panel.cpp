@@ -1,5 +1,7 @@
 #include "orienteer/ui/dof_panel.hpp"
 
+#include "orienteer/mapmakers/periodic.hpp"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -8,9 +10,11 @@
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QStyle>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -30,6 +34,73 @@ QString ownerName(const mm::Scene& scene, const mm::DofRef& ref) {
         return QString::fromStdString("nomad " + scene.nomads[ref.body].name);
     return QString::fromStdString("manipulator " + scene.manipulators[ref.body].name);
 }
+
+/// The slider of a periodic DOF (docs/scene-format.md "Periodic DOFs"): stepping past an end
+/// (arrow keys, page steps) and dragging the handle on beyond the groove's end go on from the
+/// other end, the value taken modulo a full turn. Dragging follows the mouse's motion rather than
+/// its position, so that it can go round and round: once wrapped, the handle no longer sits under
+/// the pointer.
+class WrappingSlider : public QSlider {
+  public:
+    /// `turnTicks`: the ticks of one full turn (the whole slider for a range of exactly 2π).
+    WrappingSlider(double turnTicks, QWidget* parent)
+        : QSlider(Qt::Horizontal, parent), turn_(turnTicks) {
+        // Emitted after a step has moved (and clamped) the position, before value() follows.
+        connect(this, &QAbstractSlider::actionTriggered, this, [this](int a) { wrapStep(a); });
+    }
+
+  protected:
+    void mousePressEvent(QMouseEvent* event) override {
+        QSlider::mousePressEvent(event);
+        dragX_ = event->position().x();
+        dragTicks_ = sliderPosition();
+    }
+    void mouseMoveEvent(QMouseEvent* event) override {
+        if (!isSliderDown()) return QSlider::mouseMoveEvent(event);
+        const double x = event->position().x();
+        const int groove =
+            std::max(1, width() - style()->pixelMetric(QStyle::PM_SliderLength, nullptr, this));
+        dragTicks_ = wrapTicks(dragTicks_ + (x - dragX_) * (maximum() - minimum()) / groove);
+        dragX_ = x;
+        setSliderPosition(static_cast<int>(std::lround(dragTicks_)));
+        event->accept();
+    }
+
+  private:
+    /// t in [minimum, maximum], modulo a turn (mapmakers wrapTurn, in ticks).
+    double wrapTicks(double t) const {
+        const double lo = minimum(), hi = maximum();
+        if (t >= lo && t <= hi) return t;
+        double r = std::fmod(t - lo, turn_);
+        if (r < 0) r += turn_;
+        return std::clamp(lo + r, lo, hi);
+    }
+    void wrapStep(int action) {
+        int delta = 0;
+        switch (action) {
+        case SliderSingleStepAdd:
+            delta = singleStep();
+            break;
+        case SliderSingleStepSub:
+            delta = -singleStep();
+            break;
+        case SliderPageStepAdd:
+            delta = pageStep();
+            break;
+        case SliderPageStepSub:
+            delta = -pageStep();
+            break;
+        default:
+            return;
+        }
+        const double wanted = static_cast<double>(value()) + delta; // value(): before the step
+        if (wanted < minimum() || wanted > maximum())
+            setSliderPosition(static_cast<int>(std::lround(wrapTicks(wanted))));
+    }
+
+    double turn_;
+    double dragX_ = 0, dragTicks_ = 0;
+};
 
 } // namespace
 
@@ -94,14 +165,20 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
         row.name->setToolTip(QString::fromStdString(dof.fullName) +
                              (rotate ? ": rotation, shown in degrees (radians inside)"
                                      : ": translation, in scene units"));
-        row.slider = new QSlider(Qt::Horizontal, group);
+        row.slider =
+            dof.periodic
+                ? new WrappingSlider(kSliderTicks * mm::kFullTurn / (dof.hi - dof.lo), group)
+                : new QSlider(Qt::Horizontal, group);
         row.slider->setRange(0, kSliderTicks);
         row.slider->setMinimumWidth(kSliderMinWidth);
         row.slider->setObjectName(QString::fromStdString(dof.fullName) + ".slider");
         row.spin = new QDoubleSpinBox(group);
         row.spin->setObjectName(QString::fromStdString(dof.fullName) + ".spin");
         row.spin->setDecimals(rotate ? 2 : 4);
-        row.spin->setRange(shown(i, dof.lo), shown(i, dof.hi));
+        // A periodic DOF's box takes a turn beyond either end, so that typing or stepping past
+        // one is a value to wrap (internal()) rather than one to clamp.
+        const double beyond = dof.periodic ? 360 : 0;
+        row.spin->setRange(shown(i, dof.lo) - beyond, shown(i, dof.hi) + beyond);
         row.spin->setKeyboardTracking(false);
         if (rotate) row.spin->setSuffix(" °");
         const QString range = QString("%1: range [%2, %3] %4")
@@ -154,7 +231,7 @@ double DofPanel::internal(std::size_t dof, double shownValue) const {
     const mm::Dof& d = scene_.dofs[dof];
     const double v =
         d.type == mm::DofType::Rotate ? shownValue * std::numbers::pi / 180 : shownValue;
-    return std::clamp(v, d.lo, d.hi);
+    return d.periodic ? mm::wrapValue(d, v) : std::clamp(v, d.lo, d.hi);
 }
 
 int DofPanel::tick(std::size_t dof, double value) const {
@@ -227,7 +304,8 @@ void DofPanel::nudge(std::size_t dof, double steps) {
     const double step =
         rotate ? rotateStep_->value() * std::numbers::pi / 180 : translateStep_->value();
     const mm::Dof& d = scene_.dofs[dof];
-    request(dof, std::clamp(q_[dof] + steps * step, d.lo, d.hi));
+    const double v = q_[dof] + steps * step;
+    request(dof, d.periodic ? mm::wrapValue(d, v) : std::clamp(v, d.lo, d.hi));
 }
 
 void DofPanel::keyPressEvent(QKeyEvent* event) {

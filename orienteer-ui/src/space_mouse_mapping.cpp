@@ -1,5 +1,7 @@
 #include "orienteer/ui/space_mouse_mapping.hpp"
 
+#include "orienteer/mapmakers/periodic.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -71,8 +73,9 @@ mm::Configuration spaceMouseStep(const mm::Scene& scene, const SpaceMouseMapping
         const mm::Dof& dof = scene.dofs[axis.dof];
         const double rate = dof.type == mm::DofType::Rotate ? rotateRate : translateRate;
         double& v = to[static_cast<std::size_t>(axis.dof)];
-        v = std::clamp(v + axis.sign * rate * mapping.sensitivity * deflection * seconds, dof.lo,
-                       dof.hi);
+        v += axis.sign * rate * mapping.sensitivity * deflection * seconds;
+        // docs/scene-format.md "Periodic DOFs": a periodic DOF turns on round its seam.
+        v = dof.periodic ? mm::wrapValue(dof, v) : std::clamp(v, dof.lo, dof.hi);
     }
     return to;
 }

@@ -63,9 +63,11 @@ class ConfigurationModel : public QObject {
     /// Ignored (stays off) without a map.
     void setActSolid(bool on);
 
-    /// Moves towards `to` (clamped into the DOF ranges). With act solid on, the straight step
-    /// is traced through the map: a safe step is carried out whole; a step that meets an
-    /// obstacle stops at its first contact. From a contact configuration:
+    /// Moves towards `to` (clamped into the DOF ranges; a periodic DOF's value wrapped into its
+    /// range). With act solid on, the straight step — the short way round for a periodic DOF,
+    /// across its seam if that is shorter (mapmakers/periodic.hpp) — is traced through the map: a
+    /// safe step is carried out whole; a step that meets an obstacle stops at its first contact.
+    /// From a contact configuration:
     /// - maps whose contact is a surface (ContactMeaning::Surface, precise maps): the bodies
     ///   may slide along the contact or leave it (carried out whole) and stop where the step
     ///   would enter the prohibited region (CSpaceMap::traceProhibited); a step that enters it
@@ -94,6 +96,9 @@ class ConfigurationModel : public QObject {
 
   private:
     mapmakers::Configuration clamped(const mapmakers::Configuration& q) const;
+    /// The point at t of the short-way step a → b (wrapped into the ranges).
+    mapmakers::Configuration along(const mapmakers::Configuration& a,
+                                   const mapmakers::Configuration& b, double t) const;
     void moveTo(const mapmakers::Configuration& q);
     MoveOutcome solidMove(const mapmakers::Configuration& to);
     /// The stop t of the step origin → to near the trace's hit t: not prohibited, and in

@@ -49,7 +49,8 @@ class CSpaceSliceView : public ImageView {
         return grid_[j * nu_ + i];
     }
 
-    /// Pixel of (u, v) values in the current image, and back.
+    /// Pixel of (u, v) values in the current image (inside it: a value at its range's end is on
+    /// the edge pixel), and back.
     QPoint pixelOf(double u, double v) const;
     void valuesAt(QPoint pixel, double& u, double& v) const;
 

@@ -3,6 +3,9 @@
 // with a slider and a spin box over the DOF's range. Translations are in scene units;
 // rotations are shown in degrees (the configuration itself is in radians, docs/scene-format.md).
 //
+// A periodic DOF (docs/scene-format.md "Periodic DOFs") wraps: dragging its slider on past an
+// end, typing a value beyond its range and stepping past an end all go on from the other end.
+//
 // Modes: absolute (slider / spin box set the value) and relative step (−/+ buttons move by the
 // step size). In both, the keyboard nudges: Up/Down pick the DOF row, Left/Right step it by the
 // step size (PageUp/PageDown by ten steps). The panel only *requests* moves (moveRequested); the

@@ -44,7 +44,8 @@ struct SpaceMouseMapping {
 SpaceMouseMapping defaultSpaceMouseMapping(const mapmakers::Scene& scene, std::size_t nomad = 0);
 
 /// Where `q` goes in `seconds` with the device deflected by `values`: each mapped DOF moves by
-/// sign × rate × sensitivity × deflection / full scale × seconds, clamped into its range.
+/// sign × rate × sensitivity × deflection / full scale × seconds, clamped into its range
+/// (a periodic DOF wrapped into it).
 mapmakers::Configuration spaceMouseStep(const mapmakers::Scene& scene,
                                         const SpaceMouseMapping& mapping,
                                         const mapmakers::Configuration& q,
