@@ -28,7 +28,7 @@ std::vector<double> endFrom(std::span<const Dof> dofs, const std::vector<double>
                             const std::vector<double>& b) {
     std::vector<double> e = b;
     for (std::size_t k = 0; k < dofs.size(); ++k) {
-        if (!dofs[k].periodic) continue;
+        if (!wraps(dofs[k])) continue;
         const double d = b[k] - a[k];
         if (std::abs(d) <= std::numbers::pi) continue; // the straight way is the short one
         e[k] = b[k] - kFullTurn * std::nearbyint(d / kFullTurn);
@@ -62,6 +62,10 @@ bool spansFullTurn(DofType type, double lo, double hi) {
     return type == DofType::Rotate && hi - lo >= kFullTurn;
 }
 
+bool wraps(const Dof& dof) {
+    return dof.periodic && spansFullTurn(dof.type, dof.lo, dof.hi);
+}
+
 double wrapTurn(double v, double lo, double hi) {
     if (v >= lo && v <= hi) return v;
     double r = std::fmod(v - lo, kFullTurn);
@@ -71,7 +75,7 @@ double wrapTurn(double v, double lo, double hi) {
 }
 
 double wrapValue(const Dof& dof, double v) {
-    return dof.periodic ? wrapTurn(v, dof.lo, dof.hi) : v;
+    return wraps(dof) ? wrapTurn(v, dof.lo, dof.hi) : v;
 }
 
 void wrapConfiguration(std::span<const Dof> dofs, std::span<double> q) {
@@ -118,7 +122,7 @@ std::vector<SegmentPiece> splitAtSeams(std::span<const Dof> dofs, std::span<cons
     std::vector<Crossing> crossings;
     for (std::size_t k = 0; k < dofs.size(); ++k) {
         const Dof& d = dofs[k];
-        if (!d.periodic || (e[k] >= d.lo && e[k] <= d.hi)) continue;
+        if (!wraps(d) || (e[k] >= d.lo && e[k] <= d.hi)) continue;
         // a is in range and |e − a| ≤ π < 2π: the segment leaves through one end, once.
         const bool up = e[k] > d.hi;
         const double t = ((up ? d.hi : d.lo) - a[k]) / (e[k] - a[k]);
@@ -135,7 +139,7 @@ std::vector<SegmentPiece> splitAtSeams(std::span<const Dof> dofs, std::span<cons
         std::vector<double> p(a.size());
         for (std::size_t k = 0; k < a.size(); ++k) {
             const Dof& d = dofs[k];
-            if (!d.periodic) { // between two in-range ends stays in range, rounding or not
+            if (!wraps(d)) { // between two in-range ends stays in range, rounding or not
                 p[k] = s == 0   ? a[k]
                        : s == 1 ? b[k]
                                 : std::clamp(a[k] + s * (b[k] - a[k]), std::min(a[k], b[k]),

@@ -70,7 +70,7 @@ mm::Configuration ConfigurationModel::clamped(const mm::Configuration& q) const 
     mm::Configuration c = q;
     for (std::size_t i = 0; i < c.size(); ++i) {
         const mm::Dof& d = scene_.dofs[i];
-        c[i] = d.periodic ? mm::wrapValue(d, c[i]) : std::clamp(c[i], d.lo, d.hi);
+        c[i] = mm::wraps(d) ? mm::wrapValue(d, c[i]) : std::clamp(c[i], d.lo, d.hi);
     }
     return c;
 }

@@ -166,7 +166,7 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
                              (rotate ? ": rotation, shown in degrees (radians inside)"
                                      : ": translation, in scene units"));
         row.slider =
-            dof.periodic
+            mm::wraps(dof)
                 ? new WrappingSlider(kSliderTicks * mm::kFullTurn / (dof.hi - dof.lo), group)
                 : new QSlider(Qt::Horizontal, group);
         row.slider->setRange(0, kSliderTicks);
@@ -177,7 +177,7 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
         row.spin->setDecimals(rotate ? 2 : 4);
         // A periodic DOF's box takes a turn beyond either end, so that typing or stepping past
         // one is a value to wrap (internal()) rather than one to clamp.
-        const double beyond = dof.periodic ? 360 : 0;
+        const double beyond = mm::wraps(dof) ? 360 : 0;
         row.spin->setRange(shown(i, dof.lo) - beyond, shown(i, dof.hi) + beyond);
         row.spin->setKeyboardTracking(false);
         if (rotate) row.spin->setSuffix(" °");
@@ -231,7 +231,7 @@ double DofPanel::internal(std::size_t dof, double shownValue) const {
     const mm::Dof& d = scene_.dofs[dof];
     const double v =
         d.type == mm::DofType::Rotate ? shownValue * std::numbers::pi / 180 : shownValue;
-    return d.periodic ? mm::wrapValue(d, v) : std::clamp(v, d.lo, d.hi);
+    return mm::wraps(d) ? mm::wrapValue(d, v) : std::clamp(v, d.lo, d.hi);
 }
 
 int DofPanel::tick(std::size_t dof, double value) const {
@@ -305,7 +305,7 @@ void DofPanel::nudge(std::size_t dof, double steps) {
         rotate ? rotateStep_->value() * std::numbers::pi / 180 : translateStep_->value();
     const mm::Dof& d = scene_.dofs[dof];
     const double v = q_[dof] + steps * step;
-    request(dof, d.periodic ? mm::wrapValue(d, v) : std::clamp(v, d.lo, d.hi));
+    request(dof, mm::wraps(d) ? mm::wrapValue(d, v) : std::clamp(v, d.lo, d.hi));
 }
 
 void DofPanel::keyPressEvent(QKeyEvent* event) {

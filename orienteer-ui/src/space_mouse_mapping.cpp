@@ -75,7 +75,7 @@ mm::Configuration spaceMouseStep(const mm::Scene& scene, const SpaceMouseMapping
         double& v = to[static_cast<std::size_t>(axis.dof)];
         v += axis.sign * rate * mapping.sensitivity * deflection * seconds;
         // docs/scene-format.md "Periodic DOFs": a periodic DOF turns on round its seam.
-        v = dof.periodic ? mm::wrapValue(dof, v) : std::clamp(v, dof.lo, dof.hi);
+        v = mm::wraps(dof) ? mm::wrapValue(dof, v) : std::clamp(v, dof.lo, dof.hi);
     }
     return to;
 }

@@ -117,6 +117,17 @@ TEST(Periodic, TheDefaultRuleIsAFullTurnOfRotation) {
     EXPECT_FALSE(mm::spansFullTurn(mm::DofType::Translate, -10, 10));
     EXPECT_TRUE(periodicBarScene().dofs[1].periodic);
     EXPECT_FALSE(periodicBarScene(false).dofs[1].periodic);
+    // A program that narrows a periodic DOF's range (a window of the C-space) is left with an
+    // interval: nothing wraps it any more.
+    mm::Dof narrowed = periodicBarScene().dofs[1];
+    EXPECT_TRUE(mm::wraps(narrowed));
+    narrowed.lo = -1;
+    narrowed.hi = 1;
+    EXPECT_FALSE(mm::wraps(narrowed));
+    EXPECT_EQ(mm::wrapValue(narrowed, 4.0), 4.0);
+    const std::vector<mm::Dof> window{narrowed};
+    EXPECT_EQ(mm::splitAtSeams(window, std::vector<double>{0.9}, std::vector<double>{-0.9}).size(),
+              1u);
 }
 
 TEST(Periodic, ASegmentAcrossTheSeamIsCutThereIntoInRangePieces) {

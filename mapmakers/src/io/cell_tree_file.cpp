@@ -1,6 +1,7 @@
 #include "orienteer/mapmakers/io/cell_tree_file.hpp"
 
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/periodic.hpp"
 
 #include <stdexcept>
 
@@ -44,7 +45,7 @@ std::unique_ptr<CellTree> cellTreeFromContents(const MapFileContents& contents,
         const auto& dofs = contents.header.dofs;
         std::vector<bool> periodic;
         for (const Dof& d : dofs)
-            periodic.push_back(d.periodic);
+            periodic.push_back(wraps(d));
         auto map = std::make_unique<CellTree>(
             CellTree::deserialize(contents.payload, contents.header.method,
                                   *m != ProjectionMethod::CollDetPoint, periodic));

@@ -54,13 +54,10 @@ std::string serialiseHeader(const MapFileHeader& h, const std::string& payload) 
         s << "param " << k << '=' << v << '\n';
     }
     for (const Dof& d : h.dofs) {
-        if (d.periodic && !spansFullTurn(d.type, d.lo, d.hi))
-            throw MapFileError("map DOF " + d.fullName +
-                               " is periodic but not a rotation spanning a full turn");
         s << "dof " << d.fullName << ' ' << typeName(d.type) << ' ' << axisName(d.axis) << ' '
           << num(d.lo) << ' ' << num(d.hi);
         // Version 2: every rotate DOF says whether it wraps (docs/maps.md "Map files").
-        if (d.type == DofType::Rotate) s << (d.periodic ? " periodic" : " bounded");
+        if (d.type == DofType::Rotate) s << (wraps(d) ? " periodic" : " bounded");
         s << '\n';
     }
     s << "payload " << payload.size() << ' ' << hex16(fnv1a64(payload)) << '\n';
@@ -326,8 +323,7 @@ std::vector<std::string> describeMap(const std::string& path) {
     lines.push_back("dimension: " + std::to_string(c.header.dofs.size()));
     for (const Dof& d : c.header.dofs)
         lines.push_back("dof: " + d.fullName + " " + typeName(d.type) + " " + axisName(d.axis) +
-                        " [" + num(d.lo) + ", " + num(d.hi) + "]" +
-                        (d.periodic ? " periodic" : ""));
+                        " [" + num(d.lo) + ", " + num(d.hi) + "]" + (wraps(d) ? " periodic" : ""));
     if (c.header.method == "analytic")
         lines.push_back(c.header.parameter("geometry") == "conservative"
                             ? "geometry: conservative, not precise (convex hulls replaced mesh "

@@ -173,12 +173,10 @@ CellTree::CellTree(std::string method, bool conservative, std::vector<DofRange> 
     if (nodes_.size() > std::numeric_limits<std::uint32_t>::max())
         throw std::invalid_argument("cell tree: too many nodes");
     Cell cell;
-    for (const DofRange& d : dofs_) {
+    for (DofRange& d : dofs_) {
         if (!(d.lo <= d.hi))
             throw std::invalid_argument("cell tree: DOF " + d.name + " has an empty range");
-        if (d.periodic && !(d.hi - d.lo >= kFullTurn))
-            throw std::invalid_argument("cell tree: periodic DOF " + d.name +
-                                        " spans less than a full turn");
+        d.periodic = d.periodic && d.hi - d.lo >= kFullTurn; // periodic.hpp wraps()
         cell.lo.push_back(d.lo);
         cell.hi.push_back(d.hi);
     }

@@ -2,6 +2,7 @@
 // omnimodel methods. Kept apart from omnimodel.cpp so hand-built omnimodels need no scene code.
 #include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/periodic.hpp"
 
 #include "orienteer/mapmakers/scene/body_sets.hpp"
 #include "orienteer/mapmakers/scene/pose.hpp"
@@ -305,7 +306,7 @@ Omnimodel Omnimodel::fromScene(const Scene& scene) {
     std::vector<OmniDof> dofs;
     for (const Dof& d : scene.dofs)
         dofs.push_back(
-            OmniDof{d.fullName, Dimension::named(d.fullName), d.type, d.lo, d.hi, d.periodic});
+            OmniDof{d.fullName, Dimension::named(d.fullName), d.type, d.lo, d.hi, wraps(d)});
     return Omnimodel(std::move(ws), std::move(box), std::move(dofs), Set::unite(pieces));
 }
 

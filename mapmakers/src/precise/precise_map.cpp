@@ -172,7 +172,7 @@ bool PreciseMap::checkRange(std::span<const double> q, bool periodicWraps) const
     bool wrap = false;
     for (std::size_t i = 0; i < q.size(); ++i)
         if (!(q[i] >= dofs_[i].lo && q[i] <= dofs_[i].hi)) {
-            if (periodicWraps && dofs_[i].periodic && std::isfinite(q[i])) {
+            if (periodicWraps && wraps(dofs_[i]) && std::isfinite(q[i])) {
                 wrap = true;
                 continue;
             }

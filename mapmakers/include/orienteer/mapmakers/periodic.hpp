@@ -27,11 +27,16 @@ inline constexpr double kFullTurn = 2 * std::numbers::pi;
 /// (hi − lo ≥ 2π) is periodic unless the file says otherwise.
 bool spansFullTurn(DofType type, double lo, double hi);
 
+/// Whether the DOF wraps: Dof::periodic, and its range still spans a full turn. (A program that
+/// narrows a periodic DOF's range, to map a window of the C-space, leaves an interval with two
+/// ends; every function here, every map and the map files go by this, not the bare flag.)
+bool wraps(const Dof& dof);
+
 /// v itself when it lies in [lo, hi]; otherwise lo + (v − lo) mod 2π, which lies in
 /// [lo, lo + 2π) ⊆ [lo, hi] (the range spans a full turn). For a periodic DOF's range only.
 double wrapTurn(double v, double lo, double hi);
 
-/// wrapTurn for a periodic DOF, v unchanged for any other.
+/// wrapTurn for a DOF that wraps(), v unchanged for any other.
 double wrapValue(const Dof& dof, double v);
 
 /// Every periodic value of q wrapped into its range (q.size() must be dofs.size()).

@@ -34,7 +34,7 @@ class CellTree : public CSpaceMap {
         std::string name; ///< full DOF name
         double lo = 0, hi = 0;
         /// Dof::periodic: classify takes the value modulo 2π (periodic.hpp). Not in the payload:
-        /// the map file's header carries it.
+        /// the map file's header carries it. Cleared on a range shorter than a full turn.
         bool periodic = false;
         bool operator==(const DofRange&) const = default;
     };
