@@ -23,6 +23,11 @@ Usage:
   cspace validate SCENE MAP [--samples N] [--seed S] [--band B]
       Compare the map with direct interference tests at random configurations; exit 1 when a
       conservative map answers wrong (cspace validate --help explains the report).
+  cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] [--time-limit S]
+      [--seed N]
+      A safe path over a cell-tree map: prints "path: <n> waypoints, length <L>" and writes
+      PATH.csv (without -o, the CSV follows on standard output); "no path: <why>" (exit 3)
+      when the map proves that none exists; "undecided: <why>" (exit 4) otherwise.
   cspace check SCENE --at CONFIG | --batch CONFIGS.csv
       Pose the bodies and test them for interference directly (the ground truth).
   cspace info SCENE|MAP
@@ -36,7 +41,8 @@ CONFIG is a comma-separated list of DOF=value, e.g. "slider.x=1.5,slider.y=0,sli
 a DOF's full name is body.dof, the bare name is accepted where unambiguous. CONFIGS.csv has a
 header row of DOF names, then one configuration a line.
 
-Exit status: 0 success, 2 bad input (the message names the file, key or line), 1 other failure.
+Exit status: 0 success, 2 bad input (the message names the file, key or line), 1 other failure;
+`plan` also 3 no path exists, 4 undecided.
 )";
 }
 
@@ -48,7 +54,7 @@ const std::map<std::string, Command>& commands() {
     static const std::map<std::string, Command> table = {
         {"map", runMap},           {"classify", runClassify}, {"trace", runTrace},
         {"validate", runValidate}, {"check", runCheck},       {"info", runInfo},
-        {"import", runImport},
+        {"import", runImport},     {"plan", runPlan},
     };
     return table;
 }

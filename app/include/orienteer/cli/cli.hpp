@@ -8,7 +8,13 @@
 namespace orienteer::cli {
 
 /// Exit statuses of docs/cspace.md "Exit status".
-enum ExitStatus : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
+enum ExitStatus : int {
+    kExitOk = 0,
+    kExitFailure = 1,
+    kExitBadInput = 2,
+    kExitNoPath = 3,    ///< `cspace plan`: the map proves that no safe path exists
+    kExitUndecided = 4, ///< `cspace plan`: neither found nor disproved within its limits
+};
 
 /// Runs `cspace args...` (args excludes the program name). Never throws.
 int runCspace(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);

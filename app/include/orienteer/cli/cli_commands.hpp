@@ -30,5 +30,6 @@ int runValidate(const Args& args, std::ostream& out, std::ostream& err);
 int runCheck(const Args& args, std::ostream& out, std::ostream& err);
 int runInfo(const Args& args, std::ostream& out, std::ostream& err);
 int runImport(const Args& args, std::ostream& out, std::ostream& err);
+int runPlan(const Args& args, std::ostream& out, std::ostream& err);
 
 } // namespace orienteer::cli

@@ -1,0 +1,133 @@
+// `cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] [--time-limit S]
+// [--seed N]` (docs/cspace.md "cspace plan"): a path over a cell-tree map whose every segment
+// the map traces safe, or a proof that none exists (exit 3), or undecided (exit 4).
+#include "orienteer/cli/cli.hpp"
+#include "orienteer/cli/cli_commands.hpp"
+#include "orienteer/cli/cli_support.hpp"
+#include "orienteer/mapmakers/io/scene_file.hpp"
+#include "orienteer/mapmakers/motion/plan.hpp"
+
+#include "orienteer/kernel/cancelled.hpp"
+
+#include "cli_map_support.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <iomanip>
+#include <sstream>
+
+namespace orienteer::cli {
+
+namespace {
+const char* kUsage = "cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] "
+                     "[--time-limit S] [--seed N]";
+
+// Ctrl-C / SIGTERM stop a plan as they stop `cspace map`: the planner throws
+// kernel::Cancelled at its next poll and no path file is written.
+std::atomic<bool> gCancel{false};
+extern "C" void onPlanSignal(int) {
+    gCancel.store(true);
+}
+
+std::string pathCsv(const Scene& dofScene, const std::vector<std::vector<double>>& path) {
+    std::ostringstream o;
+    for (std::size_t k = 0; k < dofScene.dofs.size(); ++k)
+        o << (k ? "," : "") << dofScene.dofs[k].fullName;
+    o << "\n" << std::setprecision(17);
+    for (const auto& q : path) {
+        for (std::size_t k = 0; k < q.size(); ++k)
+            o << (k ? "," : "") << q[k];
+        o << "\n";
+    }
+    return o.str();
+}
+
+} // namespace
+
+int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
+    Args args = rawArgs;
+    for (auto& a : args)
+        if (a == "-o") a = "--output";
+    const ParsedArgs p = parseArgs(
+        args, {"--from", "--to", "--output", "--planner", "--time-limit", "--seed"}, {}, kUsage);
+    if (p.positional.size() != 1)
+        throw CliError(std::string("expected one MAP (usage: ") + kUsage + ")");
+    if (!p.has("--from") || !p.has("--to"))
+        throw CliError(std::string("--from and --to are required (usage: ") + kUsage + ")");
+    if (auto o = p.get("--output"); o && o->empty()) throw CliError("-o: expected a file name");
+    if (auto planner = p.get("--planner"); planner && *planner != "cells")
+        throw CliError("--planner: unknown planner '" + *planner +
+                       "' (this build has 'cells', the search over the map's cells; the OMPL "
+                       "planners are not built in)");
+    PlanOptions options;
+    if (auto t = p.get("--time-limit")) {
+        options.timeLimit = numberOption("--time-limit", *t);
+        if (!(options.timeLimit > 0))
+            throw CliError("--time-limit: expected a positive number of seconds, got " + *t);
+    }
+    if (auto s = p.get("--seed"))
+        options.seed = static_cast<std::uint64_t>(integerOption("--seed", *s, 0));
+
+    const std::string& mapPath = p.positional.front();
+    const LoadedMap m = loadMapArg(mapPath);
+    const auto* tree = dynamic_cast<const CellTree*>(m.map.get());
+    if (!tree)
+        throw CliError(mapPath + ": a " + m.map->method() +
+                       " map: plan works on cell-tree maps (collDetPoint, collDetBox, collDetBSD, "
+                       "isotropicBSD, L-collDetBSD) so far");
+    const Configuration from = parseConfigArg(m.dofScene, *p.get("--from"), "--from");
+    const Configuration to = parseConfigArg(m.dofScene, *p.get("--to"), "--to");
+
+    gCancel.store(false);
+    options.cancel = &gCancel;
+    auto previousInt = std::signal(SIGINT, onPlanSignal);
+    auto previousTerm = std::signal(SIGTERM, onPlanSignal);
+    struct Restore {
+        decltype(previousInt) i, t;
+        ~Restore() {
+            std::signal(SIGINT, i);
+            std::signal(SIGTERM, t);
+        }
+    } restore{previousInt, previousTerm};
+
+    PlanResult r;
+    try {
+        r = planOnCellTree(*tree, motionDofs(m.header.dofs), from.values, to.values, options);
+    } catch (const PlanInputError& e) {
+        const bool start = e.end == PlanInputError::End::Start;
+        throw CliError(std::string(start ? "--from \"" : "--to \"") +
+                       *p.get(start ? "--from" : "--to") + "\": " + e.what());
+    } catch (const kernel::Cancelled&) {
+        err << "cspace plan: cancelled; nothing written\n";
+        return kExitFailure;
+    }
+    err << "cspace plan: searched " << r.cellsSearched << " of " << r.cellsInMap << " cells\n";
+    if (r.status == PlanStatus::NoPath) {
+        out << "no path: " << r.why << "\n";
+        return kExitNoPath;
+    }
+    if (r.status == PlanStatus::Undecided) {
+        out << "undecided: " << r.why;
+        if (r.contactCellsOnRoute > 0)
+            out << "; a deeper map may decide: cspace map SCENE -o MAP --method " << tree->method()
+                << " --depth " << std::min(30, r.contactDepth + 2);
+        out << "\n";
+        return kExitUndecided;
+    }
+    const std::string csv = pathCsv(m.dofScene, r.path);
+    if (auto o = p.get("--output")) {
+        try {
+            writeFileAtomically(*o, csv);
+        } catch (const SceneWriteError& e) {
+            err << "cspace plan: " << e.what() << "\n";
+            return kExitFailure;
+        }
+    }
+    out << "path: " << r.path.size() << " waypoints, length " << std::setprecision(6) << r.length
+        << "\n";
+    if (!p.has("--output")) out << csv;
+    return kExitOk;
+}
+
+} // namespace orienteer::cli

@@ -1,0 +1,358 @@
+// Motion over cell-tree maps (docs/cspace.md "cspace plan"): short-way segments across periodic
+// seams, the leaves' face adjacency, and plans checked against the ground truth (FCL, densely
+// along every segment) and against the map's own exact trace; proofs of no path on scenes built
+// to be disconnected (tests/data/plan).
+#include "orienteer/mapmakers/motion/cell_graph.hpp"
+#include "orienteer/mapmakers/motion/plan.hpp"
+#include "orienteer/mapmakers/motion/short_way.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
+
+#include "orienteer/kernel/cancelled.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+using namespace orienteer::mapmakers;
+using Kind = CellTree::Kind;
+using Node = CellTree::Node;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::string dataPath(const std::string& file) {
+    return (std::filesystem::path(ORIENTEER_SOURCE_DIR) / "tests/data/plan" / file).string();
+}
+
+std::unique_ptr<CellTree> mapOf(const Scene& scene, int depth,
+                                ProjectionMethod method = ProjectionMethod::CollDetBSD) {
+    ProjectionOptions o;
+    o.method = method;
+    o.depth = depth;
+    return buildOmnimodelMap(scene, methodName(method), o);
+}
+
+/// Every segment of the path: safe by the map's trace (short way round), and safe by the
+/// ground truth at points no further apart than `step` along it (and at least 64 a segment).
+void expectPathSafe(const Scene& scene, const CellTree& map, const std::vector<MotionDof>& dofs,
+                    const PlanResult& r, double step = 0.01) {
+    ASSERT_EQ(r.status, PlanStatus::Found) << r.why;
+    ASSERT_GE(r.path.size(), 2u);
+    const InterferenceChecker truth(scene);
+    double length = 0;
+    for (std::size_t i = 0; i + 1 < r.path.size(); ++i) {
+        const auto& a = r.path[i];
+        const auto& b = r.path[i + 1];
+        const TraceResult t = traceShortWay(map, dofs, a, b);
+        EXPECT_EQ(t.classification, Classification::Safe) << "segment " << i << " at t=" << t.t;
+        // The short way computed here independently of short_way.cpp: each periodic DOF's
+        // difference reduced into [−π, π], points wrapped back into the range.
+        std::vector<double> d(a.size());
+        double len = 0;
+        for (std::size_t k = 0; k < a.size(); ++k) {
+            d[k] = b[k] - a[k];
+            if (dofs[k].periodic) {
+                while (d[k] > kPi)
+                    d[k] -= 2 * kPi;
+                while (d[k] < -kPi)
+                    d[k] += 2 * kPi;
+            }
+            len += d[k] * d[k];
+        }
+        len = std::sqrt(len);
+        length += len;
+        const int samples = std::max(64, static_cast<int>(std::ceil(len / step)));
+        for (int s = 0; s <= samples; ++s) {
+            Configuration q;
+            for (std::size_t k = 0; k < a.size(); ++k) {
+                double v = a[k] + d[k] * s / samples;
+                if (dofs[k].periodic) {
+                    if (v > dofs[k].hi) v -= 2 * kPi;
+                    if (v < dofs[k].lo) v += 2 * kPi;
+                }
+                q.values.push_back(std::clamp(v, dofs[k].lo, dofs[k].hi));
+            }
+            ASSERT_EQ(truth.classify(q), Classification::Safe)
+                << "segment " << i << " sample " << s << " of " << samples << ": "
+                << formatConfiguration(scene, q);
+        }
+    }
+    EXPECT_NEAR(r.length, length, 1e-9 * (1 + length));
+}
+
+/// [0, 4] × [−π, π] (θ periodic when asked): x < 2 → (θ < 0 ? A safe : B contact);
+/// x ≥ 2 → C prohibited.
+CellTree seamTree() {
+    std::vector<Node> n = {
+        {Kind::Split, 0, 4, 2.0},    // 0: x at 2
+        {Kind::Split, 1, 3, 0.0},    // 1: θ at 0
+        {Kind::Safe, 0, 0, 0},       // 2: A
+        {Kind::Contact, 0, 0, 0},    // 3: B
+        {Kind::Prohibited, 0, 0, 0}, // 4: C
+    };
+    return CellTree("collDetBSD", true, {{"a.x", 0, 4}, {"a.t", -kPi, kPi}}, n);
+}
+
+std::vector<MotionDof> seamDofs(bool periodic) {
+    return {{0, 4, false}, {-kPi, kPi, periodic}};
+}
+
+} // namespace
+
+TEST(ShortWay, DifferencesGoTheShortWayRoundOnlyForPeriodicDofs) {
+    const MotionDof wraps{-kPi, kPi, true}, plain{-kPi, kPi, false};
+    EXPECT_NEAR(shortWayDelta(wraps, 3.0, -3.0), 2 * kPi - 6, 1e-15);
+    EXPECT_NEAR(shortWayDelta(wraps, -3.0, 3.0), 6 - 2 * kPi, 1e-15);
+    EXPECT_DOUBLE_EQ(shortWayDelta(plain, 3.0, -3.0), -6.0);
+    EXPECT_DOUBLE_EQ(shortWayDelta(wraps, 0.5, 1.5), 1.0);
+    EXPECT_DOUBLE_EQ(shortWayDelta(wraps, -kPi, kPi), 0.0); // the seam's two faces: one point
+    EXPECT_NEAR(wrapInto(wraps, 3.5), 3.5 - 2 * kPi, 1e-15);
+    const std::vector<MotionDof> dofs{{0, 4, false}, wraps};
+    EXPECT_NEAR(shortWayDistance(dofs, std::vector<double>{0, 3}, std::vector<double>{0, -3}),
+                2 * kPi - 6, 1e-12);
+}
+
+TEST(ShortWay, ASegmentAcrossTheSeamIsCutIntoInRangePieces) {
+    const std::vector<MotionDof> dofs{{0, 4, false}, {-kPi, kPi, true}};
+    const std::vector<double> a{1, 3.0}, b{3, -3.0};
+    const auto pieces = shortWayPieces(dofs, a, b);
+    ASSERT_EQ(pieces.size(), 2u);
+    // θ goes up from 3 to π (a fraction (π − 3) / (2π − 6) of the way), then on from −π to −3.
+    const double tc = (kPi - 3) / (2 * kPi - 6);
+    EXPECT_DOUBLE_EQ(pieces[0].from[1], 3.0);
+    EXPECT_DOUBLE_EQ(pieces[0].to[1], kPi);
+    EXPECT_NEAR(pieces[0].to[0], 1 + 2 * tc, 1e-12);
+    EXPECT_NEAR(pieces[0].t1, tc, 1e-12);
+    EXPECT_DOUBLE_EQ(pieces[1].from[1], -kPi);
+    EXPECT_NEAR(pieces[1].from[0], 1 + 2 * tc, 1e-12);
+    EXPECT_EQ(pieces[1].to, b);
+    EXPECT_DOUBLE_EQ(pieces[1].t1, 1.0);
+    // Without the seam the segment is itself.
+    const auto direct = shortWayPieces(dofs, a, std::vector<double>{3, 2.0});
+    ASSERT_EQ(direct.size(), 1u);
+    EXPECT_EQ(direct[0].to, (std::vector<double>{3, 2.0}));
+}
+
+TEST(ShortWay, TraceAcrossTheSeamSeesTheCellsOnTheOtherSide) {
+    const CellTree t = seamTree();
+    // From A (θ < 0) the short way up from θ = 2.5... is in B; down from −2.5 to 2.5 crosses
+    // the seam at θ = −π straight into B's hi face: contact at the cut.
+    const std::vector<MotionDof> dofs = seamDofs(true);
+    const std::vector<double> a{1, -2.5}, b{1, 2.5};
+    const TraceResult across = traceShortWay(t, dofs, a, b);
+    EXPECT_EQ(across.classification, Classification::Contact);
+    EXPECT_NEAR(across.t, (kPi - 2.5) / (2 * kPi - 5), 1e-12);
+    // The direct way reaches B at θ = 0.
+    const TraceResult direct = t.trace(a, b);
+    EXPECT_EQ(direct.classification, Classification::Contact);
+    EXPECT_NEAR(direct.t, 0.5, 1e-12);
+    // Inside A across nothing: safe.
+    EXPECT_EQ(traceShortWay(t, dofs, a, std::vector<double>{1.5, -0.5}).classification,
+              Classification::Safe);
+}
+
+TEST(CellGraph, FaceNeighboursIncludeTheSeamOnlyForPeriodicDofs) {
+    const CellTree t = seamTree();
+    for (bool periodic : {false, true}) {
+        const CellGraph g(t, seamDofs(periodic));
+        ASSERT_EQ(g.leafCount(), 3u);
+        EXPECT_EQ(g.kind(0), Kind::Safe);
+        EXPECT_EQ(g.kind(2), Kind::Prohibited);
+        EXPECT_EQ(std::vector<double>(g.lo(1).begin(), g.lo(1).end()), (std::vector<double>{0, 0}));
+        std::vector<CellGraph::Adjacency> next;
+        g.neighbours(0, next); // A
+        std::vector<std::pair<CellGraph::Leaf, double>> got;
+        for (const auto& e : next)
+            got.emplace_back(e.leaf, e.theirs);
+        // A meets C across x = 2 and B across θ = 0; across the seam, A's θ = −π face is B's
+        // θ = π face.
+        std::vector<std::pair<CellGraph::Leaf, double>> want{{2, 2.0}, {1, 0.0}};
+        if (periodic) want.emplace_back(1, kPi);
+        EXPECT_EQ(got, want) << "periodic " << periodic;
+        if (periodic) {
+            std::vector<double> mine, theirs;
+            g.facePoint(0, next.back(), mine, theirs);
+            EXPECT_EQ(mine, (std::vector<double>{1, -kPi}));
+            EXPECT_EQ(theirs, (std::vector<double>{1, kPi}));
+        }
+        // A point on A's and B's common face lies in both; a point on three cells in three.
+        EXPECT_EQ(g.leavesAt(std::vector<double>{1, 0}).size(), 2u);
+        EXPECT_EQ(g.leavesAt(std::vector<double>{2, 0}).size(), 3u);
+        EXPECT_TRUE(g.leavesAt(std::vector<double>{5, 0}).empty());
+        EXPECT_EQ(g.depth(0, 0), 1);
+        EXPECT_EQ(g.depth(2, 1), 0);
+    }
+}
+
+TEST(PlanOnCellTree, FindsAPathOutOfARoomThatFcalAndTheTraceAccept) {
+    const Scene scene = loadScene(dataPath("room_wide_doors.json"));
+    const auto map = mapOf(scene, 7);
+    const auto dofs = motionDofs(scene.dofs);
+    // From the middle of the room to a point north of it: out of a door and round a corner.
+    const PlanResult r = planOnCellTree(*map, dofs, {0, 0}, {0, 6});
+    expectPathSafe(scene, *map, dofs, r);
+    EXPECT_EQ(r.path.front(), (std::vector<double>{0, 0}));
+    EXPECT_EQ(r.path.back(), (std::vector<double>{0, 6}));
+    EXPECT_GT(r.path.size(), 2u); // the straight line crosses the north wall
+    // Out through a door (|y| < 0.8 at x = ±3.5), up past the room's corner (|x| > 4.5) and
+    // back: at least 2·4.5 + 5.2 long, and the shortcuts keep it well under twice that.
+    EXPECT_GT(r.length, 9.0);
+    EXPECT_LT(r.length, 20.0);
+}
+
+TEST(PlanOnCellTree, TheSameSeedGivesTheSamePath) {
+    const Scene scene = loadScene(dataPath("room_wide_doors.json"));
+    const auto map = mapOf(scene, 7);
+    const auto dofs = motionDofs(scene.dofs);
+    PlanOptions o;
+    o.seed = 5;
+    const PlanResult a = planOnCellTree(*map, dofs, {0.3, -1}, {-6, 5}, o);
+    const PlanResult b = planOnCellTree(*map, dofs, {0.3, -1}, {-6, 5}, o);
+    EXPECT_EQ(a.path, b.path);
+    o.seed = 6;
+    const PlanResult c = planOnCellTree(*map, dofs, {0.3, -1}, {-6, 5}, o);
+    expectPathSafe(scene, *map, dofs, a);
+    expectPathSafe(scene, *map, dofs, c);
+}
+
+TEST(PlanOnCellTree, ProvesThatADiscCannotLeaveARoomWithNarrowDoors) {
+    const Scene scene = loadScene(dataPath("room_narrow_doors.json"));
+    const auto dofs = motionDofs(scene.dofs);
+    // Depth 7 resolves the doors: prohibited cells wall the room in.
+    const PlanResult proved = planOnCellTree(*mapOf(scene, 7), dofs, {0, 0}, {6, 0});
+    EXPECT_EQ(proved.status, PlanStatus::NoPath) << proved.why;
+    EXPECT_NE(proved.why.find("walled in by prohibited cells"), std::string::npos) << proved.why;
+    // Depth 6 leaves each door a contact cell wide: undecided, and says so.
+    const PlanResult open = planOnCellTree(*mapOf(scene, 6), dofs, {0, 0}, {6, 0});
+    EXPECT_EQ(open.status, PlanStatus::Undecided) << open.why;
+    EXPECT_GT(open.contactCellsOnRoute, 0u);
+    EXPECT_EQ(open.contactDepth, 6);
+    EXPECT_NE(open.why.find("only through contact cells"), std::string::npos) << open.why;
+    // Inside the room paths exist all the same.
+    const auto map = mapOf(scene, 7);
+    expectPathSafe(scene, *map, dofs, planOnCellTree(*map, dofs, {-2, -2}, {2, 2.1}));
+}
+
+TEST(PlanOnCellTree, ProvesThatADiscCannotLeaveARing) {
+    const Scene scene = loadScene(dataPath("disc_in_ring.json"));
+    const PlanResult r = planOnCellTree(*mapOf(scene, 6), motionDofs(scene.dofs), {0, 0}, {6, 0});
+    EXPECT_EQ(r.status, PlanStatus::NoPath) << r.why;
+}
+
+TEST(PlanOnCellTree, ABarTurnsThroughTheSeamWhenZeroIsBlocked) {
+    const Scene scene = loadScene(dataPath("bar_through_seam.json"));
+    const auto map = mapOf(scene, 7);
+    const auto dofs = motionDofs(scene.dofs);
+    ASSERT_TRUE(dofs[1].periodic);
+    const PlanResult r = planOnCellTree(*map, dofs, {0, 1.5}, {0, -1.5});
+    expectPathSafe(scene, *map, dofs, r);
+    // Some segment crosses ±π: its rows differ by more than half a turn, the short way round.
+    bool crosses = false;
+    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
+        crosses = crosses || std::abs(r.path[i + 1][1] - r.path[i][1]) > kPi;
+    EXPECT_TRUE(crosses);
+    // Round through π: 2π − 3 at least, and the shortcuts come close.
+    EXPECT_GT(r.length, 2 * kPi - 3 - 1e-9);
+    EXPECT_LT(r.length, 2 * kPi - 3 + 0.5);
+    // Without the seam the block walls the two ends apart: a proof.
+    auto plain = dofs;
+    plain[1].periodic = false;
+    EXPECT_EQ(planOnCellTree(*map, plain, {0, 1.5}, {0, -1.5}).status, PlanStatus::NoPath);
+}
+
+TEST(PlanOnCellTree, TraceAcrossTheSeamOfARealMap) {
+    const Scene scene = loadScene(dataPath("bar_through_seam.json"));
+    const auto map = mapOf(scene, 7);
+    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<double> a{0.1, 2.5}, b{-0.1, -2.5};
+    // The short way turns through π, clear of the block; the direct way through 0 hits it.
+    EXPECT_EQ(traceShortWay(*map, dofs, a, b).classification, Classification::Safe);
+    EXPECT_NE(map->trace(a, b).classification, Classification::Safe);
+    const InterferenceChecker truth(scene);
+    for (double t = 0; t <= 1; t += 1.0 / 256) {
+        const double th = wrapInto(dofs[1], 2.5 + t * (2 * kPi - 5));
+        EXPECT_EQ(truth.classify(Configuration{{0.1 - 0.2 * t, th}}), Classification::Safe) << t;
+    }
+}
+
+TEST(PlanOnCellTree, StartOrGoalNotSafeIsRefusedWithAReason) {
+    const Scene scene = loadScene(dataPath("room_wide_doors.json"));
+    const auto map = mapOf(scene, 6);
+    const auto dofs = motionDofs(scene.dofs);
+    auto message = [&](std::vector<double> from, std::vector<double> to) -> std::string {
+        try {
+            planOnCellTree(*map, dofs, from, to);
+        } catch (const PlanInputError& e) {
+            return std::string(e.end == PlanInputError::End::Start ? "start: " : "goal: ") +
+                   e.what();
+        }
+        return "accepted";
+    };
+    // Inside the north wall (y ∈ [3, 4]): prohibited.
+    EXPECT_EQ(message({0, 3.5}, {0, 0}), "start: start is prohibited by the map");
+    EXPECT_EQ(message({0, 0}, {0, 3.5}), "goal: goal is prohibited by the map");
+    // Touching the wall's inner face (y = 3 − 0.5): a contact cell at any depth.
+    const std::string contact = message({0, 0}, {0.1, 2.5});
+    EXPECT_NE(contact.find("goal: goal lies in a contact cell (depth"), std::string::npos)
+        << contact;
+    EXPECT_NE(contact.find("a deeper map may"), std::string::npos) << contact;
+    EXPECT_NE(message({0.1, 2.5}, {0, 0}).find("start lies in a contact cell"), std::string::npos);
+    EXPECT_THROW(planOnCellTree(*map, dofs, {0, 0, 0}, {0, 0}), std::invalid_argument);
+}
+
+TEST(PlanOnCellTree, TimeLimitAndCancellation) {
+    const Scene scene = loadScene(dataPath("room_narrow_doors.json"));
+    const auto map = mapOf(scene, 7);
+    const auto dofs = motionDofs(scene.dofs);
+    PlanOptions o;
+    o.timeLimit = 1e-12; // spent before the search starts
+    const PlanResult r = planOnCellTree(*map, dofs, {0, 0}, {6, 0}, o);
+    EXPECT_EQ(r.status, PlanStatus::Undecided);
+    EXPECT_NE(r.why.find("time limit of 1e-12 s reached"), std::string::npos) << r.why;
+    std::atomic<bool> cancel{true};
+    o = {};
+    o.cancel = &cancel;
+    EXPECT_THROW(planOnCellTree(*map, dofs, {0, 0}, {6, 0}, o), orienteer::kernel::Cancelled);
+}
+
+TEST(PlanOnCellTree, ANonConservativeMapProvesNothing) {
+    const Scene scene = loadScene(dataPath("room_narrow_doors.json"));
+    const auto map = mapOf(scene, 7, ProjectionMethod::CollDetPoint);
+    ASSERT_FALSE(map->conservative());
+    const PlanResult r = planOnCellTree(*map, motionDofs(scene.dofs), {0.1, 0.1}, {6.1, 0.1});
+    EXPECT_EQ(r.status, PlanStatus::Undecided);
+    EXPECT_NE(r.why.find("not conservative"), std::string::npos) << r.why;
+}
+
+// Six DOFs: the cuboid of resources/scenes/cuboids.json round its block, x y z over the full
+// ranges and the three Euler angles over a window of ±0.3 rad (over full turns coarse angle
+// cells leave every cell contact at an affordable depth: tests/mapmakers/omnimodel_scenes_test).
+TEST(PlanOnCellTree, SixDofCuboidRoundABlock) {
+    std::ifstream in(std::filesystem::path(ORIENTEER_SOURCE_DIR) / "resources/scenes/cuboids.json");
+    nlohmann::json j = nlohmann::json::parse(in);
+    for (auto& d : j["nomads"][0]["dofs"])
+        if (d["type"] == "rotate") d["range"] = {-0.3, 0.3};
+    const Scene scene = parseScene(j.dump(), "cuboids, angles within 0.3");
+    ASSERT_EQ(scene.dofs.size(), 6u);
+    ProjectionOptions o;
+    o.depth = 3;
+    o.dofDepths = {3, 3, 3, 1, 1, 1};
+    const auto map = buildOmnimodelMap(scene, "collDetBSD", o);
+    const auto dofs = motionDofs(scene.dofs);
+    // From one side of the block to the other, above it: the straight line crosses contact
+    // cells (the block, and where coarse angle cells leave the map undecided).
+    const std::vector<double> from{-6.2, 5.0, 0.3, 0.1, -0.1, 0.05},
+        to{6.5, -6.0, 5.5, -0.1, 0.1, 0.15};
+    EXPECT_NE(map->trace(from, to).classification, Classification::Safe);
+    const PlanResult r = planOnCellTree(*map, dofs, from, to);
+    expectPathSafe(scene, *map, dofs, r, 0.02);
+}
