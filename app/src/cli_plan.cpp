@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -73,9 +74,10 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     const LoadedMap m = loadMapArg(mapPath);
     const auto* tree = dynamic_cast<const CellTree*>(m.map.get());
     if (!tree)
-        throw CliError(mapPath + ": a " + m.map->method() +
-                       " map: plan works on cell-tree maps (collDetPoint, collDetBox, collDetBSD, "
-                       "isotropicBSD, L-collDetBSD) so far");
+        throw CliError(mapPath +
+                       ": plan works on cell-tree maps (collDetPoint, collDetBox, "
+                       "collDetBSD, isotropicBSD, L-collDetBSD) so far, not on " +
+                       m.map->method() + " maps");
     const Configuration from = parseConfigArg(m.dofScene, *p.get("--from"), "--from");
     const Configuration to = parseConfigArg(m.dofScene, *p.get("--to"), "--to");
 
@@ -109,9 +111,18 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     }
     if (r.status == PlanStatus::Undecided) {
         out << "undecided: " << r.why;
-        if (r.contactCellsOnRoute > 0)
+        if (r.contactCellsOnRoute > 0) {
+            // Two levels below the finer of the map's depth and the contact cells' own (merged
+            // contact cells can be coarser than the map's resolution).
+            int depth = r.contactDepth;
+            if (auto d = m.header.parameter("depth")) {
+                std::istringstream in(*d);
+                for (std::string item; std::getline(in, item, ',');)
+                    depth = std::max(depth, std::atoi(item.c_str()));
+            }
             out << "; a deeper map may decide: cspace map SCENE -o MAP --method " << tree->method()
-                << " --depth " << std::min(30, r.contactDepth + 2);
+                << " --depth " << std::min(30, depth + 2);
+        }
         out << "\n";
         return kExitUndecided;
     }
