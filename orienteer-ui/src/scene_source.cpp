@@ -4,6 +4,8 @@
 #include "orienteer/mapmakers/io/scene_file.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -33,6 +35,45 @@ std::string readText(const std::string& path) {
     return buf.str();
 }
 
+// A URDF robot alone, as a scene (docs/cspace.md "orienteer"): one manipulator at the origin
+// named after the file, its package:// URIs resolved in the URDF's folder and the three above it
+// (a ROS package keeps its URDF in NAME/urdf/), self-collision of non-adjacent links (the scene
+// loader's default), no obstacles. The workspace box holds every pose: a cube of half-width the
+// sum, over the links, of the joint offset and the link's farthest point.
+mm::Scene urdfScene(const std::string& path, std::string& json) {
+    const std::string name = fs::path(path).stem().string();
+    nlohmann::ordered_json scene;
+    scene["name"] = name;
+    scene["description"] = "the URDF robot " + fs::path(path).filename().string() +
+                           ", opened directly (no obstacles: add them in the scene file)";
+    scene["workspace"] = {{"dims", 3}, {"box", {{-1, 1}, {-1, 1}, {-1, 1}}}};
+    scene["obstacles"] = nlohmann::ordered_json::array();
+    nlohmann::ordered_json arm;
+    arm["name"] = name;
+    arm["urdf"] = fs::path(path).filename().string();
+    arm["base"] = {0, 0, 0};
+    arm["package_path"] = {".", "..", "../..", "../../.."};
+    scene["manipulators"] = nlohmann::ordered_json::array({arm});
+    mm::Scene first = mm::parseScene(scene.dump(2), path);
+    double reach = 0;
+    for (const mm::Manipulator& m : first.manipulators)
+        for (const mm::Link& l : m.links) {
+            const Eigen::AlignedBox3d b = l.shape.bounds(3);
+            double far = 0;
+            if (!b.isEmpty())
+                for (int c = 0; c < 8; ++c)
+                    far = std::max(
+                        far, b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).norm());
+            reach += l.originTranslate.norm() + l.next.norm() + far;
+        }
+    reach = std::max(reach, 1e-3);
+    scene["workspace"]["box"] = {{-reach, reach}, {-reach, reach}, {-reach, reach}};
+    json = scene.dump(2) + "\n";
+    mm::Scene out = mm::parseScene(json, path);
+    out.path = path;
+    return out;
+}
+
 } // namespace
 
 SceneSource openSceneSource(const std::string& path) {
@@ -45,9 +86,10 @@ SceneSource openSceneSource(const std::string& path) {
         source.json = std::move(problem.sceneJson);
         source.kind = "OMPL.app problem";
         source.notes = std::move(problem.notes);
+    } else if (ext == ".urdf") {
+        source.scene = urdfScene(path, source.json);
+        source.kind = "URDF robot";
     } else {
-        // (A ".urdf" branch goes here: build the manipulator scene's JSON in memory, as the
-        // .cfg branch does, and parse it under the URDF's name.)
         source.json = readText(path);
         source.scene = mm::parseScene(source.json, path);
         source.scene.path = path;
@@ -58,8 +100,8 @@ SceneSource openSceneSource(const std::string& path) {
 }
 
 const char* sceneFileFilter() {
-    return "Scenes and problems (*.json *.cfg);;Scene files (*.json);;"
-           "OMPL.app problems (*.cfg);;All files (*)";
+    return "Scenes, problems and robots (*.json *.cfg *.urdf);;Scene files (*.json);;"
+           "OMPL.app problems (*.cfg);;URDF robots (*.urdf);;All files (*)";
 }
 
 void saveSceneSource(const SceneSource& source, const std::string& path) {

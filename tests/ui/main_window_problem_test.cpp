@@ -161,3 +161,56 @@ TEST(MainWindowProblem, TheCommandLineOpensACfg) {
     EXPECT_EQ(r.out, "classification: safe\n") << r.err;
     EXPECT_TRUE(QFile::exists(QString::fromStdString(png)));
 }
+
+// A URDF robot opens alone (docs/cspace.md "orienteer"): one manipulator with the URDF's joints as
+// DOFs, a workspace that holds it, and File ▸ Save scene as… writes a scene file that finds the
+// URDF from wherever it is saved.
+TEST(MainWindowProblem, AUrdfOpensAsAManipulatorSceneAndSavesAsAScene) {
+    const QString urdf =
+        QString::fromStdString(std::string(ORIENTEER_SOURCE_DIR) +
+                               "/resources/robots/six_axis_arm/urdf/six_axis_arm.urdf");
+    MainWindow window(false);
+    ASSERT_TRUE(window.tryOpenScene(urdf)) << window.lastError().toStdString();
+    const mm::Scene& scene = window.model()->scene();
+    EXPECT_EQ(scene.name, "six_axis_arm");
+    EXPECT_EQ(scene.dims, 3);
+    ASSERT_EQ(scene.manipulators.size(), 1u);
+    EXPECT_EQ(scene.dimension(), 6u);
+    EXPECT_TRUE(scene.obstacles.empty());
+    EXPECT_EQ(scene.dofs[0].name, "shoulder_pan");
+    EXPECT_TRUE(window.statusLabel()->text().contains("URDF robot"))
+        << window.statusLabel()->text().toStdString();
+    // The same arm as the resources scene reads it: the same links in the same places.
+    const mm::Scene resource =
+        mm::loadScene(std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/six_axis_arm.json");
+    ASSERT_EQ(resource.manipulators.size(), 1u);
+    ASSERT_EQ(resource.manipulators[0].links.size(), scene.manipulators[0].links.size());
+    for (std::size_t i = 0; i < resource.manipulators[0].links.size(); ++i) {
+        EXPECT_EQ(resource.manipulators[0].links[i].name, scene.manipulators[0].links[i].name);
+        EXPECT_TRUE(
+            resource.manipulators[0].links[i].next.isApprox(scene.manipulators[0].links[i].next));
+    }
+    // The workspace holds the arm at full stretch.
+    double reach = 0;
+    for (const auto& l : scene.manipulators[0].links)
+        reach += l.originTranslate.norm() + l.next.norm();
+    for (int k = 0; k < 3; ++k)
+        EXPECT_GE(scene.boxHi[k], reach);
+
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString target = dir.filePath("arm.json");
+    ASSERT_TRUE(window.trySaveScene(target)) << window.lastError().toStdString();
+    const mm::Scene saved = mm::loadScene(target.toStdString());
+    EXPECT_EQ(saved.dimension(), 6u);
+    EXPECT_EQ(saved.manipulators[0].links.size(), scene.manipulators[0].links.size());
+}
+
+TEST(MainWindowProblem, ABrokenUrdfIsAMessageNamingItsFile) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString bad = write(dir, "broken.urdf", "<robot name=\"x\"><link name=\"a\"></robot");
+    MainWindow window(false);
+    EXPECT_FALSE(window.tryOpenScene(bad));
+    EXPECT_TRUE(window.lastError().contains("broken.urdf")) << window.lastError().toStdString();
+}

@@ -19,19 +19,26 @@ fs::path absoluteDir(const std::string& dir) {
     return fs::absolute(dir.empty() ? fs::path(".") : fs::path(dir)).lexically_normal();
 }
 
-// Every {"mesh": {"file": F, ...}} below `j` (shapes nest through union, transform, ...).
+// A relative path written for a file in `from`, as written for one in `to`.
+void rebasePath(ordered_json& f, const fs::path& from, const fs::path& to) {
+    if (!f.is_string()) return;
+    const fs::path file = f.get<std::string>();
+    if (!file.is_relative()) return;
+    const fs::path target = (from / file).lexically_normal();
+    const fs::path rel = target.lexically_relative(to);
+    f = rel.empty() ? target.generic_string() : rel.generic_string();
+}
+
+// Every {"mesh": {"file": F, ...}} below `j` (shapes nest through union, transform, ...), and a
+// manipulator's "urdf" file and "package_path" folders.
 void rebase(ordered_json& j, const fs::path& from, const fs::path& to) {
     if (j.is_object()) {
-        if (auto m = j.find("mesh"); m != j.end() && m->is_object()) {
-            if (auto f = m->find("file"); f != m->end() && f->is_string()) {
-                const fs::path file = f->get<std::string>();
-                if (file.is_relative()) {
-                    const fs::path target = (from / file).lexically_normal();
-                    const fs::path rel = target.lexically_relative(to);
-                    *f = rel.empty() ? target.generic_string() : rel.generic_string();
-                }
-            }
-        }
+        if (auto m = j.find("mesh"); m != j.end() && m->is_object())
+            if (auto f = m->find("file"); f != m->end()) rebasePath(*f, from, to);
+        if (auto u = j.find("urdf"); u != j.end()) rebasePath(*u, from, to);
+        if (auto p = j.find("package_path"); p != j.end() && p->is_array())
+            for (auto& dir : *p)
+                rebasePath(dir, from, to);
         for (auto& [key, value] : j.items())
             rebase(value, from, to);
     } else if (j.is_array()) {

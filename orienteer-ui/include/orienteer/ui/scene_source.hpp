@@ -4,9 +4,11 @@
 // (docs/cspace.md "orienteer"). By the file's extension:
 //   .cfg  — an OMPL.app problem, converted in memory as `cspace import` does
 //           (mapmakers::loadOmplProblem, docs/cspace.md "cspace import");
+//   .urdf — a URDF robot alone: one manipulator at the origin, no obstacles, a workspace box
+//           that holds every pose (docs/cspace.md "orienteer");
 //   else  — a scene file (docs/scene-format.md).
-// A further kind (URDF manipulators) is one more branch in openSceneSource() and one more
-// pattern in sceneFileFilter(); nothing else in the window depends on the kind.
+// A further kind is one more branch in openSceneSource() and one more pattern in
+// sceneFileFilter(); nothing else in the window depends on the kind.
 #include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <string>
@@ -19,7 +21,7 @@ struct SceneSource {
     /// The scene as scene-file JSON; its relative mesh paths are relative to `baseDir`.
     std::string json;
     std::string baseDir;
-    /// "scene file" or "OMPL.app problem" (the status bar says which was opened).
+    /// "scene file", "OMPL.app problem" or "URDF robot" (the status bar says which was opened).
     std::string kind;
     /// What the conversion and the loader noted (unused .cfg keys, mesh repairs).
     std::vector<std::string> notes;

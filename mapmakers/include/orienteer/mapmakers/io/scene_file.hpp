@@ -12,7 +12,8 @@ class SceneWriteError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// Scene JSON text whose relative `mesh.file` paths are relative to `fromDir` → the same JSON
+/// Scene JSON text whose relative paths (`mesh.file`, a manipulator's `urdf` and `package_path`)
+/// are relative to `fromDir` → the same JSON
 /// (pretty-printed, key order kept) with each relative path made relative to `toDir`. Absolute
 /// paths stay. Throws SceneWriteError when the text is not JSON.
 std::string rebaseMeshPaths(const std::string& sceneJson, const std::string& fromDir,
