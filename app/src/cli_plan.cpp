@@ -95,7 +95,7 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
 
     PlanResult r;
     try {
-        r = planOnCellTree(*tree, motionDofs(m.header.dofs), from.values, to.values, options);
+        r = planOnCellTree(*tree, m.header.dofs, from.values, to.values, options);
     } catch (const PlanInputError& e) {
         const bool start = e.end == PlanInputError::End::Start;
         throw CliError(std::string(start ? "--from \"" : "--to \"") +

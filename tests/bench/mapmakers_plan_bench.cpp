@@ -92,7 +92,7 @@ void run(const Problem& p, int seeds) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto map = buildOmnimodelMap(scene, "collDetBSD", o);
     const double mapSeconds = seconds(t0);
-    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<Dof>& dofs = scene.dofs;
     const std::vector<double> from = p.from.empty() ? sceneValues(scene, false) : p.from;
     const std::vector<double> to = p.to.empty() ? sceneValues(scene, true) : p.to;
     std::vector<double> ms, length, waypoints;

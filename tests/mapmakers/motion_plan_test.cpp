@@ -1,11 +1,12 @@
-// Motion over cell-tree maps (docs/cspace.md "cspace plan"): short-way segments across periodic
-// seams, the leaves' face adjacency, and plans checked against the ground truth (FCL, densely
+// Motion over cell-tree maps (docs/cspace.md "cspace plan"): the short-way trace (periodic.hpp;
+// its segment arithmetic is tested in periodic_test.cpp) across a cell tree's seam, the leaves'
+// face adjacency, and plans checked against the ground truth (FCL, densely
 // along every segment) and against the map's own exact trace; proofs of no path on scenes built
 // to be disconnected (tests/data/plan).
 #include "orienteer/mapmakers/motion/cell_graph.hpp"
 #include "orienteer/mapmakers/motion/plan.hpp"
-#include "orienteer/mapmakers/motion/short_way.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
+#include "orienteer/mapmakers/periodic.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 
@@ -43,7 +44,7 @@ std::unique_ptr<CellTree> mapOf(const Scene& scene, int depth,
 
 /// Every segment of the path: safe by the map's trace (short way round), and safe by the
 /// ground truth at points no further apart than `step` along it (and at least 64 a segment).
-void expectPathSafe(const Scene& scene, const CellTree& map, const std::vector<MotionDof>& dofs,
+void expectPathSafe(const Scene& scene, const CellTree& map, const std::vector<Dof>& dofs,
                     const PlanResult& r, double step = 0.01) {
     ASSERT_EQ(r.status, PlanStatus::Found) << r.why;
     ASSERT_GE(r.path.size(), 2u);
@@ -54,13 +55,13 @@ void expectPathSafe(const Scene& scene, const CellTree& map, const std::vector<M
         const auto& b = r.path[i + 1];
         const TraceResult t = traceShortWay(map, dofs, a, b);
         EXPECT_EQ(t.classification, Classification::Safe) << "segment " << i << " at t=" << t.t;
-        // The short way computed here independently of short_way.cpp: each periodic DOF's
+        // The short way computed here independently of periodic.cpp: each wrapping DOF's
         // difference reduced into [−π, π], points wrapped back into the range.
         std::vector<double> d(a.size());
         double len = 0;
         for (std::size_t k = 0; k < a.size(); ++k) {
             d[k] = b[k] - a[k];
-            if (dofs[k].periodic) {
+            if (wraps(dofs[k])) {
                 while (d[k] > kPi)
                     d[k] -= 2 * kPi;
                 while (d[k] < -kPi)
@@ -75,7 +76,7 @@ void expectPathSafe(const Scene& scene, const CellTree& map, const std::vector<M
             Configuration q;
             for (std::size_t k = 0; k < a.size(); ++k) {
                 double v = a[k] + d[k] * s / samples;
-                if (dofs[k].periodic) {
+                if (wraps(dofs[k])) {
                     if (v > dofs[k].hi) v -= 2 * kPi;
                     if (v < dofs[k].lo) v += 2 * kPi;
                 }
@@ -102,51 +103,28 @@ CellTree seamTree() {
     return CellTree("collDetBSD", true, {{"a.x", 0, 4}, {"a.t", -kPi, kPi}}, n);
 }
 
-std::vector<MotionDof> seamDofs(bool periodic) {
-    return {{0, 4, false}, {-kPi, kPi, periodic}};
+std::vector<Dof> seamDofs(bool periodic) {
+    Dof x, t;
+    x.name = "x";
+    x.fullName = "a.x";
+    x.hi = 4;
+    t.name = "t";
+    t.fullName = "a.t";
+    t.type = DofType::Rotate;
+    t.axis = Axis::Z;
+    t.lo = -kPi;
+    t.hi = kPi;
+    t.periodic = periodic;
+    return {x, t};
 }
 
 } // namespace
-
-TEST(ShortWay, DifferencesGoTheShortWayRoundOnlyForPeriodicDofs) {
-    const MotionDof wraps{-kPi, kPi, true}, plain{-kPi, kPi, false};
-    EXPECT_NEAR(shortWayDelta(wraps, 3.0, -3.0), 2 * kPi - 6, 1e-15);
-    EXPECT_NEAR(shortWayDelta(wraps, -3.0, 3.0), 6 - 2 * kPi, 1e-15);
-    EXPECT_DOUBLE_EQ(shortWayDelta(plain, 3.0, -3.0), -6.0);
-    EXPECT_DOUBLE_EQ(shortWayDelta(wraps, 0.5, 1.5), 1.0);
-    EXPECT_DOUBLE_EQ(shortWayDelta(wraps, -kPi, kPi), 0.0); // the seam's two faces: one point
-    EXPECT_NEAR(wrapInto(wraps, 3.5), 3.5 - 2 * kPi, 1e-15);
-    const std::vector<MotionDof> dofs{{0, 4, false}, wraps};
-    EXPECT_NEAR(shortWayDistance(dofs, std::vector<double>{0, 3}, std::vector<double>{0, -3}),
-                2 * kPi - 6, 1e-12);
-}
-
-TEST(ShortWay, ASegmentAcrossTheSeamIsCutIntoInRangePieces) {
-    const std::vector<MotionDof> dofs{{0, 4, false}, {-kPi, kPi, true}};
-    const std::vector<double> a{1, 3.0}, b{3, -3.0};
-    const auto pieces = shortWayPieces(dofs, a, b);
-    ASSERT_EQ(pieces.size(), 2u);
-    // θ goes up from 3 to π (a fraction (π − 3) / (2π − 6) of the way), then on from −π to −3.
-    const double tc = (kPi - 3) / (2 * kPi - 6);
-    EXPECT_DOUBLE_EQ(pieces[0].from[1], 3.0);
-    EXPECT_DOUBLE_EQ(pieces[0].to[1], kPi);
-    EXPECT_NEAR(pieces[0].to[0], 1 + 2 * tc, 1e-12);
-    EXPECT_NEAR(pieces[0].t1, tc, 1e-12);
-    EXPECT_DOUBLE_EQ(pieces[1].from[1], -kPi);
-    EXPECT_NEAR(pieces[1].from[0], 1 + 2 * tc, 1e-12);
-    EXPECT_EQ(pieces[1].to, b);
-    EXPECT_DOUBLE_EQ(pieces[1].t1, 1.0);
-    // Without the seam the segment is itself.
-    const auto direct = shortWayPieces(dofs, a, std::vector<double>{3, 2.0});
-    ASSERT_EQ(direct.size(), 1u);
-    EXPECT_EQ(direct[0].to, (std::vector<double>{3, 2.0}));
-}
 
 TEST(ShortWay, TraceAcrossTheSeamSeesTheCellsOnTheOtherSide) {
     const CellTree t = seamTree();
     // From A (θ < 0) the short way up from θ = 2.5... is in B; down from −2.5 to 2.5 crosses
     // the seam at θ = −π straight into B's hi face: contact at the cut.
-    const std::vector<MotionDof> dofs = seamDofs(true);
+    const std::vector<Dof> dofs = seamDofs(true);
     const std::vector<double> a{1, -2.5}, b{1, 2.5};
     const TraceResult across = traceShortWay(t, dofs, a, b);
     EXPECT_EQ(across.classification, Classification::Contact);
@@ -158,6 +136,13 @@ TEST(ShortWay, TraceAcrossTheSeamSeesTheCellsOnTheOtherSide) {
     // Inside A across nothing: safe.
     EXPECT_EQ(traceShortWay(t, dofs, a, std::vector<double>{1.5, -0.5}).classification,
               Classification::Safe);
+    // The planner's step across the seam, from A's θ = −π face to B's θ = π face, joins one
+    // configuration to itself: no length. Not wrapping, the two are a whole turn apart, the
+    // turn through θ = 0 into B.
+    const std::vector<double> onA{1, -kPi}, onB{1, kPi};
+    EXPECT_EQ(shortWayLength(dofs, onA, onB), 0.0);
+    EXPECT_EQ(shortWayLength(seamDofs(false), onA, onB), 2 * kPi);
+    EXPECT_EQ(traceShortWay(t, seamDofs(false), onA, onB).classification, Classification::Contact);
 }
 
 TEST(CellGraph, FaceNeighboursIncludeTheSeamOnlyForPeriodicDofs) {
@@ -193,10 +178,50 @@ TEST(CellGraph, FaceNeighboursIncludeTheSeamOnlyForPeriodicDofs) {
     }
 }
 
+TEST(CellGraph, ARangeOfTwoTurnsGluesEachEndFaceToThePlaneATurnAway) {
+    // [0, 4] × [−2π, 2π], θ split at 0: L = [−2π, 0], U = [0, 2π]. Wrapping, L's θ = −2π face
+    // is the plane θ = 0 (U's lower face) and L's θ = 0 face is U's θ = 2π face.
+    const std::vector<Node> n = {
+        {Kind::Split, 1, 2, 0.0}, // 0: θ at 0
+        {Kind::Safe, 0, 0, 0},    // 1: L
+        {Kind::Safe, 0, 0, 0},    // 2: U
+    };
+    const CellTree t("collDetBSD", true, {{"a.x", 0, 4}, {"a.t", -2 * kPi, 2 * kPi}}, n);
+    auto theirsFromL = [&](std::vector<Dof> dofs) {
+        const CellGraph g(t, std::move(dofs));
+        std::vector<CellGraph::Adjacency> next;
+        g.neighbours(0, next);
+        std::vector<std::pair<double, double>> got; // (mine, theirs), all to U across θ
+        for (const auto& e : next) {
+            EXPECT_EQ(e.leaf, 1u);
+            EXPECT_EQ(e.dof, 1u);
+            got.emplace_back(e.mine, e.theirs);
+        }
+        return got;
+    };
+    std::vector<Dof> dofs = seamDofs(true);
+    dofs[1].lo = -2 * kPi;
+    dofs[1].hi = 2 * kPi;
+    using Faces = std::vector<std::pair<double, double>>;
+    EXPECT_EQ(theirsFromL(dofs), (Faces{{0, 0}, {-2 * kPi, 0}, {0, 2 * kPi}}));
+    // Flagged periodic but its range narrowed below a turn: an interval, no seam.
+    const CellTree narrow("collDetBSD", true, {{"a.x", 0, 4}, {"a.t", -1, 1}}, n);
+    std::vector<Dof> window = seamDofs(true);
+    window[1].lo = -1;
+    window[1].hi = 1;
+    const CellGraph g(narrow, window);
+    std::vector<CellGraph::Adjacency> next;
+    g.neighbours(0, next);
+    ASSERT_EQ(next.size(), 1u);
+    EXPECT_EQ(next[0].theirs, 0.0);
+    dofs[1].periodic = false;
+    EXPECT_EQ(theirsFromL(dofs), (Faces{{0, 0}}));
+}
+
 TEST(PlanOnCellTree, FindsAPathOutOfARoomThatFcalAndTheTraceAccept) {
     const Scene scene = loadScene(dataPath("room_wide_doors.json"));
     const auto map = mapOf(scene, 7);
-    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<Dof>& dofs = scene.dofs;
     // From the middle of the room to a point north of it: out of a door and round a corner.
     const PlanResult r = planOnCellTree(*map, dofs, {0, 0}, {0, 6});
     expectPathSafe(scene, *map, dofs, r);
@@ -212,7 +237,7 @@ TEST(PlanOnCellTree, FindsAPathOutOfARoomThatFcalAndTheTraceAccept) {
 TEST(PlanOnCellTree, TheSameSeedGivesTheSamePath) {
     const Scene scene = loadScene(dataPath("room_wide_doors.json"));
     const auto map = mapOf(scene, 7);
-    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<Dof>& dofs = scene.dofs;
     PlanOptions o;
     o.seed = 5;
     const PlanResult a = planOnCellTree(*map, dofs, {0.3, -1}, {-6, 5}, o);
@@ -226,7 +251,7 @@ TEST(PlanOnCellTree, TheSameSeedGivesTheSamePath) {
 
 TEST(PlanOnCellTree, ProvesThatADiscCannotLeaveARoomWithNarrowDoors) {
     const Scene scene = loadScene(dataPath("room_narrow_doors.json"));
-    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<Dof>& dofs = scene.dofs;
     // Depth 7 resolves the doors: prohibited cells wall the room in.
     const PlanResult proved = planOnCellTree(*mapOf(scene, 7), dofs, {0, 0}, {6, 0});
     EXPECT_EQ(proved.status, PlanStatus::NoPath) << proved.why;
@@ -244,15 +269,15 @@ TEST(PlanOnCellTree, ProvesThatADiscCannotLeaveARoomWithNarrowDoors) {
 
 TEST(PlanOnCellTree, ProvesThatADiscCannotLeaveARing) {
     const Scene scene = loadScene(dataPath("disc_in_ring.json"));
-    const PlanResult r = planOnCellTree(*mapOf(scene, 6), motionDofs(scene.dofs), {0, 0}, {6, 0});
+    const PlanResult r = planOnCellTree(*mapOf(scene, 6), scene.dofs, {0, 0}, {6, 0});
     EXPECT_EQ(r.status, PlanStatus::NoPath) << r.why;
 }
 
 TEST(PlanOnCellTree, ABarTurnsThroughTheSeamWhenZeroIsBlocked) {
     const Scene scene = loadScene(dataPath("bar_through_seam.json"));
     const auto map = mapOf(scene, 7);
-    const auto dofs = motionDofs(scene.dofs);
-    ASSERT_TRUE(dofs[1].periodic);
+    const std::vector<Dof>& dofs = scene.dofs;
+    ASSERT_TRUE(wraps(dofs[1]));
     const PlanResult r = planOnCellTree(*map, dofs, {0, 1.5}, {0, -1.5});
     expectPathSafe(scene, *map, dofs, r);
     // Some segment crosses ±π: its rows differ by more than half a turn, the short way round.
@@ -264,7 +289,7 @@ TEST(PlanOnCellTree, ABarTurnsThroughTheSeamWhenZeroIsBlocked) {
     EXPECT_GT(r.length, 2 * kPi - 3 - 1e-9);
     EXPECT_LT(r.length, 2 * kPi - 3 + 0.5);
     // Without the seam the block walls the two ends apart: a proof.
-    auto plain = dofs;
+    std::vector<Dof> plain = dofs;
     plain[1].periodic = false;
     EXPECT_EQ(planOnCellTree(*map, plain, {0, 1.5}, {0, -1.5}).status, PlanStatus::NoPath);
 }
@@ -272,14 +297,14 @@ TEST(PlanOnCellTree, ABarTurnsThroughTheSeamWhenZeroIsBlocked) {
 TEST(PlanOnCellTree, TraceAcrossTheSeamOfARealMap) {
     const Scene scene = loadScene(dataPath("bar_through_seam.json"));
     const auto map = mapOf(scene, 7);
-    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<Dof>& dofs = scene.dofs;
     const std::vector<double> a{0.1, 2.5}, b{-0.1, -2.5};
     // The short way turns through π, clear of the block; the direct way through 0 hits it.
     EXPECT_EQ(traceShortWay(*map, dofs, a, b).classification, Classification::Safe);
     EXPECT_NE(map->trace(a, b).classification, Classification::Safe);
     const InterferenceChecker truth(scene);
     for (double t = 0; t <= 1; t += 1.0 / 256) {
-        const double th = wrapInto(dofs[1], 2.5 + t * (2 * kPi - 5));
+        const double th = wrapValue(dofs[1], 2.5 + t * (2 * kPi - 5));
         EXPECT_EQ(truth.classify(Configuration{{0.1 - 0.2 * t, th}}), Classification::Safe) << t;
     }
 }
@@ -287,7 +312,7 @@ TEST(PlanOnCellTree, TraceAcrossTheSeamOfARealMap) {
 TEST(PlanOnCellTree, StartOrGoalNotSafeIsRefusedWithAReason) {
     const Scene scene = loadScene(dataPath("room_wide_doors.json"));
     const auto map = mapOf(scene, 6);
-    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<Dof>& dofs = scene.dofs;
     auto message = [&](std::vector<double> from, std::vector<double> to) -> std::string {
         try {
             planOnCellTree(*map, dofs, from, to);
@@ -312,7 +337,7 @@ TEST(PlanOnCellTree, StartOrGoalNotSafeIsRefusedWithAReason) {
 TEST(PlanOnCellTree, TimeLimitAndCancellation) {
     const Scene scene = loadScene(dataPath("room_narrow_doors.json"));
     const auto map = mapOf(scene, 7);
-    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<Dof>& dofs = scene.dofs;
     PlanOptions o;
     o.timeLimit = 1e-12; // spent before the search starts
     const PlanResult r = planOnCellTree(*map, dofs, {0, 0}, {6, 0}, o);
@@ -328,7 +353,7 @@ TEST(PlanOnCellTree, ANonConservativeMapProvesNothing) {
     const Scene scene = loadScene(dataPath("room_narrow_doors.json"));
     const auto map = mapOf(scene, 7, ProjectionMethod::CollDetPoint);
     ASSERT_FALSE(map->conservative());
-    const PlanResult r = planOnCellTree(*map, motionDofs(scene.dofs), {0.1, 0.1}, {6.1, 0.1});
+    const PlanResult r = planOnCellTree(*map, scene.dofs, {0.1, 0.1}, {6.1, 0.1});
     EXPECT_EQ(r.status, PlanStatus::Undecided);
     EXPECT_NE(r.why.find("not conservative"), std::string::npos) << r.why;
 }
@@ -347,7 +372,7 @@ TEST(PlanOnCellTree, SixDofCuboidRoundABlock) {
     o.depth = 3;
     o.dofDepths = {3, 3, 3, 1, 1, 1};
     const auto map = buildOmnimodelMap(scene, "collDetBSD", o);
-    const auto dofs = motionDofs(scene.dofs);
+    const std::vector<Dof>& dofs = scene.dofs;
     // From one side of the block to the other, above it: the straight line crosses contact
     // cells (the block, and where coarse angle cells leave the map undecided).
     const std::vector<double> from{-6.2, 5.0, 0.3, 0.1, -0.1, 0.05},

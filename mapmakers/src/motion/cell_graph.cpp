@@ -10,14 +10,14 @@ namespace {
 
 constexpr double kTurn = 2 * std::numbers::pi;
 
-/// A periodic range of exactly one turn (to rounding): its lo and hi faces are one plane.
-bool oneTurn(const MotionDof& d) {
+/// A wrapping range of exactly one turn (to rounding): its lo and hi faces are one plane.
+bool oneTurn(const Dof& d) {
     return std::abs((d.hi - d.lo) - kTurn) <= 1e-9 * kTurn;
 }
 
 } // namespace
 
-CellGraph::CellGraph(const CellTree& tree, std::vector<MotionDof> dofs)
+CellGraph::CellGraph(const CellTree& tree, std::vector<Dof> dofs)
     : tree_(tree), dofs_(std::move(dofs)) {
     const std::size_t n = dofs_.size();
     if (n != tree.dofs().size())
@@ -145,7 +145,7 @@ void CellGraph::acrossPlane(Leaf leaf, std::size_t k, double myValue, double pla
 void CellGraph::neighbours(Leaf leaf, std::vector<Adjacency>& out) const {
     const auto l = lo(leaf), h = hi(leaf);
     for (std::size_t k = 0; k < dofs_.size(); ++k) {
-        const MotionDof& d = dofs_[k];
+        const Dof& d = dofs_[k];
         const double lk = l[k], hk = h[k];
         // Ordinary faces: the neighbour's opposite face lies on the same split plane.
         if (lk > d.lo)
@@ -154,7 +154,7 @@ void CellGraph::neighbours(Leaf leaf, std::vector<Adjacency>& out) const {
         if (hk < d.hi)
             acrossPlane(
                 leaf, k, hk, hk, [hk](double bl, double) { return bl == hk; }, out);
-        if (!d.periodic) continue;
+        if (!wraps(d)) continue;
         if (oneTurn(d)) {
             // The two end faces are one plane of configurations.
             if (lk == d.lo)

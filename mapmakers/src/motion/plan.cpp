@@ -21,8 +21,8 @@ using Leaf = CellGraph::Leaf;
 using Config = std::vector<double>;
 constexpr double kTurn = 2 * std::numbers::pi;
 constexpr Leaf kNone = std::numeric_limits<Leaf>::max();
-/// A periodic difference this close to half a turn is refused for a segment: which way round
-/// it goes would hang on rounding.
+/// A short-way move (of a DOF that wraps) this close to half a turn is refused for a segment: which
+/// way round it goes would hang on rounding.
 constexpr double kHalfTurnMargin = 1e-6;
 
 class Budget {
@@ -60,11 +60,11 @@ class Random {
 };
 
 /// The configurations equal to q modulo whole turns inside the box (q first): more than q
-/// itself only where a periodic range is longer than a turn, or q sits on a one-turn seam.
-std::vector<Config> representatives(const std::vector<MotionDof>& dofs, const Config& q) {
+/// itself only where a wrapping range is longer than a turn, or q sits on a one-turn seam.
+std::vector<Config> representatives(const std::vector<Dof>& dofs, const Config& q) {
     std::vector<Config> reps{q};
     for (std::size_t k = 0; k < dofs.size(); ++k) {
-        if (!dofs[k].periodic) continue;
+        if (!wraps(dofs[k])) continue;
         const std::size_t count = reps.size();
         for (std::size_t r = 0; r < count; ++r)
             for (int m : {-2, -1, 1, 2}) {
@@ -79,17 +79,17 @@ std::vector<Config> representatives(const std::vector<MotionDof>& dofs, const Co
     return reps;
 }
 
-bool nearHalfTurn(const std::vector<MotionDof>& dofs, const Config& a, const Config& b) {
+bool nearHalfTurn(const std::vector<Dof>& dofs, const Config& a, const Config& b) {
+    const Config e = shortWayEnd(dofs, a, b); // a and b in range: e − a is the short-way move
     for (std::size_t k = 0; k < dofs.size(); ++k)
-        if (dofs[k].periodic &&
-            std::abs(shortWayDelta(dofs[k], a[k], b[k])) > std::numbers::pi - kHalfTurnMargin)
+        if (wraps(dofs[k]) && std::abs(e[k] - a[k]) > std::numbers::pi - kHalfTurnMargin)
             return true;
     return false;
 }
 
 class Planner {
   public:
-    Planner(const CellTree& map, const std::vector<MotionDof>& dofs, const PlanOptions& options)
+    Planner(const CellTree& map, const std::vector<Dof>& dofs, const PlanOptions& options)
         : map_(map), dofs_(dofs), graph_(map, dofs), budget_(options), random_(options.seed) {}
 
     PlanResult run(const Config& from, const Config& to) {
@@ -103,7 +103,7 @@ class Planner {
             verify();
             result_.status = PlanStatus::Found;
             for (std::size_t i = 0; i + 1 < path_.size(); ++i)
-                result_.length += shortWayDistance(dofs_, path_[i], path_[i + 1]);
+                result_.length += shortWayLength(dofs_, path_[i], path_[i + 1]);
             result_.path = std::move(path_);
             return result_;
         }
@@ -177,7 +177,7 @@ class Planner {
         auto h = [&](const Config& c) {
             double best = std::numeric_limits<double>::infinity();
             for (const Config& gq : goals)
-                best = std::min(best, shortWayDistance(dofs_, c, gq));
+                best = std::min(best, shortWayLength(dofs_, c, gq));
             return best;
         };
         using Entry = std::pair<double, Leaf>; // f, leaf: ties broken by leaf, so deterministic
@@ -185,7 +185,7 @@ class Planner {
         for (std::size_t r = 0; r < starts.size(); ++r)
             for (const Leaf l : graph_.leavesAt(starts[r])) {
                 const Config c = graph_.centre(l);
-                const double g = shortWayDistance(dofs_, starts[r], c);
+                const double g = shortWayLength(dofs_, starts[r], c);
                 if (g < g_[l]) {
                     g_[l] = g;
                     startRep_[l] = r;
@@ -217,7 +217,7 @@ class Planner {
                 graph_.facePoint(a, e, fa, fb);
                 const Config cb = graph_.centre(e.leaf);
                 const double g =
-                    g_[a] + shortWayDistance(dofs_, ca, fa) + shortWayDistance(dofs_, fb, cb);
+                    g_[a] + shortWayLength(dofs_, ca, fa) + shortWayLength(dofs_, fb, cb);
                 if (g < g_[e.leaf]) {
                     g_[e.leaf] = g;
                     parent_[e.leaf] = {a, e.dof, e.mine, e.theirs};
@@ -229,12 +229,12 @@ class Planner {
     }
 
     /// Appends the points of a segment that lies inside one closed cell, halving it until no
-    /// periodic DOF moves by nearly half a turn or more, so that its short way is the direct way.
+    /// wrapping DOF moves by nearly half a turn or more, so that its short way is the direct way.
     void appendDirect(const Config& b) {
         const Config a = path_.back();
         bool far = false;
         for (std::size_t k = 0; k < dofs_.size(); ++k)
-            far = far || (dofs_[k].periodic && std::abs(b[k] - a[k]) > std::numbers::pi / 2);
+            far = far || (wraps(dofs_[k]) && std::abs(b[k] - a[k]) > std::numbers::pi / 2);
         if (far) {
             Config m(a.size());
             for (std::size_t k = 0; k < a.size(); ++k)
@@ -306,7 +306,7 @@ class Planner {
             if (budget_.expired()) return;
             std::vector<double> cum{0};
             for (std::size_t i = 0; i + 1 < path_.size(); ++i)
-                cum.push_back(cum.back() + shortWayDistance(dofs_, path_[i], path_[i + 1]));
+                cum.push_back(cum.back() + shortWayLength(dofs_, path_[i], path_[i + 1]));
             if (!(cum.back() > 0)) return;
             double u = random_.uniform() * cum.back(), v = random_.uniform() * cum.back();
             if (u > v) std::swap(u, v);
@@ -322,7 +322,7 @@ class Planner {
             if (i1 == i2) continue;
             const Config p1 = shortWayPoint(dofs_, path_[i1], path_[i1 + 1], f1);
             const Config p2 = shortWayPoint(dofs_, path_[i2], path_[i2 + 1], f2);
-            if (shortWayDistance(dofs_, p1, p2) >= v - u) continue;
+            if (shortWayLength(dofs_, p1, p2) >= v - u) continue;
             if (!safe(p1, p2) || !safe(path_[i1], p1) || !safe(p2, path_[i2 + 1])) continue;
             std::vector<Config> out(path_.begin(),
                                     path_.begin() + static_cast<std::ptrdiff_t>(i1) + 1);
@@ -418,7 +418,7 @@ class Planner {
     }
 
     const CellTree& map_;
-    const std::vector<MotionDof>& dofs_;
+    const std::vector<Dof>& dofs_;
     CellGraph graph_;
     Budget budget_;
     Random random_;
@@ -434,7 +434,7 @@ class Planner {
 
 } // namespace
 
-PlanResult planOnCellTree(const CellTree& map, const std::vector<MotionDof>& dofs,
+PlanResult planOnCellTree(const CellTree& map, const std::vector<Dof>& dofs,
                           const std::vector<double>& from, const std::vector<double>& to,
                           const PlanOptions& options) {
     if (from.size() != map.dofCount() || to.size() != map.dofCount())

@@ -1,7 +1,7 @@
 #pragma once
 // The adjacency graph of a cell-tree map's leaves (thesis §9.6.2: motion planned over the
 // cells of a global map). Two leaves are adjacent when their closed boxes share a face patch of
-// positive (d−1)-dimensional measure. Across a periodic DOF's seam (motion/short_way.hpp) the
+// positive (d−1)-dimensional measure. Across the seam of a DOF that wraps (periodic.hpp) the
 // face at the range's lo end is glued to the plane a whole turn above it, lo + 2π, and, when
 // the range is longer than a turn, the face at hi to the plane hi − 2π: the leaves touching the
 // one are adjacent to the leaves holding the other. For a range of exactly one turn the plane
@@ -10,8 +10,8 @@
 // Built from the tree once (the leaves' boxes); neighbours are found on demand by walking the
 // tree to the face, so a search pays only for the cells it reaches. Immutable; const members
 // are safe to call from many threads.
-#include "orienteer/mapmakers/motion/short_way.hpp"
 #include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
+#include "orienteer/mapmakers/periodic.hpp"
 
 #include <cstdint>
 #include <span>
@@ -31,12 +31,13 @@ class CellGraph {
         double mine = 0, theirs = 0;
     };
 
-    /// Throws std::invalid_argument when dofs does not describe the tree's DOFs.
-    CellGraph(const CellTree& tree, std::vector<MotionDof> dofs);
+    /// `dofs` are the map's DOFs (a map file's header, or the scene's); a DOF's seam is glued
+    /// where it wraps(). Throws std::invalid_argument when their ranges are not the tree's.
+    CellGraph(const CellTree& tree, std::vector<Dof> dofs);
 
     std::size_t leafCount() const { return kinds_.size(); }
     std::size_t dofCount() const { return dofs_.size(); }
-    const std::vector<MotionDof>& dofs() const { return dofs_; }
+    const std::vector<Dof>& dofs() const { return dofs_; }
     CellTree::Kind kind(Leaf leaf) const { return kinds_[leaf]; }
     std::span<const double> lo(Leaf leaf) const {
         return {&lo_[leaf * dofs_.size()], dofs_.size()};
@@ -70,7 +71,7 @@ class CellGraph {
                      std::vector<Adjacency>& out) const;
 
     const CellTree& tree_;
-    std::vector<MotionDof> dofs_;
+    std::vector<Dof> dofs_;
     std::vector<CellTree::Kind> kinds_;
     std::vector<double> lo_, hi_;  ///< leaf boxes, dofCount values per leaf
     std::vector<Leaf> leafOfNode_; ///< node index → leaf index (leaf nodes only)

@@ -4,7 +4,7 @@
 // A path is searched (A*) through the graph of face-adjacent safe leaves (motion/cell_graph.hpp),
 // turned into configurations through the centres of the leaves and of the face patches they
 // share, and shortened by shortcuts that the map's exact trace accepts (short way round across
-// periodic seams, motion/short_way.hpp). Every segment of a returned path traces safe.
+// periodic seams, periodic.hpp). Every segment of a returned path traces safe.
 //
 // When no safe route exists the planner asks whether any route could: the leaves that are not
 // prohibited (safe or contact) and joined to the start. On a conservative map every
@@ -12,8 +12,8 @@
 // collision-free path exists at all: NoPath is a proof. If it holds the goal, only contact
 // (undecided) leaves join start and goal, and a deeper map may decide: Undecided. A map that is
 // not conservative (collDetPoint) proves nothing: Undecided.
-#include "orienteer/mapmakers/motion/short_way.hpp"
 #include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
+#include "orienteer/mapmakers/periodic.hpp"
 
 #include <atomic>
 #include <cstdint>
@@ -40,7 +40,7 @@ struct PlanResult {
     /// Found: the waypoints, first the start and last the goal as given; consecutive ones are
     /// joined by short-way segments that the map traces safe.
     std::vector<std::vector<double>> path;
-    double length = 0; ///< sum of the segments' shortWayDistance
+    double length = 0; ///< sum of the segments' shortWayLength
     std::string why;   ///< NoPath / Undecided: one sentence, for `no path: …` / `undecided: …`
     std::size_t cellsSearched = 0; ///< leaves expanded, by both searches
     std::size_t cellsInMap = 0;
@@ -58,11 +58,12 @@ class PlanInputError : public std::invalid_argument {
     End end;
 };
 
-/// Plans from `from` to `to` over `map`. `dofs` is the map's DOFs (motionDofs of its header).
+/// Plans from `from` to `to` over `map`. `dofs` is the map's DOFs (a map file's header, or the
+/// scene's); those that wraps() turn the short way round.
 /// Throws PlanInputError when start or goal is outside the box or not safe by the map's trace
 /// (prohibited, or in or on the boundary of a contact leaf), std::invalid_argument on wrong
 /// sizes, kernel::Cancelled when cancelled.
-PlanResult planOnCellTree(const CellTree& map, const std::vector<MotionDof>& dofs,
+PlanResult planOnCellTree(const CellTree& map, const std::vector<Dof>& dofs,
                           const std::vector<double>& from, const std::vector<double>& to,
                           const PlanOptions& options = {});
 
