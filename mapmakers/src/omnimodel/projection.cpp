@@ -97,6 +97,18 @@ Resolution resolveResolution(const Omnimodel& om, const ProjectionOptions& optio
     return r;
 }
 
+MapStats detail::resolutionStats(const Resolution& res, const ProjectionOptions& options) {
+    MapStats s;
+    std::ostringstream depths;
+    for (std::size_t k = 0; k < res.dofDepths.size(); ++k)
+        depths << (k ? "," : "") << res.dofDepths[k];
+    s.entries["depth"] = depths.str();
+    s.entries["workspace_depth"] = std::to_string(res.workspaceDepth);
+    s.entries["merged"] =
+        options.merge || options.method == ProjectionMethod::IsotropicBSD ? "yes" : "no";
+    return s;
+}
+
 std::unique_ptr<CellTree> project(const Omnimodel& om, const ProjectionOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const kernel::memory::PeakScope memory; // this build's own peak, not the process's
@@ -108,18 +120,11 @@ std::unique_ptr<CellTree> project(const Omnimodel& om, const ProjectionOptions& 
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    MapStats extra;
-    std::ostringstream depths;
-    for (std::size_t k = 0; k < res.dofDepths.size(); ++k)
-        depths << (k ? "," : "") << res.dofDepths[k];
-    extra.entries["depth"] = depths.str();
-    extra.entries["workspace_depth"] = std::to_string(res.workspaceDepth);
+    MapStats extra = detail::resolutionStats(res, options);
     extra.entries["time_s"] = fmt(seconds);
     extra.entries["peak_memory_mb"] = kernel::memory::formatMegabytes(memory.peakBytes());
     extra.entries["threads"] = std::to_string(engine.threads());
     extra.entries["boxes_examined"] = std::to_string(engine.boxesExamined());
-    extra.entries["merged"] =
-        options.merge || options.method == ProjectionMethod::IsotropicBSD ? "yes" : "no";
 
     std::vector<CellTree::DofRange> dofs;
     for (const OmniDof& d : om.dofs())

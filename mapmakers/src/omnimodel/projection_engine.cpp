@@ -98,9 +98,26 @@ std::uint64_t Engine::boxesExamined() const {
     return n;
 }
 
+template <class F> void Engine::inArena(F&& f) {
+    if (threads_ == 1) {
+        f(); // no arena: starting one costs more than a small map (thesis depth 3)
+    } else {
+        oneapi::tbb::task_arena arena(static_cast<int>(threads_));
+        arena.execute(f);
+    }
+}
+
 CellPtr Engine::run() {
+    return runTop(-1);
+}
+
+CellPtr Engine::runTop(int split) {
+    split_ = split;
+    visits_.clear();
+    // A slot's own levels still run on every thread: parallel halves go this far below it.
+    if (split > 0 && threads_ > 1) parallelDepth_ = std::max(parallelDepth_, split + 6);
     CellPtr result;
-    const auto build = [&] {
+    inArena([&] {
         Box b = box_;
         if (opt_.method == ProjectionMethod::LCollDetBSD) {
             prediv_.clear();
@@ -114,15 +131,33 @@ CellPtr Engine::run() {
             CSpacePolicy::Region root{&b, 0};
             result = cspaceDivision_.descend(root_, root);
         }
-    };
-    if (threads_ == 1) {
-        build(); // no arena: starting one costs more than a small map (thesis depth 3)
-    } else {
-        oneapi::tbb::task_arena arena(static_cast<int>(threads_));
-        arena.execute(build);
-    }
-    report(1.0, true);
+    });
+    if (split < 0) report(1.0, true);
     return result;
+}
+
+CellPtr Engine::runSlot(std::uint64_t slot, const std::vector<Visit>& visits) {
+    CellPtr known = leaf(Kind::Safe);
+    inArena([&] {
+        for (const Visit& v : visits) {
+            Box b = v.box;
+            if (opt_.method == ProjectionMethod::IsotropicBSD) {
+                IsoPolicy::Region r{.box = &b, .known = known, .depth = split_, .path = slot};
+                known = isoDivision_.descend(v.tape, r);
+            } else {
+                CSpacePolicy::Region r{.box = &b, .depth = split_, .path = slot};
+                known = cspaceDivision_.descend(v.tape, r);
+            }
+        }
+    });
+    return known;
+}
+
+CellPtr Engine::park(std::uint64_t slot, const Box& box, const Tape& tape) {
+    std::lock_guard lock(visitsMutex_);
+    visits_[slot].push_back(Visit{box, tape});
+    return std::make_shared<const CellNode>(
+        CellNode{Kind::Split, 0, 0, {}, {}, static_cast<std::int64_t>(slot)});
 }
 
 int Engine::splitDim(const Box& b, const std::vector<Dimension>& dims,
@@ -179,7 +214,15 @@ template <class Child> auto Engine::halves(Box& b, Dimension d, Child&& child) {
 
 template <class Policy, class Make>
 std::pair<CellPtr, CellPtr> Engine::cspaceHalves(const Division<Policy>& d, const Tape& t, Box& b,
-                                                 Dimension dim, int depth, Make&& make) {
+                                                 Dimension dim, int depth, std::uint64_t path,
+                                                 Make&& make) {
+    if (depth + 1 == split_) {
+        // isotropicBSD's known map for the halves is the slot's own, carried by runSlot: it is
+        // still the root's (safe) or an earlier visit's placeholder here (§5.9.1 step 1e iii).
+        const auto [lo, hi] =
+            halves(b, dim, [&](bool lower) { return park(path * 2 + (lower ? 0 : 1), b, t); });
+        return {lo, hi};
+    }
     if (depth >= parallelDepth_)
         return halves(b, dim, [&](bool lower) {
             auto c = make(&b, lower);
@@ -326,8 +369,8 @@ CellPtr Engine::CSpacePolicy::divide(const Division<CSpacePolicy>& d, Region& r,
     const Dimension dim = en.c_[static_cast<std::size_t>(r.k)];
     const Interval whole = b[dim];
     const double mid = whole.mid();
-    auto [lo, hi] = en.cspaceHalves(d, next, b, dim, r.depth, [&](Box* box, bool) {
-        return Region{box, r.depth + 1};
+    auto [lo, hi] = en.cspaceHalves(d, next, b, dim, r.depth, r.path, [&](Box* box, bool lower) {
+        return Region{.box = box, .depth = r.depth + 1, .path = r.path * 2 + (lower ? 0 : 1)};
     });
     return join(static_cast<std::uint32_t>(r.k), mid, std::move(lo), std::move(hi), en.opt_.merge);
 }
@@ -361,7 +404,7 @@ CellPtr Engine::IsoPolicy::divide(const Division<IsoPolicy>& d, Region& r, const
         const Dimension dim = en.ws_[static_cast<std::size_t>(r.kw)];
         CellPtr known = r.known;
         halves(b, dim, [&](bool) {
-            Region c{&b, known, r.depth};
+            Region c{.box = &b, .known = known, .depth = r.depth, .path = r.path};
             known = d.descend(e.tape(), c);
             return 0;
         });
@@ -378,9 +421,13 @@ CellPtr Engine::IsoPolicy::divide(const Division<IsoPolicy>& d, Region& r, const
         kl = r.known->lo;
         kh = r.known->hi;
     }
-    auto [lo, hi] = en.cspaceHalves(d, e.tape(), b, dim, r.depth, [&](Box* box, bool lower) {
-        return Region{box, lower ? kl : kh, r.depth + 1};
-    });
+    auto [lo, hi] =
+        en.cspaceHalves(d, e.tape(), b, dim, r.depth, r.path, [&](Box* box, bool lower) {
+            return Region{.box = box,
+                          .known = lower ? kl : kh,
+                          .depth = r.depth + 1,
+                          .path = r.path * 2 + (lower ? 0 : 1)};
+        });
     return join(static_cast<std::uint32_t>(r.kc), mid, std::move(lo), std::move(hi), true);
 }
 

@@ -14,6 +14,12 @@
 //
 // All four share one Box, narrowed before a child descends and restored after it (no copies on
 // the sequential path); the parallel C-space levels give each side its own copy.
+//
+// Partitioned builds (omnimodel/partition.hpp): runTop(s) runs the same recursion but parks every
+// C-space region created at C depth s — its box and the tape it would descend with — under its
+// slot, the path of lower (0) / upper (1) halves from the root read as a binary number, and
+// leaves a placeholder node (CellNode::slot) in the map. runSlot() later descends the parked
+// regions of one slot exactly as run() would have, so the assembled map is run()'s map.
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 
 #include "orienteer/kernel/division.hpp"
@@ -24,6 +30,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -41,6 +48,7 @@ struct CellNode {
     std::uint32_t dof = 0;
     double at = 0;
     CellPtr lo, hi;
+    std::int64_t slot = -1; ///< partitioned builds: a placeholder for this slot's subtree
 };
 
 /// The predivModel of L-collDetBSD (§5.10.1): the workspace divided once over the whole C-space.
@@ -64,6 +72,21 @@ class Engine {
     std::uint64_t boxesExamined() const;
     /// Builds the map (in a oneTBB arena of threads() threads).
     CellPtr run();
+
+    /// A C-space region parked at the split depth: what run() would have descended with.
+    struct Visit {
+        kernel::Box box;
+        kernel::Tape tape;
+    };
+    /// run() down to C depth `split` (≥ 1), each region there parked (visits()) and left as a
+    /// placeholder node.
+    CellPtr runTop(int split);
+    /// The parked regions by slot, each slot's in the order run() meets them (isotropicBSD
+    /// meets one C-cell once per workspace box above it, §5.9.1; every other method once).
+    const std::map<std::uint64_t, std::vector<Visit>>& visits() const { return visits_; }
+    /// The subtree of one slot: its visits descended in turn, isotropicBSD's known map carried
+    /// from one to the next (starting safe, as the root's).
+    CellPtr runSlot(std::uint64_t slot, const std::vector<Visit>& visits);
 
     // --- the policies (kernel/division.hpp) ---------------------------------------------------
     struct WorkspacePolicy {
@@ -95,7 +118,8 @@ class Engine {
         struct Region {
             kernel::Box* box;
             int depth;
-            int k = -1; ///< C dimension to halve (index into c_), set by examine()
+            int k = -1;             ///< C dimension to halve (index into c_), set by examine()
+            std::uint64_t path = 0; ///< lower (0) / upper (1) halves taken from the root
         };
         using Result = CellPtr;
         Engine& en;
@@ -109,8 +133,9 @@ class Engine {
             kernel::Box* box;
             CellPtr known; ///< the map known so far over this box's C-space (§5.9.1)
             int depth;
-            int kw = -1, kc = -1;  ///< workspace / C dimension to halve, set by examine()
-            double rw = 0, rc = 0; ///< their width-to-resolution ratios
+            int kw = -1, kc = -1;   ///< workspace / C dimension to halve, set by examine()
+            double rw = 0, rc = 0;  ///< their width-to-resolution ratios
+            std::uint64_t path = 0; ///< C halves taken from the root, as CSpacePolicy's
         };
         using Result = CellPtr;
         Engine& en;
@@ -139,11 +164,14 @@ class Engine {
     template <class Child> static auto halves(kernel::Box& b, kernel::Dimension d, Child&& child);
     /// The two C-space halves of b in dimension dim, each descended as the region make(box,
     /// lower) gives: on two threads (each half its own box) above parallelDepth_, else in turn
-    /// on b itself.
+    /// on b itself; parked instead when they lie at the split depth (runTop). `path` is b's.
     template <class Policy, class Make>
-    std::pair<CellPtr, CellPtr> cspaceHalves(const kernel::Division<Policy>& d,
-                                             const kernel::Tape& t, kernel::Box& b,
-                                             kernel::Dimension dim, int depth, Make&& make);
+    std::pair<CellPtr, CellPtr>
+    cspaceHalves(const kernel::Division<Policy>& d, const kernel::Tape& t, kernel::Box& b,
+                 kernel::Dimension dim, int depth, std::uint64_t path, Make&& make);
+    /// Parks the region (box, tape) of a slot; returns its placeholder.
+    CellPtr park(std::uint64_t slot, const kernel::Box& box, const kernel::Tape& tape);
+    template <class F> void inArena(F&& f);
 
     const ProjectionOptions& opt_;
     kernel::Tape root_;
@@ -164,7 +192,13 @@ class Engine {
     oneapi::tbb::enumerable_thread_specific<std::uint64_t> counts_{0};
     std::atomic<double> done_{0}, reported_{0};
     std::mutex progressMutex_;
+    int split_ = -1; ///< runTop's split depth, -1 for run()
+    std::mutex visitsMutex_;
+    std::map<std::uint64_t, std::vector<Visit>> visits_;
 };
+
+/// The resolution entries of a map's statistics: depth, workspace_depth, merged.
+MapStats resolutionStats(const Resolution& res, const ProjectionOptions& options);
 
 /// The CellTree nodes of a finished map, depth first, lower child first.
 void flatten(const CellPtr& c, std::vector<CellTree::Node>& out);
