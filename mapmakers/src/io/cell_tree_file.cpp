@@ -2,6 +2,8 @@
 
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 
+#include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 namespace orienteer::mapmakers {
@@ -10,28 +12,32 @@ bool isOmnimodelMethod(std::string_view method) {
     return projectionMethodFromName(method).has_value();
 }
 
-void writeCellTreeMap(const std::string& path, const Scene& scene, const CellTree& map) {
-    if (!isOmnimodelMethod(map.method()))
-        throw std::invalid_argument("writeCellTreeMap: '" + map.method() +
+MapFileHeader cellTreeHeader(const Scene& scene, const std::string& method,
+                             const std::vector<CellTree::DofRange>& dofs, const MapStats& stats) {
+    if (!isOmnimodelMethod(method))
+        throw std::invalid_argument("writeCellTreeMap: '" + method +
                                     "' is not an omnimodel method");
-    if (map.dofs().size() != scene.dofs.size())
-        throw std::invalid_argument("writeCellTreeMap: the map has " +
-                                    std::to_string(map.dofs().size()) + " DOFs, the scene " +
-                                    std::to_string(scene.dofs.size()));
+    if (dofs.size() != scene.dofs.size())
+        throw std::invalid_argument("writeCellTreeMap: the map has " + std::to_string(dofs.size()) +
+                                    " DOFs, the scene " + std::to_string(scene.dofs.size()));
     for (std::size_t k = 0; k < scene.dofs.size(); ++k)
-        if (map.dofs()[k].name != scene.dofs[k].fullName)
-            throw std::invalid_argument("writeCellTreeMap: map DOF " + map.dofs()[k].name +
+        if (dofs[k].name != scene.dofs[k].fullName)
+            throw std::invalid_argument("writeCellTreeMap: map DOF " + dofs[k].name +
                                         " is not the scene's " + scene.dofs[k].fullName);
     MapFileHeader h;
     h.sceneHash = scene.contentHash;
-    h.method = map.method();
-    const MapStats s = map.stats();
+    h.method = method;
     for (const char* key : {"depth", "workspace_depth", "merged"}) {
-        const auto it = s.entries.find(key);
-        if (it != s.entries.end()) h.parameters.emplace_back(key, it->second);
+        const auto it = stats.entries.find(key);
+        if (it != stats.entries.end()) h.parameters.emplace_back(key, it->second);
     }
     h.dofs = scene.dofs;
-    writeMapFile(path, h, map.serialize());
+    return h;
+}
+
+void writeCellTreeMap(const std::string& path, const Scene& scene, const CellTree& map) {
+    writeMapFile(path, cellTreeHeader(scene, map.method(), map.dofs(), map.stats()),
+                 map.serialize());
 }
 
 std::unique_ptr<CellTree> cellTreeFromContents(const MapFileContents& contents,
@@ -63,9 +69,32 @@ std::vector<std::string> describeCellTree(const CellTree& map) {
     std::vector<std::string> lines;
     const MapStats s = map.stats();
     for (const char* key : {"leaves", "contact_percent", "safe_percent", "prohibited_percent",
-                            "time_s", "peak_memory_mb", "threads", "boxes_examined"}) {
+                            "time_s", "peak_memory_mb", "threads", "boxes_examined", "ranks"}) {
         const auto it = s.entries.find(key);
         if (it != s.entries.end()) lines.push_back(std::string(key) + ": " + it->second);
+    }
+    // A map built across MPI ranks (docs/cluster.md): each rank's share of the leaves,
+    // recorded as "rank:leaves,..." (leaves decided above the split count for rank 0).
+    const auto shares = s.entries.find("rank_leaves");
+    if (shares != s.entries.end()) {
+        std::vector<std::pair<std::string, double>> ranks;
+        double total = 0;
+        std::istringstream in(shares->second);
+        std::string item;
+        while (std::getline(in, item, ',')) {
+            const auto colon = item.find(':');
+            if (colon == std::string::npos) continue;
+            const double n = std::strtod(item.c_str() + colon + 1, nullptr);
+            ranks.emplace_back(item.substr(0, colon), n);
+            total += n;
+        }
+        for (const auto& [rank, n] : ranks) {
+            std::ostringstream line;
+            line.precision(3);
+            line << "rank " << rank << ": " << static_cast<std::uint64_t>(n) << " leaves ("
+                 << (total > 0 ? 100 * n / total : 0) << "%)";
+            lines.push_back(line.str());
+        }
     }
     return lines;
 }

@@ -42,7 +42,8 @@ const char* typeName(DofType t) {
     return t == DofType::Translate ? "translate" : "rotate";
 }
 
-std::string serialiseHeader(const MapFileHeader& h, const std::string& payload) {
+std::string serialiseHeader(const MapFileHeader& h, std::uint64_t payloadBytes,
+                            std::uint64_t checksum) {
     std::ostringstream s;
     s << kMagic << ' ' << h.version << '\n';
     s << "scene-hash " << h.sceneHash << '\n';
@@ -55,7 +56,7 @@ std::string serialiseHeader(const MapFileHeader& h, const std::string& payload) 
     for (const Dof& d : h.dofs)
         s << "dof " << d.fullName << ' ' << typeName(d.type) << ' ' << axisName(d.axis) << ' '
           << num(d.lo) << ' ' << num(d.hi) << '\n';
-    s << "payload " << payload.size() << ' ' << hex16(fnv1a64(payload)) << '\n';
+    s << "payload " << payloadBytes << ' ' << hex16(checksum) << '\n';
     return s.str();
 }
 
@@ -193,17 +194,25 @@ std::optional<std::string> MapFileHeader::parameter(const std::string& key) cons
 }
 
 std::uint64_t fnv1a64(const std::string& bytes) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (unsigned char c : bytes) {
-        h ^= c;
+    return fnv1a64(bytes.data(), bytes.size());
+}
+
+std::uint64_t fnv1a64(const char* bytes, std::size_t n, std::uint64_t h) {
+    for (std::size_t i = 0; i < n; ++i) {
+        h ^= static_cast<unsigned char>(bytes[i]);
         h *= 0x100000001b3ULL;
     }
     return h;
 }
 
+std::string mapFileHeaderText(const MapFileHeader& header, std::uint64_t payloadBytes,
+                              std::uint64_t payloadChecksum) {
+    return serialiseHeader(header, payloadBytes, payloadChecksum);
+}
+
 void writeMapFile(const std::string& path, const MapFileHeader& header,
                   const std::string& payload) {
-    const std::string bytes = serialiseHeader(header, payload) + payload;
+    const std::string bytes = serialiseHeader(header, payload.size(), fnv1a64(payload)) + payload;
     const auto slash = path.rfind('/');
     const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
     const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);

@@ -281,30 +281,57 @@ MapStats CellTree::stats() const {
     return s;
 }
 
-std::string CellTree::serialize() const {
+std::string CellTree::payloadHead(const std::vector<DofRange>& dofs, std::uint64_t nodeCount) {
     std::string s(kPayloadMagic, 4);
-    put<std::uint32_t>(s, static_cast<std::uint32_t>(dofs_.size()));
-    for (const DofRange& d : dofs_) {
+    put<std::uint32_t>(s, static_cast<std::uint32_t>(dofs.size()));
+    for (const DofRange& d : dofs) {
         put<std::uint32_t>(s, static_cast<std::uint32_t>(d.name.size()));
         s += d.name;
         put<double>(s, d.lo);
         put<double>(s, d.hi);
     }
-    put<std::uint64_t>(s, nodes_.size());
-    for (const Node& n : nodes_) {
-        put<std::uint8_t>(s, static_cast<std::uint8_t>(n.kind));
-        put<std::uint32_t>(s, n.dof);
-        put<std::uint32_t>(s, n.upper);
-        put<double>(s, n.at);
-    }
-    put<std::uint32_t>(s, static_cast<std::uint32_t>(extra_.entries.size()));
-    for (const auto& [k, v] : extra_.entries) {
+    put<std::uint64_t>(s, nodeCount);
+    return s;
+}
+
+std::string CellTree::payloadTail(const MapStats& extra) {
+    std::string s;
+    put<std::uint32_t>(s, static_cast<std::uint32_t>(extra.entries.size()));
+    for (const auto& [k, v] : extra.entries) {
         put<std::uint32_t>(s, static_cast<std::uint32_t>(k.size()));
         s += k;
         put<std::uint32_t>(s, static_cast<std::uint32_t>(v.size()));
         s += v;
     }
     return s;
+}
+
+void CellTree::putNodeRecord(char* out, const Node& n) {
+    const auto kind = static_cast<std::uint8_t>(n.kind);
+    std::memcpy(out, &kind, 1);
+    std::memcpy(out + 1, &n.dof, 4);
+    std::memcpy(out + 5, &n.upper, 4);
+    std::memcpy(out + 9, &n.at, 8);
+}
+
+CellTree::Node CellTree::nodeRecord(const char* in) {
+    Node n;
+    std::uint8_t kind = 0;
+    std::memcpy(&kind, in, 1);
+    n.kind = static_cast<Kind>(kind);
+    std::memcpy(&n.dof, in + 1, 4);
+    std::memcpy(&n.upper, in + 5, 4);
+    std::memcpy(&n.at, in + 9, 8);
+    return n;
+}
+
+std::string CellTree::serialize() const {
+    std::string s = payloadHead(dofs_, nodes_.size());
+    const std::size_t at = s.size();
+    s.resize(at + nodes_.size() * kNodeRecordBytes);
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+        putNodeRecord(s.data() + at + i * kNodeRecordBytes, nodes_[i]);
+    return s + payloadTail(extra_);
 }
 
 CellTree CellTree::deserialize(std::string_view payload, std::string method, bool conservative) {
@@ -324,8 +351,7 @@ CellTree CellTree::deserialize(std::string_view payload, std::string method, boo
         dofs.push_back(std::move(d));
     }
     const auto nnodes = r.get<std::uint64_t>("node count");
-    constexpr std::size_t kNodeBytes = 1 + 4 + 4 + 8;
-    if (nnodes == 0 || nnodes > (payload.size() - r.pos) / kNodeBytes)
+    if (nnodes == 0 || nnodes > (payload.size() - r.pos) / kNodeRecordBytes)
         throw std::runtime_error("cell tree payload: node count " + std::to_string(nnodes) +
                                  " does not fit the payload");
     std::vector<Node> nodes(nnodes);

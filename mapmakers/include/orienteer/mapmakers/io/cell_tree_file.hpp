@@ -20,6 +20,9 @@ bool isOmnimodelMethod(std::string_view method);
 /// workspace_depth, merged) and the scene's DOFs. Throws MapFileError, std::invalid_argument
 /// when the map's DOFs are not the scene's.
 void writeCellTreeMap(const std::string& path, const Scene& scene, const CellTree& map);
+/// The header writeCellTreeMap writes for a map of these DOFs and statistics (the same checks).
+MapFileHeader cellTreeHeader(const Scene& scene, const std::string& method,
+                             const std::vector<CellTree::DofRange>& dofs, const MapStats& stats);
 
 /// The map held by a file's contents (header method must be an omnimodel one). Throws
 /// MapFileError naming `path` when the payload is malformed or disagrees with the header.
@@ -27,7 +30,8 @@ std::unique_ptr<CellTree> cellTreeFromContents(const MapFileContents& contents,
                                                const std::string& path);
 
 /// Extra `cspace info` lines for an omnimodel map: leaves, contact/safe/prohibited % by volume,
-/// build time, peak memory, boxes examined.
+/// build time, peak memory, boxes examined; for a map built across MPI ranks, the rank count
+/// and each rank's share of the leaves.
 std::vector<std::string> describeCellTree(const CellTree& map);
 
 } // namespace orienteer::mapmakers

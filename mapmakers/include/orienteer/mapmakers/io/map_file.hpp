@@ -53,6 +53,14 @@ struct MapFileContents {
 
 /// FNV-1a 64-bit hash of the bytes.
 std::uint64_t fnv1a64(const std::string& bytes);
+inline constexpr std::uint64_t kFnv1a64Basis = 0xcbf29ce484222325ULL;
+/// The hash continued over more bytes: fnv1a64(a + b) = fnv1a64(b..., fnv1a64(a)).
+std::uint64_t fnv1a64(const char* bytes, std::size_t n, std::uint64_t hash = kFnv1a64Basis);
+
+/// The header text of a map file whose payload has this size and checksum (its length does not
+/// depend on the checksum, so a writer streaming the payload may rewrite it in place).
+std::string mapFileHeaderText(const MapFileHeader& header, std::uint64_t payloadBytes,
+                              std::uint64_t payloadChecksum);
 
 /// Writes atomically (see above). Throws MapFileError naming the file on I/O failure.
 void writeMapFile(const std::string& path, const MapFileHeader& header, const std::string& payload);

@@ -53,6 +53,9 @@ class CellTree : public CSpaceMap {
     TraceResult traceProhibited(std::span<const double> from,
                                 std::span<const double> to) const override;
     MapStats stats() const override;
+    /// The statistics the builder recorded (stats() adds those computed from the cells); the
+    /// payload stores these.
+    const MapStats& extraStats() const { return extra_; }
     /// writeCellTreeMap (io/cell_tree_file.hpp).
     void save(const std::string& path, const Scene& scene) const override;
 
@@ -68,8 +71,17 @@ class CellTree : public CSpaceMap {
         return dofs_ == other.dofs_ && nodes_ == other.nodes_;
     }
 
-    /// Method-specific payload for a map file: DOF ranges, nodes, stats. Little-endian binary.
+    /// Method-specific payload for a map file: DOF ranges, nodes, stats. Little-endian binary:
+    /// payloadHead(dofs, node count), one node record a node, payloadTail(stats).
     std::string serialize() const;
+    /// The payload up to the nodes: magic, DOF ranges, node count.
+    static std::string payloadHead(const std::vector<DofRange>& dofs, std::uint64_t nodeCount);
+    /// The payload after the nodes: the build statistics.
+    static std::string payloadTail(const MapStats& extra);
+    /// A node in the payload: u8 kind, u32 dof, u32 upper, f64 at.
+    static constexpr std::size_t kNodeRecordBytes = 1 + 4 + 4 + 8;
+    static void putNodeRecord(char* out, const Node& n);
+    static Node nodeRecord(const char* in);
     /// Inverse of serialize(). Throws std::runtime_error naming what is malformed.
     static CellTree deserialize(std::string_view payload, std::string method, bool conservative);
 
