@@ -8,6 +8,7 @@ option(ORIENTEER_BUILD_TESTS "Build the test suite" ON)
 option(ORIENTEER_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
 option(ORIENTEER_FUZZ "Build the libFuzzer harnesses in tests/fuzz (needs clang)" OFF)
 option(ORIENTEER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(ORIENTEER_MPI "Build cspace to run across MPI ranks (docs/cluster.md) when MPI is found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,6 +48,16 @@ find_package(TBB REQUIRED)
 # its logger, whose messages the reader turns into errors.
 find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)
+# Open MPI (Debian libopenmpi-dev): `mpirun -np N cspace map ...` (docs/cluster.md). Optional:
+# without it cspace is the one-process program it always is outside mpirun.
+set(ORIENTEER_HAVE_MPI OFF)
+if(ORIENTEER_MPI)
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(ORIENTEER_HAVE_MPI ON)
+  endif()
+endif()
+message(STATUS "Orienteer: MPI ${ORIENTEER_HAVE_MPI}")
 
 add_subdirectory(kernel)
 add_subdirectory(mapmakers)

@@ -5,6 +5,6 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
-    return orienteer::cli::runCspace(std::vector<std::string>(argv + 1, argv + argc), std::cout,
-                                     std::cerr);
+    return orienteer::cli::runCspaceProgram(std::vector<std::string>(argv + 1, argv + argc),
+                                            std::cout, std::cerr);
 }

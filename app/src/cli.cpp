@@ -2,6 +2,8 @@
 
 #include "orienteer/cli/cli_commands.hpp"
 
+#include "cluster/cluster.hpp"
+
 #include <exception>
 #include <map>
 
@@ -54,6 +56,10 @@ const std::map<std::string, Command>& commands() {
 }
 
 } // namespace
+
+int runCspaceProgram(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    return cluster::main(args, out, err);
+}
 
 int runCspace(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     if (args.empty()) {

@@ -5,6 +5,7 @@
 #include "orienteer/cli/cli_support.hpp"
 
 #include "cli_map_support.hpp"
+#include "cluster/cluster.hpp"
 
 namespace orienteer::cli {
 
@@ -29,7 +30,10 @@ int runClassify(const Args& args, std::ostream& out, std::ostream&) {
         flat.insert(flat.end(), q.values.begin(), q.values.end());
     std::vector<Classification> answers(configs.size());
     try {
-        m.map->classifyBatch(flat, answers);
+        if (cluster::ranks() > 1 && p.has("--batch")) // rows split across ranks, in order
+            answers = cluster::classifyBatch(p.positional.front(), flat, m.header.dofs.size());
+        else
+            m.map->classifyBatch(flat, answers);
     } catch (const std::out_of_range& e) {
         throw CliError(std::string("configuration out of range: ") + e.what());
     }

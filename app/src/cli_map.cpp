@@ -9,6 +9,9 @@
 
 #include "orienteer/kernel/cancelled.hpp"
 
+#include "cluster/cluster.hpp"
+
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <iomanip>
@@ -17,7 +20,7 @@ namespace orienteer::cli {
 
 namespace {
 const char* kUsage = "cspace map SCENE -o MAP [--method NAME] [--depth N] [--workspace-depth N] "
-                     "[--threads N] [--tolerance T]";
+                     "[--threads N] [--split-depth N] [--tolerance T]";
 
 // Ctrl-C / SIGTERM cancel an omnimodel build: the projection throws kernel::Cancelled
 // promptly and nothing is written (the map file is only ever renamed into place when complete).
@@ -37,6 +40,11 @@ int buildOmnimodel(const Scene& scene, const std::string& method, const ParsedAr
         options.threads = static_cast<unsigned>(integerOption("--threads", *t, 1));
     if (options.depth > 30 || options.workspaceDepth > 30)
         throw CliError("--depth / --workspace-depth: expected at most 30");
+    // Under mpirun only (docs/cluster.md); checked against the map's halvings by buildMap.
+    int splitDepth = -1;
+    if (auto s = p.get("--split-depth"))
+        splitDepth =
+            static_cast<int>(std::min<long long>(integerOption("--split-depth", *s, 1), 64));
     int lastPercent = -1;
     options.progress = [&err, &lastPercent](double fraction) {
         const int percent = static_cast<int>(fraction * 100);
@@ -56,6 +64,10 @@ int buildOmnimodel(const Scene& scene, const std::string& method, const ParsedAr
             std::signal(SIGTERM, t);
         }
     } restore{previousInt, previousTerm};
+    if (cluster::ranks() > 1) {
+        options.method = *projectionMethodFromName(method);
+        return cluster::buildMap(scene, options, splitDepth, output, out, err);
+    }
     std::unique_ptr<CellTree> map;
     try {
         map = buildOmnimodelMap(scene, method, options);
@@ -82,9 +94,10 @@ int runMap(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     Args args = rawArgs;
     for (auto& a : args)
         if (a == "-o") a = "--output";
-    const ParsedArgs p = parseArgs(
-        args, {"--output", "--method", "--tolerance", "--depth", "--workspace-depth", "--threads"},
-        {}, kUsage);
+    const ParsedArgs p = parseArgs(args,
+                                   {"--output", "--method", "--tolerance", "--depth",
+                                    "--workspace-depth", "--threads", "--split-depth"},
+                                   {}, kUsage);
     if (p.positional.size() != 1)
         throw CliError(std::string("expected one SCENE (usage: ") + kUsage + ")");
     const auto output = p.get("--output");
@@ -106,7 +119,7 @@ int runMap(const Args& rawArgs, std::ostream& out, std::ostream& err) {
         throw CliError("--method: unknown method '" + method +
                        "' (expected analytic, collDetPoint, collDetBox, collDetBSD, "
                        "isotropicBSD or L-collDetBSD)");
-    for (const char* option : {"--depth", "--workspace-depth", "--threads"})
+    for (const char* option : {"--depth", "--workspace-depth", "--threads", "--split-depth"})
         if (p.get(option))
             throw CliError(std::string(option) + " applies to the omnimodel methods only");
     PreciseBuildOptions options;

@@ -271,7 +271,14 @@ MapFileHeader readMapHeader(const std::string& path) {
 
 std::unique_ptr<CSpaceMap> loadMap(const std::string& path,
                                    const std::optional<std::string>& expectedSceneHash) {
-    MapFileContents c = readMapFile(path, expectedSceneHash);
+    return mapFromContents(readMapFile(path, expectedSceneHash), path);
+}
+
+std::unique_ptr<CSpaceMap> loadMapFromBytes(const std::string& bytes, const std::string& name) {
+    return mapFromContents(parse(name, bytes, true), name);
+}
+
+std::unique_ptr<CSpaceMap> mapFromContents(const MapFileContents& c, const std::string& path) {
     if (c.header.method == "analytic")
         return std::make_unique<PreciseMap>(PreciseMap::fromContents(c, path));
     if (isOmnimodelMethod(c.header.method)) return cellTreeFromContents(c, path);

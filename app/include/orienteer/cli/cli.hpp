@@ -13,6 +13,10 @@ enum ExitStatus : int { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2 };
 /// Runs `cspace args...` (args excludes the program name). Never throws.
 int runCspace(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+/// The `cspace` program: runCspace, or under mpirun (in a build with MPI) the command across
+/// the ranks (docs/cluster.md).
+int runCspaceProgram(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
 /// The full `cspace --help` text.
 std::string cspaceHelp();
 

@@ -77,6 +77,13 @@ std::unique_ptr<CSpaceMap>
 loadMap(const std::string& path,
         const std::optional<std::string>& expectedSceneHash = std::nullopt);
 
+/// loadMap of a map file's bytes (`name` stands for the file in messages): what the other ranks
+/// of an MPI run load from the bytes rank 0 sends them (docs/cluster.md).
+std::unique_ptr<CSpaceMap> loadMapFromBytes(const std::string& bytes, const std::string& name);
+/// The map held by checked contents (loadMap's dispatch by method).
+std::unique_ptr<CSpaceMap> mapFromContents(const MapFileContents& contents,
+                                           const std::string& path);
+
 /// The lines `cspace info MAP` prints: method, DOFs, dimension, parameters and the map kind's
 /// own statistics (for analytic maps: set-tree nodes, flats, build time).
 std::vector<std::string> describeMap(const std::string& path);

@@ -1,0 +1,179 @@
+// MPI start-up, the job loop of the ranks other than 0, and the waits they share.
+#include "cluster.hpp"
+#include "mpi_internal.hpp"
+
+#include "orienteer/cli/cli.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+#include <vector>
+
+namespace orienteer::cli::cluster {
+
+namespace detail {
+
+bool gAbort = false;
+
+namespace {
+
+int gRank = 0, gSize = 1;
+
+struct Peer {
+    long pid = 0;
+    char host[64] = {};
+};
+std::vector<Peer> gPeers;
+
+// Polling interval of every wait: short against a slot's build, long enough to cost nothing.
+constexpr auto kPoll = std::chrono::microseconds(200);
+
+} // namespace
+
+int rank() {
+    return gRank;
+}
+
+void wait(MPI_Request& request) {
+    for (int done = 0;;) {
+        MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+        if (done) return;
+        std::this_thread::sleep_for(kPoll);
+    }
+}
+
+void broadcast(std::string& job) {
+    std::uint64_t n = job.size();
+    MPI_Request r;
+    MPI_Ibcast(&n, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD, &r);
+    wait(r);
+    job.resize(n);
+    if (n > static_cast<std::uint64_t>(INT32_MAX)) throw std::length_error("job too large");
+    MPI_Ibcast(job.data(), static_cast<int>(n), MPI_BYTE, 0, MPI_COMM_WORLD, &r);
+    wait(r);
+}
+
+bool receive(int& source, int& tag, std::string& bytes, double budgetSeconds) {
+    const auto until = std::chrono::steady_clock::now() +
+                       std::chrono::duration<double>(std::max(0.0, budgetSeconds));
+    for (;;) {
+        int flag = 0;
+        MPI_Status st;
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+        if (flag) {
+            int count = 0;
+            MPI_Get_count(&st, MPI_BYTE, &count);
+            bytes.resize(static_cast<std::size_t>(count));
+            MPI_Recv(bytes.data(), count, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD,
+                     MPI_STATUS_IGNORE);
+            source = st.MPI_SOURCE;
+            tag = st.MPI_TAG;
+            return true;
+        }
+        if (budgetSeconds >= 0 && std::chrono::steady_clock::now() >= until) return false;
+        std::this_thread::sleep_for(kPoll);
+    }
+}
+
+void send(int dest, int tag, const std::string& bytes) {
+    if (bytes.size() > static_cast<std::size_t>(INT32_MAX))
+        throw std::length_error("a message of " + std::to_string(bytes.size()) +
+                                " bytes is too large for MPI; use a deeper --split-depth");
+    MPI_Request r;
+    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD,
+              &r);
+    wait(r);
+}
+
+std::string missingRank() {
+    // mpirun stops every rank when one dies; rank 0 is told by a SIGTERM, not by MPI. A rank on
+    // this host whose process is gone is the one that died (mpirun names it too).
+    char host[64] = {};
+    ::gethostname(host, sizeof host - 1);
+    for (std::size_t r = 1; r < gPeers.size(); ++r)
+        if (std::string(gPeers[r].host) == host &&
+            ::kill(static_cast<pid_t>(gPeers[r].pid), 0) != 0 && errno == ESRCH)
+            return "rank " + std::to_string(r) + " (pid " + std::to_string(gPeers[r].pid) + " on " +
+                   host + ") died";
+    return {};
+}
+
+namespace {
+
+/// Every rank but 0: run the jobs rank 0 sends until it says quit.
+void serve() {
+    for (;;) {
+        std::string job;
+        broadcast(job);
+        Unpacker in{job};
+        const auto kind = static_cast<Job>(in.get<std::uint8_t>());
+        if (kind == Job::Quit) return;
+        if (kind == Job::Map) serveMap(in);
+        if (kind == Job::Classify) serveClassify(in);
+    }
+}
+
+bool underMpirun() {
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
+        if (std::getenv(v)) return true;
+    return false;
+}
+
+} // namespace
+
+} // namespace detail
+
+int ranks() {
+    return detail::gSize;
+}
+
+int defaultSplitDepth(int ranks, int deepest) {
+    const int perRank = 5; // 2^5 = 32 slots a rank
+    const int s = static_cast<int>(std::ceil(std::log2(std::max(1, ranks)))) + perRank;
+    return std::clamp(s, 1, std::max(1, deepest));
+}
+
+int main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    using namespace detail;
+    if (!underMpirun()) return runCspace(args, out, err);
+    int provided = 0;
+    // Only the main thread of a rank calls MPI; oneTBB's threads build.
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    MPI_Comm_rank(MPI_COMM_WORLD, &gRank);
+    MPI_Comm_size(MPI_COMM_WORLD, &gSize);
+    Peer me;
+    me.pid = static_cast<long>(::getpid());
+    ::gethostname(me.host, sizeof me.host - 1);
+    gPeers.resize(static_cast<std::size_t>(gSize));
+    MPI_Gather(&me, sizeof me, MPI_BYTE, gPeers.data(), sizeof me, MPI_BYTE, 0, MPI_COMM_WORLD);
+    int status = kExitOk;
+    if (gRank == 0) {
+        status = runCspace(args, out, err);
+        out.flush();
+        err.flush();
+        if (gAbort) {
+            // The job was given up with ranks still in it (or gone): stop them all.
+            MPI_Abort(MPI_COMM_WORLD, status);
+        }
+        std::string quit(1, static_cast<char>(Job::Quit));
+        broadcast(quit);
+    } else {
+        try {
+            serve();
+        } catch (const std::exception& e) {
+            std::cerr << "cspace: rank " << gRank << ": " << e.what() << "\n";
+            MPI_Abort(MPI_COMM_WORLD, kExitFailure);
+        }
+    }
+    MPI_Finalize();
+    return status;
+}
+
+} // namespace orienteer::cli::cluster
