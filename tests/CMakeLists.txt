@@ -1,12 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# orienteer_add_gtest(NAME LABEL <label> [OSMESA_FIRST] SOURCES ... LIBS ...)
+# orienteer_add_gtest(NAME LABEL <label> [OSMESA_FIRST] SOURCES ... LIBS ... [ENV VAR=value ...])
 # One executable per component; each TEST is its own ctest entry carrying the label
 # (kernel, mapmakers, cli or ui) that the CI and later checks select by. OSMESA_FIRST: the
 # executable renders through VTK + OSMesa, so OSMesa must lead its link line (docs/architecture.md).
 function(orienteer_add_gtest name)
-  cmake_parse_arguments(ARG "OSMESA_FIRST" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "OSMESA_FIRST" "LABEL" "SOURCES;LIBS;ENV" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   if(ARG_OSMESA_FIRST)
     orienteer_put_osmesa_first(${name})
@@ -22,7 +22,7 @@ function(orienteer_add_gtest name)
     DISCOVERY_MODE PRE_TEST
     DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${ARG_LABEL}
-               ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIENTEER_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+               ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIENTEER_SOURCE_DIR=${CMAKE_SOURCE_DIR};${ARG_ENV}")
 endfunction()
 
 foreach(area kernel mapmakers cli)

@@ -33,7 +33,11 @@ std::string tempPath(const char* tag) {
 
 ProcessResult runProgram(const std::string& program, const std::vector<std::string>& args,
                          const std::vector<std::string>& extraEnv) {
-    const std::string exe = std::string(ORIENTEER_BIN_DIR) + "/" + program;
+    return runExecutable(std::string(ORIENTEER_BIN_DIR) + "/" + program, args, extraEnv);
+}
+
+ProcessResult runExecutable(const std::string& exe, const std::vector<std::string>& args,
+                            const std::vector<std::string>& extraEnv) {
     const std::string outPath = tempPath("out"), errPath = tempPath("err");
     pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("fork failed");
@@ -44,10 +48,12 @@ ProcessResult runProgram(const std::string& program, const std::vector<std::stri
         dup2(in, 0);
         dup2(out, 1);
         dup2(err, 2);
-        for (const auto& kv : extraEnv) putenv(strdup(kv.c_str()));
+        for (const auto& kv : extraEnv)
+            putenv(strdup(kv.c_str()));
         std::vector<char*> argv;
         argv.push_back(const_cast<char*>(exe.c_str()));
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        for (const auto& a : args)
+            argv.push_back(const_cast<char*>(a.c_str()));
         argv.push_back(nullptr);
         execv(exe.c_str(), argv.data());
         _exit(127);

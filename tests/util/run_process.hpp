@@ -15,5 +15,8 @@ struct ProcessResult {
 /// Runs `ORIENTEER_BIN_DIR/program args...` with stdin from /dev/null.
 ProcessResult runProgram(const std::string& program, const std::vector<std::string>& args,
                          const std::vector<std::string>& extraEnv = {});
+/// The same for an executable named by its path (e.g. mpirun).
+ProcessResult runExecutable(const std::string& exe, const std::vector<std::string>& args,
+                            const std::vector<std::string>& extraEnv = {});
 
 } // namespace orienteer::test

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <thread>
 #include <vector>
@@ -92,17 +93,46 @@ void send(int dest, int tag, const std::string& bytes) {
     wait(r);
 }
 
-std::string missingRank() {
+std::size_t missingRank(char* out, std::size_t cap) {
     // mpirun stops every rank when one dies; rank 0 is told by a SIGTERM, not by MPI. A rank on
-    // this host whose process is gone is the one that died (mpirun names it too).
-    char host[64] = {};
-    ::gethostname(host, sizeof host - 1);
-    for (std::size_t r = 1; r < gPeers.size(); ++r)
-        if (std::string(gPeers[r].host) == host &&
-            ::kill(static_cast<pid_t>(gPeers[r].pid), 0) != 0 && errno == ESRCH)
-            return "rank " + std::to_string(r) + " (pid " + std::to_string(gPeers[r].pid) + " on " +
-                   host + ") died";
-    return {};
+    // this host whose process is gone is the one that died (mpirun names it too). Only
+    // async-signal-safe calls: the SIGTERM handler reports with this.
+    std::size_t n = 0;
+    const auto put = [&](const char* s) {
+        while (*s && n + 1 < cap)
+            out[n++] = *s++;
+    };
+    const auto num = [&](long v) {
+        char d[24];
+        int k = 0;
+        do {
+            d[k++] = static_cast<char>('0' + v % 10);
+            v /= 10;
+        } while (v > 0 && k < 23);
+        while (k > 0 && n + 1 < cap)
+            out[n++] = d[--k];
+    };
+    for (std::size_t r = 1; r < gPeers.size(); ++r) {
+        if (std::strcmp(gPeers[r].host, gPeers[0].host) != 0) continue;
+        const int saved = errno;
+        const bool gone = ::kill(static_cast<pid_t>(gPeers[r].pid), 0) != 0 && errno == ESRCH;
+        errno = saved;
+        if (!gone) continue;
+        put("rank ");
+        num(static_cast<long>(r));
+        put(" (pid ");
+        num(gPeers[r].pid);
+        put(" on ");
+        put(gPeers[0].host);
+        put(") died");
+        return n;
+    }
+    return 0;
+}
+
+std::string missingRank() {
+    char text[160];
+    return std::string(text, missingRank(text, sizeof text));
 }
 
 namespace {

@@ -72,6 +72,9 @@ void send(int dest, int tag, const std::string& bytes);
 extern bool gAbort;
 /// Why, for the rank that is gone, when rank 0 can tell: "rank 2 (pid 812 on node7) died".
 std::string missingRank();
+/// The same, async-signal-safe, into out (at most cap bytes); 0 when no rank on this host is
+/// gone.
+std::size_t missingRank(char* out, std::size_t cap);
 
 /// The worker sides of the jobs.
 void serveMap(Unpacker job);

@@ -23,6 +23,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <mutex>
 #include <sstream>
@@ -38,6 +39,32 @@ using kernel::Dimension;
 using kernel::Interval;
 constexpr std::size_t kRecord = CellTree::kNodeRecordBytes;
 constexpr std::uint64_t kNoPeak = UINT64_MAX;
+
+// Ctrl-C to mpirun reaches rank 0 as SIGTERM, with the other ranks' and, soon after, mpirun's
+// SIGKILL; output written later may never be relayed. So the handler itself says what happened
+// (nothing can be written after it: the map's file is unnamed until committed, the scratch
+// file unlinked) and the build then stops.
+volatile std::sig_atomic_t gSignalled = 0;
+std::atomic<bool> gStop{false}, gCommitted{false};
+
+extern "C" void onClusterSignal(int) {
+    if (gSignalled) return;
+    gSignalled = 1;
+    gStop.store(true);
+    if (gCommitted.load()) return;
+    char text[256];
+    std::size_t n = 0;
+    const auto put = [&](const char* s) {
+        while (*s && n + 1 < sizeof text)
+            text[n++] = *s++;
+    };
+    put("\ncspace map: ");
+    const std::size_t gone = missingRank(text + n, sizeof text - n - 64);
+    n += gone;
+    put(gone ? "; the run failed" : "cancelled");
+    put("; nothing written\n");
+    (void)!::write(2, text, n);
+}
 
 std::uint64_t peakOf(const kernel::memory::PeakScope& p) {
     const auto b = p.peakBytes();
@@ -248,6 +275,16 @@ int buildMap(const Scene& scene, const ProjectionOptions& options, int splitDept
     if (split < 1 || split > deepest)
         throw CliError("--split-depth: expected 1.." + std::to_string(deepest) +
                        " (the C-space halvings of this map), got " + std::to_string(split));
+    gSignalled = 0;
+    gStop = false;
+    gCommitted = false;
+    struct Handlers {
+        void (*i)(int), (*t)(int);
+        ~Handlers() {
+            std::signal(SIGINT, i);
+            std::signal(SIGTERM, t);
+        }
+    } handlers{std::signal(SIGINT, onClusterSignal), std::signal(SIGTERM, onClusterSignal)};
     std::string job = mapJob(om, options, split);
     broadcast(job);
     job = std::string();
@@ -278,7 +315,7 @@ int buildMap(const Scene& scene, const ProjectionOptions& options, int splitDept
         }
     } mirror{over, std::thread([&] {
                  while (!over) {
-                     if (options.cancel && options.cancel->load()) stop = true;
+                     if (gStop || (options.cancel && options.cancel->load())) stop = true;
                      std::this_thread::sleep_for(std::chrono::milliseconds(5));
                  }
              })};
@@ -331,7 +368,7 @@ int buildMap(const Scene& scene, const ProjectionOptions& options, int splitDept
         int finished = 0; // ranks told the queue is empty
         const double slotShare = std::ldexp(1.0, -split);
         for (;;) {
-            if (options.cancel && options.cancel->load()) throw kernel::Cancelled();
+            if (gStop || (options.cancel && options.cancel->load())) throw kernel::Cancelled();
             if (localDone && localError) std::rethrow_exception(localError);
             {
                 std::lock_guard lock(q.m);
@@ -401,22 +438,23 @@ int buildMap(const Scene& scene, const ProjectionOptions& options, int splitDept
                               spill.read(slots[i].at + k * kRecord, chunk.data(), chunk.size());
                               file.records(chunk.data(), m, base);
                           }
-                          if (options.cancel && options.cancel->load()) throw kernel::Cancelled();
+                          if (gStop) throw kernel::Cancelled();
                       });
+        gCommitted = true; // a signal from here on changes nothing: the map is (nearly) in place
         file.commit();
         out << "wrote " << output << ": " << top.method() << " map of " << scene.dofs.size()
             << " DOFs, " << leaves << " leaves, built across " << ranks() << " ranks\n";
         return kExitOk;
     } catch (const kernel::Cancelled&) {
         gAbort = true;
-        const std::string gone = missingRank();
-        err << "\ncspace map: " << (gone.empty() ? "cancelled" : gone + "; the run failed")
-            << "; nothing written\n";
+        if (!gSignalled) err << "\ncspace map: cancelled; nothing written\n";
     } catch (const std::exception& e) {
         gAbort = true;
-        const std::string gone = missingRank();
-        err << "\ncspace map: " << (gone.empty() ? std::string(e.what()) : gone)
-            << "; nothing written\n";
+        if (!gSignalled) {
+            const std::string gone = missingRank();
+            err << "\ncspace map: " << (gone.empty() ? std::string(e.what()) : gone)
+                << "; nothing written\n";
+        }
     }
     return kExitFailure;
 }
