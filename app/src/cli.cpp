@@ -17,6 +17,8 @@ Usage:
       Build the C-space map of SCENE and write it atomically to MAP.
       Methods: analytic (precise, polytopes only), collDetPoint, collDetBox, collDetBSD,
       isotropicBSD, L-collDetBSD (approximate, any geometry).
+      Under mpirun -np N (approximate methods): built across the ranks, the same map;
+      --split-depth S sets where it is cut into subtrees (docs/cluster.md).
   cspace classify MAP --at CONFIG | --batch CONFIGS.csv
       Print safe, prohibited or contact for each configuration, one word a line.
   cspace trace MAP --from CONFIG --to CONFIG
