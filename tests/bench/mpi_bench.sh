@@ -46,7 +46,7 @@ for case in "medium_spheres_3d.json 6 B.3" "spatial_arm_3d.json 3 4-DOF"; do
   one=() two=()
   for ((i = 0; i < reps; i++)); do
     one+=("$(seconds "$cspace" map "$scene" -o "$tmp/one.map" --method collDetBSD --depth "$depth" --threads 1)")
-    two+=("$(seconds mpirun -np 2 --oversubscribe "$cspace" map "$scene" -o "$tmp/two.map" --method collDetBSD --depth "$depth" --threads 1)")
+    two+=("$(seconds mpirun --bind-to none -np 2 --oversubscribe "$cspace" map "$scene" -o "$tmp/two.map" --method collDetBSD --depth "$depth" --threads 1)")
   done
   same_cells "$tmp/one.map" "$tmp/two.map" || { echo "$label: the 2-rank map differs from the one-process map" >&2; exit 1; }
   [ "$label" = B.3 ] && cp "$tmp/one.map" "$tmp/b3.map"
@@ -58,7 +58,7 @@ for case in "medium_spheres_3d.json 6 B.3" "spatial_arm_3d.json 3 4-DOF"; do
   printf '%-34s %7s | %9.2f %9.2f | %7.2f %7.2f | %s\n' "$label $1" "$depth" "$t1" "$t2" "$ratio" "$eff" "$verdict"
 done
 
-t16=$(seconds mpirun -np 16 --oversubscribe "$cspace" map resources/scenes/medium_spheres_3d.json -o "$tmp/16.map" --method collDetBSD --depth 6 --threads 1)
+t16=$(seconds mpirun --bind-to none -np 16 --oversubscribe "$cspace" map resources/scenes/medium_spheres_3d.json -o "$tmp/16.map" --method collDetBSD --depth 6 --threads 1)
 same_cells "$tmp/b3.map" "$tmp/16.map" || { echo "16 ranks: the map differs from the one-process map" >&2; exit 1; }
 "$cspace" info "$tmp/16.map" | awk -v t="$t16" '
   /^rank [0-9]+: / { n = $3 + 0; if (min == "" || n < min) min = n; if (n > max) max = n; r++ }
