@@ -43,7 +43,8 @@ const char* typeName(DofType t) {
     return t == DofType::Translate ? "translate" : "rotate";
 }
 
-std::string serialiseHeader(const MapFileHeader& h, const std::string& payload) {
+std::string serialiseHeader(const MapFileHeader& h, std::uint64_t payloadBytes,
+                            std::uint64_t checksum) {
     std::ostringstream s;
     s << kMagic << ' ' << kMapFormatVersion << '\n'; // what follows is this version's form
     s << "scene-hash " << h.sceneHash << '\n';
@@ -60,7 +61,7 @@ std::string serialiseHeader(const MapFileHeader& h, const std::string& payload) 
         if (d.type == DofType::Rotate) s << (wraps(d) ? " periodic" : " bounded");
         s << '\n';
     }
-    s << "payload " << payload.size() << ' ' << hex16(fnv1a64(payload)) << '\n';
+    s << "payload " << payloadBytes << ' ' << hex16(checksum) << '\n';
     return s.str();
 }
 
@@ -216,17 +217,25 @@ std::optional<std::string> MapFileHeader::parameter(const std::string& key) cons
 }
 
 std::uint64_t fnv1a64(const std::string& bytes) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (unsigned char c : bytes) {
-        h ^= c;
+    return fnv1a64(bytes.data(), bytes.size());
+}
+
+std::uint64_t fnv1a64(const char* bytes, std::size_t n, std::uint64_t h) {
+    for (std::size_t i = 0; i < n; ++i) {
+        h ^= static_cast<unsigned char>(bytes[i]);
         h *= 0x100000001b3ULL;
     }
     return h;
 }
 
+std::string mapFileHeaderText(const MapFileHeader& header, std::uint64_t payloadBytes,
+                              std::uint64_t payloadChecksum) {
+    return serialiseHeader(header, payloadBytes, payloadChecksum);
+}
+
 void writeMapFile(const std::string& path, const MapFileHeader& header,
                   const std::string& payload) {
-    const std::string bytes = serialiseHeader(header, payload) + payload;
+    const std::string bytes = serialiseHeader(header, payload.size(), fnv1a64(payload)) + payload;
     const auto slash = path.rfind('/');
     const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
     const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -285,7 +294,14 @@ MapFileHeader readMapHeader(const std::string& path) {
 
 std::unique_ptr<CSpaceMap> loadMap(const std::string& path,
                                    const std::optional<std::string>& expectedSceneHash) {
-    MapFileContents c = readMapFile(path, expectedSceneHash);
+    return mapFromContents(readMapFile(path, expectedSceneHash), path);
+}
+
+std::unique_ptr<CSpaceMap> loadMapFromBytes(const std::string& bytes, const std::string& name) {
+    return mapFromContents(parse(name, bytes, true), name);
+}
+
+std::unique_ptr<CSpaceMap> mapFromContents(const MapFileContents& c, const std::string& path) {
     if (c.header.method == "analytic")
         return std::make_unique<PreciseMap>(PreciseMap::fromContents(c, path));
     if (isOmnimodelMethod(c.header.method)) return cellTreeFromContents(c, path);

@@ -57,6 +57,14 @@ struct MapFileContents {
 
 /// FNV-1a 64-bit hash of the bytes.
 std::uint64_t fnv1a64(const std::string& bytes);
+inline constexpr std::uint64_t kFnv1a64Basis = 0xcbf29ce484222325ULL;
+/// The hash continued over more bytes: fnv1a64(a + b) = fnv1a64(b..., fnv1a64(a)).
+std::uint64_t fnv1a64(const char* bytes, std::size_t n, std::uint64_t hash = kFnv1a64Basis);
+
+/// The header text of a map file whose payload has this size and checksum (its length does not
+/// depend on the checksum, so a writer streaming the payload may rewrite it in place).
+std::string mapFileHeaderText(const MapFileHeader& header, std::uint64_t payloadBytes,
+                              std::uint64_t payloadChecksum);
 
 /// Writes atomically (see above). Throws MapFileError naming the file on I/O failure.
 void writeMapFile(const std::string& path, const MapFileHeader& header, const std::string& payload);
@@ -72,6 +80,13 @@ MapFileHeader readMapHeader(const std::string& path);
 std::unique_ptr<CSpaceMap>
 loadMap(const std::string& path,
         const std::optional<std::string>& expectedSceneHash = std::nullopt);
+
+/// loadMap of a map file's bytes (`name` stands for the file in messages): what the other ranks
+/// of an MPI run load from the bytes rank 0 sends them (docs/cluster.md).
+std::unique_ptr<CSpaceMap> loadMapFromBytes(const std::string& bytes, const std::string& name);
+/// The map held by checked contents (loadMap's dispatch by method).
+std::unique_ptr<CSpaceMap> mapFromContents(const MapFileContents& contents,
+                                           const std::string& path);
 
 /// The lines `cspace info MAP` prints: method, DOFs, dimension, parameters and the map kind's
 /// own statistics (for analytic maps: set-tree nodes, flats, build time).
