@@ -22,13 +22,6 @@ namespace {
 const char* kUsage = "cspace map SCENE -o MAP [--method NAME] [--depth N] [--workspace-depth N] "
                      "[--threads N] [--split-depth N] [--tolerance T]";
 
-// Ctrl-C / SIGTERM cancel an omnimodel build: the projection throws kernel::Cancelled
-// promptly and nothing is written (the map file is only ever renamed into place when complete).
-std::atomic<bool> gCancel{false};
-extern "C" void onCancelSignal(int) {
-    gCancel.store(true);
-}
-
 int buildOmnimodel(const Scene& scene, const std::string& method, const ParsedArgs& p,
                    const std::string& output, std::ostream& out, std::ostream& err) {
     ProjectionOptions options;
@@ -53,17 +46,9 @@ int buildOmnimodel(const Scene& scene, const std::string& method, const ParsedAr
         err << "\rcspace map: " << percent << "% of C-space volume" << std::flush;
         if (percent >= 100) err << "\n";
     };
-    gCancel.store(false);
-    options.cancel = &gCancel;
-    auto previousInt = std::signal(SIGINT, onCancelSignal);
-    auto previousTerm = std::signal(SIGTERM, onCancelSignal);
-    struct Restore {
-        decltype(previousInt) i, t;
-        ~Restore() {
-            std::signal(SIGINT, i);
-            std::signal(SIGTERM, t);
-        }
-    } restore{previousInt, previousTerm};
+    // Ctrl-C / SIGTERM: the work throws kernel::Cancelled at its next poll; nothing is written.
+    const CancelOnSignal cancel;
+    options.cancel = cancel.flag();
     if (cluster::ranks() > 1) {
         options.method = *projectionMethodFromName(method);
         return cluster::buildMap(scene, options, splitDepth, output, out, err);

@@ -24,13 +24,6 @@ namespace {
 const char* kUsage = "cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] "
                      "[--time-limit S] [--seed N]";
 
-// Ctrl-C / SIGTERM stop a plan as they stop `cspace map`: the planner throws
-// kernel::Cancelled at its next poll and no path file is written.
-std::atomic<bool> gCancel{false};
-extern "C" void onPlanSignal(int) {
-    gCancel.store(true);
-}
-
 std::string pathCsv(const Scene& dofScene, const std::vector<std::vector<double>>& path) {
     std::ostringstream o;
     for (std::size_t k = 0; k < dofScene.dofs.size(); ++k)
@@ -81,17 +74,9 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     const Configuration from = parseConfigArg(m.dofScene, *p.get("--from"), "--from");
     const Configuration to = parseConfigArg(m.dofScene, *p.get("--to"), "--to");
 
-    gCancel.store(false);
-    options.cancel = &gCancel;
-    auto previousInt = std::signal(SIGINT, onPlanSignal);
-    auto previousTerm = std::signal(SIGTERM, onPlanSignal);
-    struct Restore {
-        decltype(previousInt) i, t;
-        ~Restore() {
-            std::signal(SIGINT, i);
-            std::signal(SIGTERM, t);
-        }
-    } restore{previousInt, previousTerm};
+    // Ctrl-C / SIGTERM: the work throws kernel::Cancelled at its next poll; nothing is written.
+    const CancelOnSignal cancel;
+    options.cancel = cancel.flag();
 
     PlanResult r;
     try {

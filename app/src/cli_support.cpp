@@ -3,6 +3,7 @@
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 
 #include <charconv>
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -181,6 +182,26 @@ long long integerOption(const std::string& option, const std::string& value, lon
     if (v < min)
         throw CliError(option + ": expected at least " + std::to_string(min) + ", got " + value);
     return v;
+}
+
+namespace {
+std::atomic<bool> gSignalled{false};
+extern "C" void onCancelSignal(int) {
+    gSignalled.store(true);
+}
+} // namespace
+
+CancelOnSignal::CancelOnSignal()
+    : previousInt_((gSignalled.store(false), std::signal(SIGINT, onCancelSignal))),
+      previousTerm_(std::signal(SIGTERM, onCancelSignal)) {}
+
+CancelOnSignal::~CancelOnSignal() {
+    std::signal(SIGINT, previousInt_);
+    std::signal(SIGTERM, previousTerm_);
+}
+
+const std::atomic<bool>* CancelOnSignal::flag() const {
+    return &gSignalled;
 }
 
 } // namespace orienteer::cli

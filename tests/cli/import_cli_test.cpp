@@ -80,6 +80,16 @@ std::string import(const std::string& problem, const fs::path& dir) {
     return scene;
 }
 
+// `cspace validate` on n samples: a precise map with no wrong answer at all. Returns its report.
+std::string expectValid(const std::string& scene, const std::string& map, std::size_t n) {
+    auto v = runProgram("cspace", {"validate", scene, map, "--samples", std::to_string(n)});
+    EXPECT_EQ(v.status, 0) << v.out << v.err;
+    EXPECT_NE(v.out.find("wrong safe: 0, wrong prohibited: 0"), std::string::npos) << v.out;
+    EXPECT_NE(v.out.find("spurious contact (gap > 1e-06): 0 "), std::string::npos) << v.out;
+    EXPECT_NE(v.out.find("result: valid"), std::string::npos) << v.out;
+    return v.out;
+}
+
 } // namespace
 
 TEST(CspaceImport, HelpDescribesTheMapping) {
@@ -135,12 +145,7 @@ TEST(CspaceImport, PlanarAnalyticMapsAgreeWithTheIndependentChecker) {
         const std::string scene = import(problem, dir);
         const std::string map = (dir / (std::string(problem) + ".map")).string();
         ASSERT_EQ(runProgram("cspace", {"map", scene, "-o", map}).status, 0);
-        const std::size_t n = orienteer::test::sampleBudget(100000);
-        auto v = runProgram("cspace", {"validate", scene, map, "--samples", std::to_string(n)});
-        EXPECT_EQ(v.status, 0) << v.out << v.err;
-        EXPECT_NE(v.out.find("wrong safe: 0, wrong prohibited: 0"), std::string::npos) << v.out;
-        EXPECT_NE(v.out.find("spurious contact (gap > 1e-06): 0 "), std::string::npos) << v.out;
-        EXPECT_NE(v.out.find("result: valid"), std::string::npos) << v.out;
+        expectValid(scene, map, orienteer::test::sampleBudget(100000));
     }
 }
 
@@ -228,15 +233,11 @@ TEST(CspaceImport, CubiclesMapsPreciselyAndAgreesWithTheIndependentChecker) {
     EXPECT_GT(lines, 200u);
     EXPECT_EQ(count(c.out, "safe"), lines) << c.out;
     const std::size_t n = orienteer::test::sampleBudget(100000);
-    auto v = runProgram("cspace", {"validate", scene, map, "--samples", std::to_string(n)});
-    EXPECT_EQ(v.status, 0) << v.out << v.err;
-    EXPECT_NE(v.out.find("wrong safe: 0, wrong prohibited: 0"), std::string::npos) << v.out;
-    EXPECT_NE(v.out.find("spurious contact (gap > 1e-06): 0 "), std::string::npos) << v.out;
-    EXPECT_NE(v.out.find("result: valid"), std::string::npos) << v.out;
+    const std::string out = expectValid(scene, map, n);
     // Both answers occur: the samples put the robot in the walls and floors as well as in air.
-    const auto p = v.out.find("prohibited by the ground truth: ");
-    ASSERT_NE(p, std::string::npos) << v.out;
-    const std::size_t prohibited = std::stoul(v.out.substr(p + 32));
-    EXPECT_GT(prohibited, n / 100) << v.out;
-    EXPECT_LT(prohibited, n - n / 100) << v.out;
+    const auto p = out.find("prohibited by the ground truth: ");
+    ASSERT_NE(p, std::string::npos) << out;
+    const std::size_t prohibited = std::stoul(out.substr(p + 32));
+    EXPECT_GT(prohibited, n / 100) << out;
+    EXPECT_LT(prohibited, n - n / 100) << out;
 }

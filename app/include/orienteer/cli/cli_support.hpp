@@ -6,6 +6,7 @@
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 
+#include <atomic>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,5 +45,21 @@ std::vector<Configuration> parseConfigCsv(const Scene& scene, const std::string&
 /// A number option: finite double / non-negative integer; CliError naming the option otherwise.
 double numberOption(const std::string& option, const std::string& value);
 long long integerOption(const std::string& option, const std::string& value, long long min);
+
+/// While alive, SIGINT and SIGTERM only set flag(), which a long command hands to its work as
+/// the cancel flag: the work throws kernel::Cancelled at its next poll, and the command writes
+/// nothing (`cspace map`, `cspace plan`). The previous handlers come back on destruction.
+class CancelOnSignal {
+  public:
+    CancelOnSignal();
+    ~CancelOnSignal();
+    CancelOnSignal(const CancelOnSignal&) = delete;
+    CancelOnSignal& operator=(const CancelOnSignal&) = delete;
+    const std::atomic<bool>* flag() const;
+
+  private:
+    void (*previousInt_)(int);
+    void (*previousTerm_)(int);
+};
 
 } // namespace orienteer::cli
