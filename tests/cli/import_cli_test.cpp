@@ -216,6 +216,9 @@ TEST(CspaceImport, BadProblemsNameTheLineAndWriteNothing) {
 // cubicles' world has two holes through a floor slab modelled without their side walls; repair
 // bridges the rims (docs/scene-format.md "Meshes"), so the world is exact and the map precise.
 TEST(CspaceImport, CubiclesMapsPreciselyAndAgreesWithTheIndependentChecker) {
+    // A 7 M-node map: minutes and gigabytes more under the sanitizers, whose checks the smaller
+    // mesh tests (tests/mapmakers/mesh_shape_test.cpp, the rims included) already run.
+    if (orienteer::test::kSanitized) GTEST_SKIP() << "too large for a sanitizer build";
     const fs::path dir = workDir();
     const std::string scene = import("cubicles", dir);
     auto info = runProgram("cspace", {"info", scene});
