@@ -8,10 +8,12 @@ endif()
 find_package(Qhull REQUIRED)
 find_package(assimp REQUIRED)
 find_package(CGAL REQUIRED)
-# Every scene source (the loader reaches meshes, their repair and URDF), and periodic.cpp (DOF
-# ranges); the kernel is not needed.
+# Every scene source (the loader reaches meshes, their repair and URDF), periodic.cpp (DOF
+# ranges) and cspace_map.cpp, which the scene sources' set and trace helpers name; the kernel
+# library itself is linked uninstrumented.
 file(GLOB scene_src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/mapmakers/src/scene/*.cpp)
-list(APPEND scene_src ${CMAKE_SOURCE_DIR}/mapmakers/src/periodic.cpp)
+list(APPEND scene_src ${CMAKE_SOURCE_DIR}/mapmakers/src/periodic.cpp
+  ${CMAKE_SOURCE_DIR}/mapmakers/src/cspace_map.cpp)
 function(orienteer_fuzz_harness name)
   add_executable(${name} ${name}.cpp ${scene_src})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/mapmakers/include
@@ -19,7 +21,7 @@ function(orienteer_fuzz_harness name)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -g)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${name} PRIVATE Eigen3::Eigen nlohmann_json::nlohmann_json
-    Qhull::qhull_r assimp::assimp CGAL::CGAL gmp mpfr urdfdom::urdfdom_model)
+    Qhull::qhull_r assimp::assimp CGAL::CGAL gmp mpfr urdfdom::urdfdom_model orienteer::kernel)
 endfunction()
 
 # Scene JSON: the loader end to end.
