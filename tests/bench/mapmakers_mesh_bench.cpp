@@ -43,6 +43,7 @@
 // Every problem runs in a forked child (fresh peak memory; a build cannot be interrupted, so the
 // child is killed): a single run longer than --max-seconds (default 60) or a map whose live heap
 // passes --max-mb (default 4096) is printed "over budget", with what finished before.
+#include "bench/bench_timing.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/kernel/memory_meter.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
@@ -80,15 +81,8 @@ namespace memory = orienteer::kernel::memory;
 
 namespace {
 
-double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
+using orienteer::bench::median;
+using orienteer::bench::now;
 
 struct Options {
     fs::path data;

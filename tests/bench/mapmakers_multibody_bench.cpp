@@ -10,6 +10,7 @@
 // Geometry follows the thesis's cases: convex bodies of 8 planes (octagons), non-convex bodies the
 // union of an octagon and a 4-plane rectangle. Nomads sit on a ring among four blocks; links are
 // 2 units long, the arm's base in the middle of four blocks that the first link can reach.
+#include "bench/bench_timing.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
@@ -29,15 +30,8 @@ using nlohmann::json;
 
 namespace {
 
-double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
+using orienteer::bench::median;
+using orienteer::bench::now;
 
 json octagon(double cx, double cy, double r) {
     json pts = json::array();

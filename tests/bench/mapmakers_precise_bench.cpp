@@ -10,6 +10,7 @@
 // configurations within ±1e-4 of each DOF range about points on the obstacle surface (found by
 // bisection), each after the previous one; drag us = median classify along a slider drag through
 // such a point (one DOF, steps of 1/2000 of its range).
+#include "bench/bench_timing.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
@@ -30,15 +31,8 @@ using namespace orienteer::mapmakers;
 
 namespace {
 
-double now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
+using orienteer::bench::median;
+using orienteer::bench::now;
 
 struct Case {
     const char* label;
