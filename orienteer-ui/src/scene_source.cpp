@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -38,8 +39,8 @@ std::string readText(const std::string& path) {
 // A URDF robot alone, as a scene (docs/cspace.md "orienteer"): one manipulator at the origin
 // named after the file, its package:// URIs resolved in the URDF's folder and the three above it
 // (a ROS package keeps its URDF in NAME/urdf/), self-collision of non-adjacent links (the scene
-// loader's default), no obstacles. The workspace box holds every pose: a cube of half-width the
-// sum, over the links, of the joint offset and the link's farthest point.
+// loader's default), no obstacles. The workspace box holds every pose: a cube whose half-width
+// bounds the distance of every link's body and of the chain's end from the base.
 mm::Scene urdfScene(const std::string& path, std::string& json) {
     const std::string name = fs::path(path).stem().string();
     nlohmann::ordered_json scene;
@@ -55,8 +56,12 @@ mm::Scene urdfScene(const std::string& path, std::string& json) {
     arm["package_path"] = {".", "..", "../..", "../../.."};
     scene["manipulators"] = nlohmann::ordered_json::array({arm});
     mm::Scene first = mm::parseScene(scene.dump(2), path);
+    // Link i's frame lies within the sum of the offsets before it (its own origin and prismatic
+    // travel included) of the base, and its body within `far` of that frame; the chain's end
+    // within all of them.
     double reach = 0;
-    for (const mm::Manipulator& m : first.manipulators)
+    for (const mm::Manipulator& m : first.manipulators) {
+        double frame = 0; // bound on the distance of link i's joint from the base
         for (const mm::Link& l : m.links) {
             const Eigen::AlignedBox3d b = l.shape.bounds(3);
             double far = 0;
@@ -64,8 +69,14 @@ mm::Scene urdfScene(const std::string& path, std::string& json) {
                 for (int c = 0; c < 8; ++c)
                     far = std::max(
                         far, b.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)).norm());
-            reach += l.originTranslate.norm() + l.next.norm() + far;
+            frame += l.originTranslate.norm();
+            if (l.joint.type == mm::JointType::Prismatic) // J(q) = Trans(q axis), |axis| = 1
+                frame += std::max(std::abs(l.joint.lo), std::abs(l.joint.hi));
+            reach = std::max(reach, frame + far);
+            frame += l.next.norm();
         }
+        reach = std::max(reach, frame);
+    }
     reach = std::max(reach, 1e-3);
     scene["workspace"]["box"] = {{-reach, reach}, {-reach, reach}, {-reach, reach}};
     json = scene.dump(2) + "\n";
