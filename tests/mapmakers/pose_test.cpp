@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -32,7 +33,42 @@ const char* kEuler = R"({"workspace":{"dims":3,"box":[[-10,10],[-10,10],[-10,10]
     {"name":"psi","type":"rotate","axis":"z","range":[-4,4]},
     {"name":"z","type":"translate","axis":"z","range":[-5,5]}]}]})";
 
+const char* kPivots = R"({"workspace":{"dims":3,"box":[[-10,10],[-10,10],[-10,10]]},
+  "nomads":[{"name":"n","shape":{"box":[[0,1],[0,1],[0,1]]},"dofs":[
+    {"name":"x","type":"translate","axis":"x","range":[-5,5]},
+    {"name":"phi","type":"rotate","axis":"z","range":[-4,4],"pivot":[2,1,0]},
+    {"name":"theta","type":"rotate","axis":"y","range":[-4,4],"pivot":[0,0,3]}]}]})";
+
 } // namespace
+
+// docs/scene-format.md "Pivots": p_world = t + A_1(A_2(p)), A_i(p) = c_i + R_i (p − c_i).
+TEST(Pose, RotationsTurnAboutTheirPivots) {
+    const Scene s = parseScene(kPivots, "pivots");
+    const double x = 1.25, phi = 0.9, theta = -0.6;
+    const Eigen::Isometry3d pose = movingPoses(s, Configuration{{x, phi, theta}}).at(0);
+    const Eigen::Vector3d c1(2, 1, 0), c2(0, 0, 3), t(x, 0, 0);
+    const Eigen::Matrix3d r1 = rz(phi), r2 = ry(theta);
+    const std::array<Eigen::Vector3d, 2> bodies = {Eigen::Vector3d(0.3, -0.8, 1.7),
+                                                   Eigen::Vector3d(2, 1, 3)};
+    for (const Eigen::Vector3d& body : bodies) {
+        const Eigen::Vector3d inner = c2 + r2 * (body - c2);
+        const Eigen::Vector3d expected = t + c1 + r1 * (inner - c1);
+        EXPECT_LT((pose * body - expected).norm(), 1e-14);
+    }
+    // A body with one pivoted rotation keeps its pivot where the translation puts it.
+    const Scene one = parseScene(R"({"workspace":{"dims":2,"box":[[-10,10],[-10,10]]},
+      "nomads":[{"name":"n","shape":{"box":[[0,1],[0,1]]},"dofs":[
+        {"name":"t","type":"rotate","axis":"z","range":[-4,4],"pivot":[-4,0]}]}]})",
+                                 "one");
+    for (double a : {-2.0, 0.5, 3.0}) {
+        const Eigen::Isometry3d p = movingPoses(one, Configuration{{a}}).at(0);
+        EXPECT_LT((p * Eigen::Vector3d(-4, 0, 0) - Eigen::Vector3d(-4, 0, 0)).norm(), 1e-14);
+        EXPECT_LT(
+            (p * Eigen::Vector3d(-3, 0, 0) - Eigen::Vector3d(-4 + std::cos(a), std::sin(a), 0))
+                .norm(),
+            1e-14);
+    }
+}
 
 TEST(Pose, ZyzEulerNomadMatchesIndependentRotation) {
     const Scene s = parseScene(kEuler, "euler");

@@ -233,6 +233,11 @@ TEST(SceneLoader, DofErrors) {
                  "nomads[0].initial.x: initial value 2 outside the range [-1, 1]");
     EXPECT_ERROR(scene(x, R"(,"initial":{"x":true})"),
                  "nomads[0].initial.x: expected a number, got true");
+    // docs/scene-format.md "Pivots"
+    EXPECT_ERROR(scene(R"({"name":"x","type":"translate","axis":"x","range":[0,1],"pivot":[1,0]})"),
+                 "nomads[0].dofs[0].pivot: only a rotate DOF turns about a pivot");
+    EXPECT_ERROR(scene(R"({"name":"t","type":"rotate","axis":"z","range":[0,1],"pivot":[1]})"),
+                 "nomads[0].dofs[0].pivot: expected a list of 2 coordinates, got 1");
 }
 
 TEST(SceneLoader, ManipulatorErrors) {

@@ -124,9 +124,11 @@ Eigen::AlignedBox3d reach(const Scene& scene, const MovingRef& ref) {
         const Nomad& n = scene.nomads[ref.body];
         Eigen::Vector3d tlo = Eigen::Vector3d::Zero(), thi = Eigen::Vector3d::Zero();
         bool rotates = false;
+        double pivotReach = 0; // |c + R (p − c)| ≤ |p| + 2 |c| for each pivot c
         for (const Dof& d : n.dofs) {
             if (d.type == DofType::Rotate) {
                 rotates = true;
+                pivotReach += 2 * d.pivot.norm();
                 continue;
             }
             const int k = static_cast<int>(d.axis);
@@ -135,7 +137,7 @@ Eigen::AlignedBox3d reach(const Scene& scene, const MovingRef& ref) {
         }
         Eigen::Vector3d blo, bhi;
         if (rotates) {
-            const double r = boundingRadius(n.shape, dims);
+            const double r = boundingRadius(n.shape, dims) + pivotReach;
             blo = Eigen::Vector3d::Constant(-r);
             bhi = Eigen::Vector3d::Constant(r);
         } else {
@@ -244,9 +246,14 @@ Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
     if (ref.owner == MovingRef::Owner::Nomad) {
         const Nomad& n = scene.nomads[ref.body];
         // R = R_1 ... R_k: sweeping by R_k first, then R_(k-1), ..., gives B(R_kᵀ ... R_1ᵀ p).
-        for (auto it = n.dofs.rbegin(); it != n.dofs.rend(); ++it)
-            if (it->type == DofType::Rotate)
-                s = rotateBy(s, dims, it->axis, Dimension::named(it->fullName));
+        // A pivot c turns the body by Trans(c) R Trans(−c) (docs/scene-format.md "Pivots").
+        for (auto it = n.dofs.rbegin(); it != n.dofs.rend(); ++it) {
+            if (it->type != DofType::Rotate) continue;
+            const bool pivoted = !it->pivot.isZero();
+            if (pivoted) s = translateFixed(s, dims, -it->pivot);
+            s = rotateBy(s, dims, it->axis, Dimension::named(it->fullName));
+            if (pivoted) s = translateFixed(s, dims, it->pivot);
+        }
         for (const Dof& d : n.dofs)
             if (d.type == DofType::Translate)
                 s = kernel::sweepTranslate(s, xyz[static_cast<int>(d.axis)],

@@ -6,17 +6,20 @@ namespace orienteer::mapmakers {
 
 Eigen::Isometry3d nomadPose(const Nomad& nomad, const double* values) {
     Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
+    for (std::size_t i = 0; i < nomad.dofs.size(); ++i)
+        if (nomad.dofs[i].type == DofType::Translate)
+            t += values[i] * axisVector(nomad.dofs[i].axis);
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = t;
+    // Each rotation turns about its pivot (docs/scene-format.md "Pivots"):
+    // Trans(c) R(q) Trans(−c), which is R(q) alone for the default pivot c = 0.
     for (std::size_t i = 0; i < nomad.dofs.size(); ++i) {
         const Dof& d = nomad.dofs[i];
-        if (d.type == DofType::Translate)
-            t += values[i] * axisVector(d.axis);
-        else
-            r = r * axisRotation(d.axis, values[i]);
+        if (d.type != DofType::Rotate) continue;
+        pose.translate(d.pivot);
+        pose.linear() = pose.linear() * axisRotation(d.axis, values[i]);
+        pose.translate(-d.pivot);
     }
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = r;
-    pose.translation() = t;
     return pose;
 }
 

@@ -145,9 +145,14 @@ PoseChain PoseChain::nomad(const std::vector<Dof>& dofs) {
         }
     }
     c.translate(t);
-    for (const Dof& d : dofs)
-        if (d.type == DofType::Rotate)
-            c.rotate(d.axis, LinearExpr::of(Dimension::named(d.fullName)));
+    // A rotation about a pivot c is Trans(c) R Trans(−c) (docs/scene-format.md "Pivots");
+    // the constant shifts merge with their neighbours.
+    for (const Dof& d : dofs) {
+        if (d.type != DofType::Rotate) continue;
+        if (!d.pivot.isZero()) c.translate(Eigen::Vector3d(d.pivot));
+        c.rotate(d.axis, LinearExpr::of(Dimension::named(d.fullName)));
+        if (!d.pivot.isZero()) c.translate(Eigen::Vector3d(-d.pivot));
+    }
     return c;
 }
 

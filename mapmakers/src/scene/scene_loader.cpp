@@ -330,7 +330,7 @@ class Loader {
     }
 
     Dof dof(const json& j, const std::string& path, int dims, const std::string& body) const {
-        keys(j, path, {"name", "type", "axis", "range", "periodic"},
+        keys(j, path, {"name", "type", "axis", "range", "periodic", "pivot"},
              {"name", "type", "axis", "range"});
         Dof d;
         d.name = name(j["name"], join(path, "name"));
@@ -360,6 +360,12 @@ class Loader {
                 fail(pp, "a periodic DOF's range must span a full turn (hi - lo >= 2 pi), got [" +
                              fmt(d.lo) + ", " + fmt(d.hi) + "]");
             d.periodic = want;
+        }
+        // docs/scene-format.md "Pivots": a rotation about a point of the body's frame.
+        if (j.contains("pivot")) {
+            const std::string pp = join(path, "pivot");
+            if (d.type != DofType::Rotate) fail(pp, "only a rotate DOF turns about a pivot");
+            d.pivot = vec(j["pivot"], pp, dims);
         }
         return d;
     }

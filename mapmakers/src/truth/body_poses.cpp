@@ -61,10 +61,15 @@ std::vector<Eigen::Isometry3d> bodyPoses(const Scene& scene, const Configuration
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         for (const auto& d : n.dofs) {
             const double v = q[i++];
-            if (d.type == DofType::Translate)
-                pose.translation() += v * unit(d.axis);
-            else
-                pose.linear() = pose.linear() * rotation(d.axis, v);
+            if (d.type == DofType::Translate) {
+                pose.translation() += v * unit(d.axis); // a world translation: order-free
+            } else {
+                // About the pivot c (docs/scene-format.md "Pivots"): p ↦ c + R (p − c).
+                Eigen::Isometry3d turn = translation(d.pivot);
+                turn.linear() = rotation(d.axis, v);
+                turn.translation() -= turn.linear() * d.pivot;
+                pose = pose * turn;
+            }
         }
         poses.push_back(pose);
     }

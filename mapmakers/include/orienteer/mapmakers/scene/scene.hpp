@@ -35,6 +35,10 @@ struct Dof {
     /// full turn and the file did not say `"periodic": false`. Its values are taken modulo 2π
     /// and segments turn it the short way round (periodic.hpp).
     bool periodic = false;
+    /// A nomad's rotate DOF turns the body about this point of the body's own frame
+    /// (docs/scene-format.md "Pivots"; thesis Fig. 5.18): its factor of R becomes
+    /// Trans(pivot) R_axis(q) Trans(−pivot). Zero (the frame's origin) unless the file gives one.
+    Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
     bool contains(double v) const { return v >= lo && v <= hi; }
 };
 
