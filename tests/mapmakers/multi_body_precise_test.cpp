@@ -63,15 +63,15 @@ TEST_P(MultiBodyPrecise, AgreesWithPosedGeometryOnRandomConfigurations) {
 
 INSTANTIATE_TEST_SUITE_P(
     Library, MultiBodyPrecise,
-    ::testing::Values(Case{"six_nomads_2d.json", 100000}, Case{"two_link_arm.json", 100000},
-                      Case{"two_link_arm_nonconvex.json", 100000},
-                      Case{"six_link_arm.json", 100000},
-                      Case{"six_link_arm_nonconvex.json", 100000},
-                      Case{"prismatic_arm.json", 100000}, Case{"two_nomads_3d.json", 100000},
-                      Case{"two_translating_nomads.json", 100000},
-                      Case{"two_rotating_nomads.json", 100000},
-                      Case{"arm_and_nomad_2d.json", 100000}, Case{"spatial_arm_3d.json", 100000},
-                      Case{"two_arms_2d.json", 100000}, Case{"mixed_nomads_3d.json", 100000}),
+    ::testing::Values(
+        Case{"six_nomads_2d.json", 100000}, Case{"two_link_arm.json", 100000},
+        Case{"two_link_arm_nonconvex.json", 100000}, Case{"six_link_arm.json", 100000},
+        Case{"six_link_arm_nonconvex.json", 100000}, Case{"prismatic_arm.json", 100000},
+        Case{"two_nomads_3d.json", 100000}, Case{"two_translating_nomads.json", 100000},
+        Case{"two_rotating_nomads.json", 100000}, Case{"hammers_pivots_2d.json", 100000},
+        Case{"three_link_arm.json", 100000}, Case{"two_link_arm_self.json", 100000},
+        Case{"arm_and_nomad_2d.json", 100000}, Case{"spatial_arm_3d.json", 100000},
+        Case{"two_arms_2d.json", 100000}, Case{"mixed_nomads_3d.json", 100000}),
     [](const auto& info) {
         std::string n = info.param.file;
         n = n.substr(0, n.find('.'));

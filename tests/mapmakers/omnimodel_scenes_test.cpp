@@ -152,8 +152,8 @@ std::string testName(const ::testing::TestParamInfo<Case>& info) {
 // that loses half of what it decides fails, while sampling noise (a tenth of the samples under
 // the sanitizers: ±0.5 % at worst) never does.
 //
-// `window` > 0: over the full ranges of a 3-D arm's yaw and pitch joints, or of the first two
-// joints of a six-link arm, interval bounds leave every cell contact at an affordable depth
+// `window` > 0: over the full ranges of a 3-D arm's yaw and pitch joints, of the first two
+// joints of a six-link arm, or of all three joints of the three-link arm, interval bounds leave every cell contact at an affordable depth
 // (nested interval rotations over coarse angle cells; the distal links' bounds carry the lever
 // arm of the whole arm, so links two apart touch in every cell). Those cases map a window of
 // initial ± window radians instead, with the arm's other joints placed by search (pinned(): the
@@ -176,10 +176,14 @@ const Expectation kExpected[] = {
     {"bitten_sphere_3d_all_DOFs", 3, 0, 0.733, 0.366},
     {"cuboids_cuboid_translations", 3, 0, 0.795, 0.397},
     {"cuboids_cuboid_rotations", 3, 0, 0.374, 0.187},
+    {"hammers_pivots_2d_all_DOFs", 7, 0, 0.85, 0.425},
     {"housing_catch_2d_all_DOFs", 4, 0, 0.335, 0.167},
     {"housing_catch_3d_all_DOFs", 2, 0, 0.5, 0.25},
     {"housing_catch_3d_catch_translations", 3, 0, 0.593, 0.296},
     {"housing_catch_3d_catch_rotations", 7, 0, 0.595, 0.297},
+    {"housing_catch_2d_polygonised_all_DOFs", 4, 0, 0.314, 0.157},
+    {"housing_catch_3d_6dof_catch_translations", 3, 0, 0.585, 0.292},
+    {"housing_catch_3d_polygonised_catch_translations", 3, 0, 0.556, 0.278},
     {"medium_spheres_2d_all_DOFs", 7, 0, 0.964, 0.482},
     {"medium_spheres_3d_all_DOFs", 3, 0, 0.686, 0.343},
     {"mixed_nomads_3d_block_translations", 3, 0, 0.473, 0.236},
@@ -209,11 +213,13 @@ const Expectation kExpected[] = {
     {"small_spheres_3d_all_DOFs", 3, 0, 0.984, 0.492},
     {"spatial_arm_3d_arm_yaw_pitch", 4, 0.25, 0.996, 0.498},
     {"spatial_arm_3d_arm_roll_slide", 4, 0, 1, 0.5},
+    {"three_link_arm_all_DOFs", 4, 0.25, 0.521, 0.26},
     {"touch_latch_2d_all_DOFs", 7, 0, 0.967, 0.483},
     {"two_arms_2d_left_l0_l1", 6, 0, 0.892, 0.446},
     {"two_arms_2d_right_l0_l1", 6, 0, 0.93, 0.465},
     {"two_link_arm_all_DOFs", 6, 0, 0.828, 0.414},
     {"two_link_arm_nonconvex_all_DOFs", 6, 0, 0.764, 0.382},
+    {"two_link_arm_self_all_DOFs", 6, 0, 0.115, 0.057},
     {"two_nomads_3d_a_translations", 3, 0, 0.124, 0.062},
     {"two_nomads_3d_b_translations", 3, 0, 0.281, 0.14},
     {"two_rotating_nomads_all_DOFs", 7, 0, 0.788, 0.394},
@@ -222,10 +228,13 @@ const Expectation kExpected[] = {
 
 // Limit: a nomad's three Euler angles over their full ranges decide nothing at the depth a test
 // can afford (C depth 3 in six omnimodel dimensions: every cell contact, one merged leaf) for
-// plunger_shaft_3d, plunger_heads_3d and both nomads of two_nomads_3d, and a window of ±0.25 rad
+// plunger_shaft_3d, plunger_heads_3d, both 6-DOF housing & catch scenes and both nomads of
+// two_nomads_3d, and a window of ±0.25 rad
 // (workspace two levels finer) does not help: it stays all contact, or meets no obstacle. Only
 // cuboids' rotations decide (kExpected). These cases are not run; their translations are.
 const char* const kUndecidable[] = {
+    "housing_catch_3d_6dof_catch_rotations",
+    "housing_catch_3d_polygonised_catch_rotations",
     "plunger_heads_3d_plunger_head_rotations",
     "plunger_shaft_3d_plunger_rotations",
     "two_nomads_3d_a_rotations",
