@@ -1,5 +1,6 @@
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/set.hpp"
+#include "orienteer/kernel/set_composition.hpp"
 
 #include <gtest/gtest.h>
 
@@ -109,6 +110,26 @@ TEST(Set, CountsShareNodes) {
     EXPECT_EQ(s.nodeCount(), 7u);
     EXPECT_EQ(s.flatCount(), 3u);
     EXPECT_EQ(s.dimensions(), (std::vector<Dimension>{X(), Y()}));
+}
+
+// Thesis §6.9: flats, primitives and max primitive contents of the expanded tree; a shared part
+// counts once for every place it is used, unlike flatCount.
+TEST(Set, CompositionCountsTheExpandedTreeAsTheThesisTables) {
+    const Set p = Set::var(X()) * Set::var(X()) + Set::flat({{Y(), 1.0}}, 0.0); // 3 flats
+    const Set q = Set::flat({{X(), 1.0}, {Y(), 1.0}}, 3.0);
+    const Set s = (p & q) | p;
+    EXPECT_EQ(s.flatCount(), 2u); // stored: the two Flat nodes (the var is shared)
+    const SetComposition c = composition(s);
+    EXPECT_EQ(c.flats, 7);      // p twice (3 each) and q
+    EXPECT_EQ(c.primitives, 3); // p, q, p
+    EXPECT_EQ(c.maxPrimitiveFlats, 3);
+    const SetComposition one = composition(p);
+    EXPECT_EQ(one.flats, 3);
+    EXPECT_EQ(one.primitives, 1);
+    // A complement of a boolean is a boolean: its children stay the primitives.
+    const SetComposition neg = composition(-((p & q) | q));
+    EXPECT_EQ(neg.primitives, 3);
+    EXPECT_EQ(neg.flats, 5);
 }
 
 TEST(Set, OneHundredTwentyEightDimensions) {
