@@ -266,9 +266,15 @@ Kind Engine::gridCell(const Tape& t, Box& b) {
 // --- workspace division of one C-box (§5.6.1 steps 1–5, §5.7.1, led: §5.10.1) -------------------
 
 Examine Engine::WorkspacePolicy::examine(Region& r) const {
-    // A predivModel node proven free needs no test; a mixed one is not pruned here (§5.10.1):
-    // its children start from the caller's tape.
-    if (r.lead && r.lead->state != PredivNode::State::Possible) return Examine::Skip;
+    // A predivModel node proven free needs no test (§5.10.1). A mixed one is tested too, unlike
+    // the thesis's "don't bother pruning [...] immediately divide": the test costs one
+    // evaluation and, for the small C-boxes near the map's surface, often proves the whole
+    // workspace box free for this C-box, where descending tests both halves and more (B.1 at
+    // depth 9: 14.0 M boxes examined → 8.7 M, the same map). Handing each C-box's own division
+    // down to its children as their lead (the thesis's "record of what parts of the workspace
+    // were found to be free for the parent") was measured too: 4 % fewer boxes for four times
+    // the memory, so the predivModel alone leads.
+    if (r.lead && r.lead->state == PredivNode::State::Free) return Examine::Skip;
     return r.k >= 0 || r.rootPruned ? Examine::Prune : Examine::Range;
 }
 
