@@ -3,15 +3,22 @@
 // latency and batch throughput next to FCL's direct check.
 // Run: build/bin/mapmakers_precise_bench   (prints one table; medians)
 //
-// Columns: build s = median of 5 builds; peak MB = the build's own peak heap use, as the map
-// records it (PreciseBuildInfo::peakBytes, counted by the counting allocator:
-// kernel/memory_meter.hpp; "?" when unavailable);
-// cold us = median classify of scattered random configurations; near us = median classify of
-// configurations within ±1e-4 of each DOF range about points on the obstacle surface (found by
-// bisection), each after the previous one; drag us = median classify along a slider drag through
-// such a point (one DOF, steps of 1/2000 of its range).
+// Every row of Table 6.6 runs the thesis's case: its DOFs, and a scene of its composition (the
+// last column prints the thesis's Table 6.5 input composition next to ours; the geometry is
+// reconstructed from the figures, resources/scenes/README.md).
+//
+// Columns: build s = median of 5 builds (1 when a build takes over 20 s); flats(th), prims(th),
+// maxprim = the map's set counted as the thesis counts (§6.9: the complete tree, a shared part
+// once per use; kernel/set_composition.hpp), stored = distinct flats held; peak MB = the build's
+// own peak heap use, as the map records it (PreciseBuildInfo::peakBytes, counted by the counting
+// allocator: kernel/memory_meter.hpp; "?" when unavailable); cold us = median classify of scattered
+// random configurations; near us = median classify of configurations within ±1e-4 of each DOF range
+// about points on the obstacle surface (found by bisection), each after the previous one; drag us =
+// median classify along a slider drag through such a point (one DOF, steps of 1/2000 of its range).
 #include "bench/bench_timing.hpp"
+#include "orienteer/kernel/set_composition.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 
@@ -22,6 +29,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -41,6 +50,8 @@ struct Case {
     double thesisSeconds;
     double thesisMb;
     const char* bounded;
+    /// The thesis's input composition (Table 6.5: obstacle / nomad, products x flats).
+    const char* thesisInput;
 };
 
 Scene variant(const Case& c) {
@@ -56,38 +67,109 @@ Scene variant(const Case& c) {
     return parseScene(j.dump(), path);
 }
 
+/// Our input composition in the thesis's terms: convex products and their flats (facets),
+/// grouped as Table 6.5 writes them ("1x5,10x4").
+std::string composition(const std::vector<ConvexPiece>& pieces) {
+    std::map<std::size_t, int, std::greater<>> byFlats;
+    for (const ConvexPiece& p : pieces)
+        ++byFlats[p.halfspaces.size()];
+    std::string out;
+    for (const auto& [flats, products] : byFlats)
+        out += (out.empty() ? "" : ",") + std::to_string(products) + "x" + std::to_string(flats);
+    return out;
+}
+
+std::string inputComposition(const Scene& scene) {
+    std::vector<ConvexPiece> obstacle;
+    for (std::size_t o = 0; o < scene.obstacles.size(); ++o)
+        for (ConvexPiece& p : obstaclePieces(scene, o))
+            obstacle.push_back(std::move(p));
+    return composition(obstacle) + " / " + composition(movingPieces(scene, MovingRef{}));
+}
+
 } // namespace
 
 int main() {
+    // Every row of Table 6.6, in its order. "B?" is the thesis's bounded hint; our mapmaker
+    // always knows the bodies are bounded (docs/scene-format.md requires it), so a U row runs
+    // the same build as its B twin and says so in "ours".
     const std::vector<Case> cases = {
-        {"Cuboids", "cuboids.json", {"x", "y", "z"}, 0.28, 0.6, "B"},
-        {"3-D Plunger & shaft", "plunger_shaft_3d.json", {"x", "y", "z"}, 9.69, 1.3, "B"},
-        {"Rectangles", "rectangles.json", {"x", "y", "theta"}, 0.42, 3.7, "B"},
-        {"2-D Housing & catch", "housing_catch_2d.json", {"x", "y", "theta"}, 25.45, 7.6, "U"},
-        {"Cuboids", "cuboids.json", {"x", "y", "z", "phi"}, 6.14, 3.6, "U"},
-        {"Cuboids", "cuboids.json", {"x", "y", "z", "phi", "theta", "psi"}, 12.90, 16.3, "U"},
+        {"Cuboids", "cuboids.json", {"x", "y", "z"}, 0.28, 0.6, "B", "1x6 / 1x6"},
+        {"Cuboids", "cuboids.json", {"x", "y", "z"}, 0.42, 1.3, "U", "1x6 / 1x6"},
+        {"3-D Plunger & shaft",
+         "plunger_shaft_3d.json",
+         {"x", "y", "z"},
+         9.69,
+         1.3,
+         "B",
+         "1x13,2x6 / 5x6"},
+        {"3-D Plunger & shaft",
+         "plunger_shaft_3d.json",
+         {"x", "y", "z"},
+         15.42,
+         5.6,
+         "U",
+         "1x13,2x6 / 5x6"},
+        {"Rectangles", "rectangles.json", {"x", "y", "theta"}, 0.42, 3.7, "B", "1x4 / 1x4"},
+        {"Rectangles", "rectangles.json", {"x", "y", "theta"}, 0.46, 5.5, "U", "1x4 / 1x4"},
+        {"2-D Housing & catch (simpl.)",
+         "housing_catch_2d.json",
+         {"x", "y", "theta"},
+         10.76,
+         8.2,
+         "U",
+         "1x5,10x4 / 2x5,2x4"},
+        {"2-D Housing & catch (polyg.)",
+         "housing_catch_2d_polygonised.json",
+         {"x", "y", "theta"},
+         25.45,
+         7.6,
+         "U",
+         "1x7,5x4,5x3,2x2,2x1 / 2x14,2x5"},
+        {"Cuboids", "cuboids.json", {"x", "y", "z", "phi"}, 6.14, 3.6, "U", "1x6 / 1x6"},
+        {"Cuboids",
+         "cuboids.json",
+         {"x", "y", "z", "phi", "theta", "psi"},
+         12.90,
+         16.3,
+         "U",
+         "1x6 / 1x6"},
         {"3-D Plunger head & shaft head",
          "plunger_heads_3d.json",
          {"x", "y", "z", "phi", "theta", "psi"},
          70.90,
          76.8,
-         "U*"},
+         "U*",
+         "1x9 / 1x13"},
         {"3-D Plunger & shaft",
          "plunger_shaft_3d.json",
          {"x", "y", "z", "phi", "theta", "psi"},
          98.37,
          301.2,
-         "U*"},
-        {"3-D Housing & catch",
-         "housing_catch_3d.json",
-         {"x", "y", "z", "theta"},
+         "U*",
+         "1x13,2x6 / 5x6"},
+        {"3-D Housing & catch (simpl.)",
+         "housing_catch_3d_6dof.json",
+         {"x", "y", "z", "phi", "theta", "psi"},
+         131.81,
+         354.1,
+         "U*",
+         "1x7,10x6 / 2x7,2x6"},
+        {"3-D Housing & catch (polyg.)",
+         "housing_catch_3d_polygonised.json",
+         {"x", "y", "z", "phi", "theta", "psi"},
          416.99,
          881.6,
-         "U*"},
+         "U",
+         "1x9,5x6,5x5,2x4,2x3 / 2x16,2x7"},
     };
-    std::printf("%-30s %-20s %3s | %9s %9s | %9s %7s %7s %7s | %6s %6s %5s | %7s %7s %7s %9s\n",
+    std::printf("%-30s %-20s %3s | %9s %9s | %9s %7s %7s %7s | %9s %9s %9s | %6s %6s %5s | "
+                "%7s %7s %7s %9s | %s\n",
                 "case", "DOFs", "B?", "thesis s", "thesis MB", "build s", "speedup", "peak MB",
-                "target", "flats", "nodes", "pairs", "cold us", "near us", "drag us", "batch/FCL");
+                "target", "flats(th)", "prims(th)", "maxprim", "stored", "nodes", "pairs",
+                "cold us", "near us", "drag us", "batch/FCL",
+                "input: thesis | ours (obstacle / nomad, products x flats)");
+    std::map<std::string, orienteer::kernel::SetComposition> ours;
     for (std::size_t ci = 0; ci < cases.size(); ++ci) {
         const Case& c = cases[ci];
         Scene scene;
@@ -99,7 +181,8 @@ int main() {
         }
         std::vector<double> times;
         std::unique_ptr<PreciseMap> map;
-        for (int rep = 0; rep < 5; ++rep) {
+        // Five builds, or one when a build takes minutes (the 6-DOF housing & catch).
+        for (int rep = 0; rep < (times.empty() || times[0] < 20 ? 5 : 1); ++rep) {
             map.reset();
             const double t0 = now();
             auto m = std::make_unique<PreciseMap>(PreciseMap::build(scene));
@@ -188,13 +271,40 @@ int main() {
         if (const auto bytes = map->buildInfo().peakBytes)
             std::snprintf(peak, sizeof peak, "%.2f",
                           static_cast<double>(*bytes) / (1024.0 * 1024.0));
-        std::printf("%-30s %-20s %3s | %9.2f %9.1f | %9.4f %7.0f %7s %7.2f | %6zu %6zu %5zu | "
-                    "%7.1f %7.2f %7.2f %9.2f\n",
+        const auto tree = orienteer::kernel::composition(map->obstacle());
+        ours[std::string(c.label) + " " + dofs] = tree;
+        std::printf("%-30s %-20s %3s | %9.2f %9.1f | %9.4f %7.0f %7s %7.2f | %9.3g %9.3g %9.3g | "
+                    "%6zu %6zu %5zu | %7.1f %7.2f %7.2f %9.2f | %s | %s\n",
                     c.label, dofs.c_str(), c.bounded, c.thesisSeconds, c.thesisMb, build,
-                    c.thesisSeconds / build, peak, c.thesisMb / 20, map->obstacle().flatCount(),
+                    c.thesisSeconds / build, peak, c.thesisMb / 20, tree.flats, tree.primitives,
+                    tree.maxPrimitiveFlats, map->obstacle().flatCount(),
                     map->obstacle().nodeCount(), map->buildInfo().piecePairs, median(cold) * 1e6,
-                    median(near) * 1e6, median(drag) * 1e6, fcl / batch);
+                    median(near) * 1e6, median(drag) * 1e6, fcl / batch, c.thesisInput,
+                    inputComposition(scene).c_str());
         std::fflush(stdout);
+    }
+    // Table 6.4 (bounded convex cases): the set-tree composition of the thesis's C-space
+    // obstacle next to ours, both counted over the complete tree.
+    struct Composition {
+        const char* row;
+        const char* key;
+        double flats, prims, maxPrim;
+    };
+    const Composition table64[] = {
+        {"rectangle/rectangle x y theta", "Rectangles x,y,theta", 128, 32, 6},
+        {"cuboid/cuboid x y z", "Cuboids x,y,z", 240, 240, 1},
+        {"cuboid/cuboid x y z theta", "Cuboids x,y,z,phi", 18720, 1536, 23},
+        {"cuboid/cuboid x y z phi theta psi", "Cuboids x,y,z,phi,theta,psi", 89376, 1536, 103},
+    };
+    std::printf("\nTable 6.4, bounded convex cases (complete tree):\n%-36s | %9s %9s %7s | %9s "
+                "%9s %7s\n",
+                "case", "thesis fl", "prims", "maxprim", "ours fl", "prims", "maxprim");
+    for (const Composition& r : table64) {
+        const auto it = ours.find(r.key);
+        if (it == ours.end()) continue;
+        std::printf("%-36s | %9.0f %9.0f %7.0f | %9.0f %9.0f %7.0f\n", r.row, r.flats, r.prims,
+                    r.maxPrim, it->second.flats, it->second.primitives,
+                    it->second.maxPrimitiveFlats);
     }
     return 0;
 }
