@@ -1,11 +1,13 @@
 // `cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] [--time-limit S]
-// [--seed N]` (docs/cspace.md "cspace plan"): a path over a cell-tree map whose every segment
-// the map traces safe, or a proof that none exists (exit 3), or undecided (exit 4).
+// [--seed N] [--max-depth D]` (docs/cspace.md "cspace plan"): a path over a cell-tree or precise
+// map whose every segment the map traces safe, or a proof that none exists (exit 3), or
+// undecided (exit 4).
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"
 #include "orienteer/mapmakers/io/scene_file.hpp"
 #include "orienteer/mapmakers/motion/plan.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "orienteer/kernel/cancelled.hpp"
 
@@ -22,7 +24,7 @@ namespace orienteer::cli {
 
 namespace {
 const char* kUsage = "cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] "
-                     "[--time-limit S] [--seed N]";
+                     "[--time-limit S] [--seed N] [--max-depth D]";
 
 std::string pathCsv(const Scene& dofScene, const std::vector<std::vector<double>>& path) {
     std::ostringstream o;
@@ -44,7 +46,7 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     for (auto& a : args)
         if (a == "-o") a = "--output";
     const ParsedArgs p = parseArgs(
-        args, {"--from", "--to", "--output", "--planner", "--time-limit", "--seed"}, {}, kUsage);
+        args, {"--from", "--to", "--output", "--planner", "--time-limit", "--seed", "--max-depth"}, {}, kUsage);
     if (p.positional.size() != 1)
         throw CliError(std::string("expected one MAP (usage: ") + kUsage + ")");
     if (!p.has("--from") || !p.has("--to"))
@@ -66,11 +68,18 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     const std::string& mapPath = p.positional.front();
     const LoadedMap m = loadMapArg(mapPath);
     const auto* tree = dynamic_cast<const CellTree*>(m.map.get());
-    if (!tree)
-        throw CliError(mapPath +
-                       ": plan works on cell-tree maps (collDetPoint, collDetBox, "
-                       "collDetBSD, isotropicBSD, L-collDetBSD) so far, not on " +
+    const auto* precise = dynamic_cast<const PreciseMap*>(m.map.get());
+    if (!tree && !precise)
+        throw CliError(mapPath + ": plan works on cell-tree and analytic maps, not on " +
                        m.map->method() + " maps");
+    if (auto d = p.get("--max-depth")) {
+        if (!precise)
+            throw CliError("--max-depth: only for analytic maps (a cell-tree map has its own "
+                           "cells; map it deeper instead)");
+        const long long depth = integerOption("--max-depth", *d, 1);
+        if (depth > 30) throw CliError("--max-depth: expected 1 to 30, got " + *d);
+        options.maxDepth = static_cast<int>(depth);
+    }
     const Configuration from = parseConfigArg(m.dofScene, *p.get("--from"), "--from");
     const Configuration to = parseConfigArg(m.dofScene, *p.get("--to"), "--to");
 
@@ -80,7 +89,8 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
 
     PlanResult r;
     try {
-        r = planOnCellTree(*tree, m.header.dofs, from.values, to.values, options);
+        r = tree ? planOnCellTree(*tree, m.header.dofs, from.values, to.values, options)
+                 : planOnPreciseMap(*precise, from.values, to.values, options);
     } catch (const PlanInputError& e) {
         const bool start = e.end == PlanInputError::End::Start;
         throw CliError(std::string(start ? "--from \"" : "--to \"") +
@@ -89,14 +99,23 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
         err << "cspace plan: cancelled; nothing written\n";
         return kExitFailure;
     }
-    err << "cspace plan: searched " << r.cellsSearched << " of " << r.cellsInMap << " cells\n";
+    if (precise)
+        err << "cspace plan: searched " << r.cellsSearched << " cells in " << r.searches
+            << (r.searches == 1 ? " search" : " searches") << " of an interval division of "
+            << r.cellsInMap << " cells\n";
+    else
+        err << "cspace plan: searched " << r.cellsSearched << " of " << r.cellsInMap
+            << " cells\n";
     if (r.status == PlanStatus::NoPath) {
         out << "no path: " << r.why << "\n";
         return kExitNoPath;
     }
     if (r.status == PlanStatus::Undecided) {
         out << "undecided: " << r.why;
-        if (r.contactCellsOnRoute > 0) {
+        if (precise && r.contactCellsOnRoute > 0) {
+            out << "; a deeper division may decide: --max-depth "
+                << std::min(30, options.maxDepth + 2);
+        } else if (r.contactCellsOnRoute > 0) {
             // Two levels below the finer of the map's depth and the contact cells' own (merged
             // contact cells can be coarser than the map's resolution).
             int depth = r.contactDepth;

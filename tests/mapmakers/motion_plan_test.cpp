@@ -2,11 +2,13 @@
 // its segment arithmetic is tested in periodic_test.cpp) across a cell tree's seam, the leaves'
 // face adjacency, and plans checked against the ground truth (FCL, densely
 // along every segment) and against the map's own exact trace; proofs of no path on scenes built
-// to be disconnected (tests/data/plan).
+// to be disconnected (tests/data/plan), on cell-tree maps and on analytic maps (whose cells the
+// planner divides by interval arithmetic).
 #include "orienteer/mapmakers/motion/cell_graph.hpp"
 #include "orienteer/mapmakers/motion/plan.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/periodic.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 
@@ -44,7 +46,7 @@ std::unique_ptr<CellTree> mapOf(const Scene& scene, int depth,
 
 /// Every segment of the path: safe by the map's trace (short way round), and safe by the
 /// ground truth at points no further apart than `step` along it (and at least 64 a segment).
-void expectPathSafe(const Scene& scene, const CellTree& map, const std::vector<Dof>& dofs,
+void expectPathSafe(const Scene& scene, const CSpaceMap& map, const std::vector<Dof>& dofs,
                     const PlanResult& r, double step = 0.01) {
     ASSERT_EQ(r.status, PlanStatus::Found) << r.why;
     ASSERT_GE(r.path.size(), 2u);
@@ -380,4 +382,152 @@ TEST(PlanOnCellTree, SixDofCuboidRoundABlock) {
     EXPECT_NE(map->trace(from, to).classification, Classification::Safe);
     const PlanResult r = planOnCellTree(*map, dofs, from, to);
     expectPathSafe(scene, *map, dofs, r, 0.02);
+}
+
+// --- Precise (analytic) maps: the planner's own interval division of the map's set ---
+
+namespace {
+
+Scene planScene(const std::string& file) {
+    return loadScene(dataPath(file));
+}
+
+/// The square room with its doors `width` wide (room_narrow_doors.json's are 0.6).
+Scene squareRoomWithDoors(double width) {
+    std::ifstream in(dataPath("square_room_narrow_doors.json"));
+    nlohmann::json j = nlohmann::json::parse(in);
+    for (auto& o : j["obstacles"]) {
+        auto& y = o["shape"]["box"][1];
+        if (y[0] == 0.3) y[0] = width / 2;
+        if (y[1] == -0.3) y[1] = -width / 2;
+    }
+    return parseScene(j.dump(), "square room, doors " + std::to_string(width));
+}
+
+} // namespace
+
+TEST(PlanOnPreciseMap, FindsAPathOutOfARoomThatFclAndTheExactTraceAccept) {
+    const Scene scene = planScene("square_room_wide_doors.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    const PlanResult r = planOnPreciseMap(map, {0, 0}, {0, 6});
+    expectPathSafe(scene, map, scene.dofs, r);
+    EXPECT_EQ(r.path.front(), (std::vector<double>{0, 0}));
+    EXPECT_EQ(r.path.back(), (std::vector<double>{0, 6}));
+    // Out of a door (|y| < 0.3 for the square's centre at x = ±3.5), up past the room's corner
+    // (|x| > 4.5) and back.
+    EXPECT_GT(r.path.size(), 2u);
+    EXPECT_GT(r.length, 9.0);
+    EXPECT_LT(r.length, 20.0);
+}
+
+TEST(PlanOnPreciseMap, RefinesTheUndecidedCellsOfANarrowDoorUntilItIsPassed) {
+    // Doors 1.1 wide for a unit square: a passage 0.1 wide in C-space, which the coarse division
+    // leaves undecided; the route's cells are refined until it is safe.
+    const Scene scene = squareRoomWithDoors(1.1);
+    const PreciseMap map = PreciseMap::build(scene);
+    PlanOptions o;
+    o.startDepth = 3;
+    const PlanResult r = planOnPreciseMap(map, {0, 0}, {6, 0}, o);
+    expectPathSafe(scene, map, scene.dofs, r, 0.005);
+    EXPECT_GT(r.searches, 1u);
+    // Through the east door: the path stays within the door's 0.05 of y = 0 at x = 3.5.
+    EXPECT_LT(r.length, 6.2);
+    // With refinement stopped above the passage's width, undecided, and it says so.
+    o.maxDepth = 4;
+    const PlanResult coarse = planOnPreciseMap(map, {0, 0}, {6, 0}, o);
+    EXPECT_EQ(coarse.status, PlanStatus::Undecided) << coarse.why;
+    EXPECT_NE(coarse.why.find("at the deepest division"), std::string::npos) << coarse.why;
+}
+
+TEST(PlanOnPreciseMap, ProvesThatASquareCannotLeaveARoomWithNarrowDoors) {
+    const Scene scene = planScene("square_room_narrow_doors.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    const PlanResult r = planOnPreciseMap(map, {0, 0}, {6, 0});
+    EXPECT_EQ(r.status, PlanStatus::NoPath) << r.why;
+    EXPECT_NE(r.why.find("walled in by prohibited cells"), std::string::npos) << r.why;
+    // The proof's premise, checked by FCL: the door's middle is prohibited for the square.
+    const InterferenceChecker truth(scene);
+    EXPECT_EQ(truth.classify(Configuration{{3.5, 0}}), Classification::Prohibited);
+    // Inside the room paths exist all the same.
+    expectPathSafe(scene, map, scene.dofs, planOnPreciseMap(map, {-2, -2}, {2, 2.1}));
+}
+
+TEST(PlanOnPreciseMap, ProvesThatAnOctagonCannotLeaveARing) {
+    const Scene scene = planScene("octagon_in_ring.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    const PlanResult r = planOnPreciseMap(map, {0, 0}, {6, 0});
+    EXPECT_EQ(r.status, PlanStatus::NoPath) << r.why;
+    // Outside the ring it moves freely.
+    expectPathSafe(scene, map, scene.dofs, planOnPreciseMap(map, {6, 0}, {-6, 1}));
+}
+
+TEST(PlanOnPreciseMap, ABarTurnsThroughTheSeamWhenZeroIsBlocked) {
+    const Scene scene = planScene("bar_through_seam.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    ASSERT_TRUE(wraps(map.dofs()[1]));
+    const PlanResult r = planOnPreciseMap(map, {0, 1.5}, {0, -1.5});
+    expectPathSafe(scene, map, map.dofs(), r);
+    bool crosses = false;
+    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
+        crosses = crosses || std::abs(r.path[i + 1][1] - r.path[i][1]) > kPi;
+    EXPECT_TRUE(crosses);
+    EXPECT_GT(r.length, 2 * kPi - 3 - 1e-9);
+    EXPECT_LT(r.length, 2 * kPi - 3 + 0.5);
+    // The same query with the angle an interval: the block walls the two ends apart, a proof.
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(dataPath("bar_through_seam.json")));
+    j["nomads"][0]["dofs"][1]["range"] = {-3.14159, 3.14159};
+    const Scene plain = parseScene(j.dump(), "bar, angle an interval");
+    ASSERT_FALSE(wraps(plain.dofs[1]));
+    const PlanResult none = planOnPreciseMap(PreciseMap::build(plain), {0, 1.5}, {0, -1.5});
+    EXPECT_EQ(none.status, PlanStatus::NoPath) << none.why;
+}
+
+TEST(PlanOnPreciseMap, TheSameSeedGivesTheSamePath) {
+    const Scene scene = planScene("square_room_wide_doors.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    PlanOptions o;
+    o.seed = 5;
+    const PlanResult a = planOnPreciseMap(map, {0.3, -1}, {-6, 5}, o);
+    const PlanResult b = planOnPreciseMap(map, {0.3, -1}, {-6, 5}, o);
+    EXPECT_EQ(a.path, b.path);
+    expectPathSafe(scene, map, scene.dofs, a);
+}
+
+TEST(PlanOnPreciseMap, StartOrGoalNotSafeIsRefusedWithAReason) {
+    const Scene scene = planScene("square_room_wide_doors.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    auto message = [&](std::vector<double> from, std::vector<double> to) -> std::string {
+        try {
+            planOnPreciseMap(map, from, to);
+        } catch (const PlanInputError& e) {
+            return std::string(e.end == PlanInputError::End::Start ? "start: " : "goal: ") +
+                   e.what();
+        }
+        return "accepted";
+    };
+    EXPECT_EQ(message({0, 3.5}, {0, 0}), "start: start is prohibited by the map");
+    // Touching the north wall's inner face (y = 3 − 0.5): on the obstacle's surface.
+    EXPECT_EQ(message({0, 0}, {0.1, 2.5}).rfind("goal: goal is in contact", 0), 0u);
+    EXPECT_EQ(message({0, 0}, {9, 0}), "goal: goal is outside the map's range of puck.x");
+    EXPECT_THROW(planOnPreciseMap(map, {0, 0, 0}, {0, 0}), std::invalid_argument);
+    // Safe, 1e-7 from the wall: no cell of the deepest division around it is proven safe.
+    PlanOptions o;
+    o.maxDepth = 8;
+    const PlanResult near = planOnPreciseMap(map, {0, 0}, {0.1, 2.5 - 1e-7}, o);
+    EXPECT_EQ(near.status, PlanStatus::Undecided);
+    EXPECT_NE(near.why.find("goal is so near the obstacle"), std::string::npos) << near.why;
+}
+
+TEST(PlanOnPreciseMap, TimeLimitAndCancellation) {
+    const Scene scene = planScene("square_room_narrow_doors.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    PlanOptions o;
+    o.timeLimit = 1e-12;
+    const PlanResult r = planOnPreciseMap(map, {0, 0}, {6, 0}, o);
+    EXPECT_EQ(r.status, PlanStatus::Undecided);
+    EXPECT_NE(r.why.find("time limit of 1e-12 s reached"), std::string::npos) << r.why;
+    std::atomic<bool> cancel{true};
+    o = {};
+    o.cancel = &cancel;
+    EXPECT_THROW(planOnPreciseMap(map, {0, 0}, {6, 0}, o), orienteer::kernel::Cancelled);
 }

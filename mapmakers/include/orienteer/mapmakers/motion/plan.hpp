@@ -1,5 +1,6 @@
 #pragma once
-// Motion planning over a cell-tree map (thesis §9.6.2; docs/cspace.md "cspace plan").
+// Motion planning over a cell-tree map or a precise map (thesis §9.6.2; docs/cspace.md "cspace
+// plan").
 //
 // A path is searched (A*) through the graph of face-adjacent safe leaves (motion/cell_graph.hpp),
 // turned into configurations through the centres of the leaves and of the face patches they
@@ -12,6 +13,13 @@
 // collision-free path exists at all: NoPath is a proof. If it holds the goal, only contact
 // (undecided) leaves join start and goal, and a deeper map may decide: Undecided. A map that is
 // not conservative (collDetPoint) proves nothing: Undecided.
+//
+// A precise map has no cells of its own: the planner divides its C-space obstacle by interval
+// arithmetic (thesis §3.2.9–3.2.10) into safe, prohibited and undecided cells, searches them as
+// above with segments traced exactly by the map, and where only undecided cells join start and
+// goal halves those on the route and searches again, until a route of safe cells is found, the
+// prohibited cells wall the start in (a proof: interval bounds are conservative), or the cells
+// on every route are maxDepth deep (Undecided).
 #include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
 #include "orienteer/mapmakers/periodic.hpp"
 
@@ -23,6 +31,8 @@
 
 namespace orienteer::mapmakers {
 
+class PreciseMap;
+
 struct PlanOptions {
     /// Seeds the random shortcuts; the same seed gives the same path.
     std::uint64_t seed = 1;
@@ -31,6 +41,12 @@ struct PlanOptions {
     double timeLimit = 10;
     /// Polled throughout; when it becomes true the planner throws kernel::Cancelled.
     const std::atomic<bool>* cancel = nullptr;
+    /// Precise maps: the interval division first halves undecided cells to this depth in every
+    /// DOF (depth d: cells of the DOF's range over 2^d); negative: 6 in up to 3 DOFs, 18 / DOFs
+    /// (at least 2) above ...
+    int startDepth = -1;
+    /// ... and refines them along the routes down to at most this depth.
+    int maxDepth = 12;
 };
 
 enum class PlanStatus { Found, NoPath, Undecided };
@@ -44,6 +60,8 @@ struct PlanResult {
     std::string why;   ///< NoPath / Undecided: one sentence, for `no path: …` / `undecided: …`
     std::size_t cellsSearched = 0; ///< leaves expanded, by both searches
     std::size_t cellsInMap = 0;
+    /// Searches run: 1 on a cell-tree map; on a precise map one a refinement of the division.
+    std::size_t searches = 1;
     /// Undecided on a conservative map: the fewest contact leaves a start–goal route crosses,
     /// and the deepest of them (C-space depth in its most divided DOF).
     std::size_t contactCellsOnRoute = 0;
@@ -66,5 +84,13 @@ class PlanInputError : public std::invalid_argument {
 PlanResult planOnCellTree(const CellTree& map, const std::vector<Dof>& dofs,
                           const std::vector<double>& from, const std::vector<double>& to,
                           const PlanOptions& options = {});
+
+/// Plans from `from` to `to` over a precise map (its DOFs' seams included), as above. Throws
+/// PlanInputError when start or goal is outside the ranges or not safe by the map (prohibited,
+/// or in contact), std::invalid_argument on wrong sizes or depths, kernel::Cancelled when
+/// cancelled. Undecided also when the start or goal is so near the obstacle that no cell of
+/// maxDepth around it is proven safe.
+PlanResult planOnPreciseMap(const PreciseMap& map, const std::vector<double>& from,
+                            const std::vector<double>& to, const PlanOptions& options = {});
 
 } // namespace orienteer::mapmakers

@@ -1,0 +1,190 @@
+// Issue #14: `cspace plan` on precise (analytic) maps. For each problem: the analytic map's build
+// (PreciseMap::build of the loaded scene), then 30 plans from start to goal, one a seed, each
+// dividing the map's set afresh (motion/plan.hpp planOnPreciseMap): success, plan time, map + plan
+// time, path length (medians), and every returned segment re-traced by the map (short way round).
+// Infeasible queries report the time to prove "no path".
+//
+//   mapmakers_precise_plan_bench [DATA_DIR] [--seeds N] [--problem NAME] [--start-depth D]
+//                                [--max-depth D]
+//
+// DATA_DIR: the OMPL.app data (Maze_planar and BugTrap_planar are read from DATA_DIR or
+// DATA_DIR/2D); default $ORIENTEER_OMPLAPP_DIR, else tests/data/omplapp. A problem whose files are
+// absent is named as skipped. The scenes of tests/data/plan with polygon bodies run too (the
+// infeasible ones: the start walled in). --benchmark_* flags (the `bench` target passes them) are
+// ignored.
+//
+// Columns: map ms (PreciseMap::build, median over the seeds), then over the seeds: ok (found /
+// seeds, or the verdict: "no path", "undecided"), plan ms, map+plan ms, length, cells (the final
+// division's), searches (refinements + 1), traced (returned segments the map's trace accepts /
+// all). Medians throughout.
+#include "bench/bench_timing.hpp"
+#include "orienteer/mapmakers/io/ompl_problem.hpp"
+#include "orienteer/mapmakers/motion/plan.hpp"
+#include "orienteer/mapmakers/periodic.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace orienteer::mapmakers;
+using orienteer::bench::median;
+using orienteer::bench::now;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Problem {
+    std::string name;
+    std::function<Scene()> scene;
+    std::vector<double> from, to; ///< empty: the scene's initial and goal
+};
+
+struct Settings {
+    int seeds = 30;
+    int startDepth = PlanOptions{}.startDepth, maxDepth = PlanOptions{}.maxDepth;
+};
+
+std::vector<double> sceneValues(const Scene& s, bool goal) {
+    std::vector<double> q;
+    for (const Nomad& n : s.nomads) {
+        const auto& v = goal && n.goal ? *n.goal : n.initial;
+        q.insert(q.end(), v.begin(), v.end());
+    }
+    return q;
+}
+
+void run(const Problem& p, const Settings& s) {
+    std::printf("%-26s ", p.name.c_str());
+    std::fflush(stdout);
+    Scene scene;
+    try {
+        scene = p.scene();
+    } catch (const std::exception& e) {
+        std::printf("skipped: %s\n", e.what());
+        return;
+    }
+    const std::vector<double> from = p.from.empty() ? sceneValues(scene, false) : p.from;
+    const std::vector<double> to = p.to.empty() ? sceneValues(scene, true) : p.to;
+    std::vector<double> mapMs, planMs, totalMs, length, cells, searches;
+    std::size_t found = 0, segments = 0, traced = 0;
+    std::string verdict;
+    for (int seed = 1; seed <= s.seeds; ++seed) {
+        const double t0 = now();
+        const PreciseMap map = PreciseMap::build(scene);
+        const double t1 = now();
+        PlanOptions o;
+        o.seed = static_cast<std::uint64_t>(seed);
+        o.timeLimit = 20; // OMPL.app's limit for these problems
+        o.startDepth = s.startDepth;
+        o.maxDepth = s.maxDepth;
+        PlanResult r;
+        try {
+            r = planOnPreciseMap(map, from, to, o);
+        } catch (const PlanInputError& e) {
+            verdict = e.what();
+            break;
+        }
+        const double t2 = now();
+        mapMs.push_back(1e3 * (t1 - t0));
+        planMs.push_back(1e3 * (t2 - t1));
+        totalMs.push_back(1e3 * (t2 - t0));
+        cells.push_back(static_cast<double>(r.cellsInMap));
+        searches.push_back(static_cast<double>(r.searches));
+        if (r.status != PlanStatus::Found) {
+            verdict = r.status == PlanStatus::NoPath ? "no path" : "undecided";
+            continue;
+        }
+        ++found;
+        length.push_back(r.length);
+        for (std::size_t i = 0; i + 1 < r.path.size(); ++i, ++segments)
+            traced += traceShortWay(map, map.dofs(), r.path[i], r.path[i + 1]).classification ==
+                      Classification::Safe;
+    }
+    if (planMs.empty()) {
+        std::printf("%s\n", verdict.c_str());
+        return;
+    }
+    char ok[32];
+    if (found)
+        std::snprintf(ok, sizeof ok, "%zu/%zu", found, planMs.size());
+    else
+        std::snprintf(ok, sizeof ok, "%s", verdict.c_str());
+    std::printf("%8.2f %-10s %9.2f %9.2f %8.2f %8.0f %8.0f %5zu/%zu\n", median(mapMs), ok,
+                median(planMs), median(totalMs), length.empty() ? 0.0 : median(length),
+                median(cells), median(searches), traced, segments);
+}
+
+/// The .cfg of an OMPL.app problem in data or data/2D; empty when absent.
+fs::path findCfg(const fs::path& data, const std::string& name) {
+    for (const fs::path& d : {data, data / "2D"})
+        if (fs::exists(d / (name + ".cfg"))) return d / (name + ".cfg");
+    return {};
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Settings s;
+    std::string only;
+    const char* env = std::getenv("ORIENTEER_OMPLAPP_DIR");
+    fs::path data = env && *env ? fs::path(env) : fs::path(ORIENTEER_SOURCE_DIR) / "tests/data/omplapp";
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const bool hasValue = i + 1 < argc;
+        if (a == "--seeds" && hasValue)
+            s.seeds = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--problem" && hasValue)
+            only = argv[++i];
+        else if (a == "--start-depth" && hasValue)
+            s.startDepth = std::atoi(argv[++i]);
+        else if (a == "--max-depth" && hasValue)
+            s.maxDepth = std::atoi(argv[++i]);
+        else if (a.rfind("--benchmark_", 0) == 0)
+            continue;
+        else if (a.rfind("--", 0) != 0)
+            data = a;
+        else {
+            std::fprintf(stderr,
+                         "usage: %s [DATA_DIR] [--seeds N] [--problem NAME] [--start-depth D] "
+                         "[--max-depth D]\n",
+                         argv[0]);
+            return 2;
+        }
+    }
+    auto plan = [](const std::string& f) {
+        return [f] {
+            return loadScene((fs::path(ORIENTEER_SOURCE_DIR) / "tests/data/plan" / f).string());
+        };
+    };
+    std::vector<Problem> problems;
+    for (const char* name : {"BugTrap_planar", "Maze_planar"}) {
+        const fs::path cfg = findCfg(data, name);
+        problems.push_back({name, [cfg, data, name] {
+                                if (cfg.empty())
+                                    throw std::runtime_error(std::string(name) + ".cfg not in " +
+                                                             data.string());
+                                return loadOmplProblem(cfg.string());
+                            },
+                            {},
+                            {}});
+    }
+    problems.push_back({"square_room_wide_doors", plan("square_room_wide_doors.json"), {0, 0}, {0, 6}});
+    problems.push_back(
+        {"square_room_narrow_doors", plan("square_room_narrow_doors.json"), {0, 0}, {6, 0}});
+    problems.push_back({"octagon_in_ring", plan("octagon_in_ring.json"), {0, 0}, {6, 0}});
+    problems.push_back({"bar_through_seam", plan("bar_through_seam.json"), {}, {}});
+    std::printf("start depth %s, max depth %d, %d seeds\n",
+                s.startDepth < 0 ? "auto" : std::to_string(s.startDepth).c_str(), s.maxDepth,
+                s.seeds);
+    std::printf("%-26s %8s %-10s %9s %9s %8s %8s %8s %7s\n", "problem", "map ms", "ok", "plan ms",
+                "total ms", "length", "cells", "searches", "traced");
+    for (const Problem& p : problems)
+        if (only.empty() || p.name.find(only) != std::string::npos) run(p, s);
+    return 0;
+}
