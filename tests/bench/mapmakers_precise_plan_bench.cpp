@@ -133,7 +133,8 @@ int main(int argc, char** argv) {
     Settings s;
     std::string only;
     const char* env = std::getenv("ORIENTEER_OMPLAPP_DIR");
-    fs::path data = env && *env ? fs::path(env) : fs::path(ORIENTEER_SOURCE_DIR) / "tests/data/omplapp";
+    fs::path data =
+        env && *env ? fs::path(env) : fs::path(ORIENTEER_SOURCE_DIR) / "tests/data/omplapp";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const bool hasValue = i + 1 < argc;
@@ -165,7 +166,8 @@ int main(int argc, char** argv) {
     std::vector<Problem> problems;
     for (const char* name : {"BugTrap_planar", "Maze_planar"}) {
         const fs::path cfg = findCfg(data, name);
-        problems.push_back({name, [cfg, data, name] {
+        problems.push_back({name,
+                            [cfg, data, name] {
                                 if (cfg.empty())
                                     throw std::runtime_error(std::string(name) + ".cfg not in " +
                                                              data.string());
@@ -174,7 +176,8 @@ int main(int argc, char** argv) {
                             {},
                             {}});
     }
-    problems.push_back({"square_room_wide_doors", plan("square_room_wide_doors.json"), {0, 0}, {0, 6}});
+    problems.push_back(
+        {"square_room_wide_doors", plan("square_room_wide_doors.json"), {0, 0}, {0, 6}});
     problems.push_back(
         {"square_room_narrow_doors", plan("square_room_narrow_doors.json"), {0, 0}, {6, 0}});
     problems.push_back({"octagon_in_ring", plan("octagon_in_ring.json"), {0, 0}, {6, 0}});

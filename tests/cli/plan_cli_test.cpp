@@ -78,9 +78,11 @@ class PlanCli : public ::testing::Test {
                              const std::string& method = "collDetBSD") {
         const fs::path map = dir / (scene + "." + method + "." + std::to_string(depth) + ".map");
         if (!fs::exists(map)) {
-            const auto r = runProgram("cspace", {"map", (kData / (scene + ".json")).string(), "-o",
-                                                 map.string(), "--method", method, "--depth",
-                                                 std::to_string(depth)});
+            std::vector<std::string> args{"map",      (kData / (scene + ".json")).string(),
+                                          "-o",       map.string(),
+                                          "--method", method};
+            if (method != "analytic") args.insert(args.end(), {"--depth", std::to_string(depth)});
+            const auto r = runProgram("cspace", args);
             EXPECT_EQ(r.status, 0) << r.err;
         }
         return map.string();
@@ -240,6 +242,42 @@ TEST_F(PlanCli, TimeLimitAndNonConservativeMapsAreUndecided) {
     EXPECT_NE(r.out.find("collDetPoint map is not conservative"), std::string::npos) << r.out;
 }
 
+// Analytic maps: the planner divides the map's set itself (docs/cspace.md "cspace plan").
+TEST_F(PlanCli, OnAnAnalyticMapAPathThatTraceAndCheckAcceptAndProofsOfNoPath) {
+    const std::string wide = mapOf("square_room_wide_doors", 0, "analytic");
+    const fs::path out = dir / "analytic.csv";
+    auto r = runProgram("cspace",
+                        {"plan", wide, "--from", "x=0,y=0", "--to", "x=0,y=6", "-o", out.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("path: ", 0), 0u) << r.out;
+    EXPECT_NE(r.err.find("of an interval division of"), std::string::npos) << r.err;
+    expectSafe("square_room_wide_doors", wide, parseCsv(readFile(out)), {false, false});
+    const std::string bar = mapOf("bar_through_seam", 0, "analytic");
+    r = runProgram("cspace", {"plan", bar, "--from", "y=0,theta=1.5", "--to", "y=0,theta=-1.5"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    expectSafe("bar_through_seam", bar, parseCsv(r.out.substr(r.out.find('\n') + 1)), {false, true},
+               0.01);
+    for (const std::string scene : {"square_room_narrow_doors", "octagon_in_ring"}) {
+        r = runProgram("cspace", {"plan", mapOf(scene, 0, "analytic"), "--from", "x=0,y=0", "--to",
+                                  "x=6,y=0", "-o", (dir / "none.csv").string()});
+        EXPECT_EQ(r.status, 3) << scene << ": " << r.out << r.err;
+        EXPECT_EQ(r.out.rfind("no path: the start's component of safe and contact cells", 0), 0u)
+            << r.out;
+        EXPECT_FALSE(fs::exists(dir / "none.csv"));
+    }
+    // Refinement stopped above the doors' resolution: undecided, and the option that may decide.
+    r = runProgram("cspace", {"plan", mapOf("square_room_narrow_doors", 0, "analytic"), "--from",
+                              "x=0.1,y=0.1", "--to", "x=6.1,y=0.1", "--max-depth", "3"});
+    EXPECT_EQ(r.status, 4) << r.out << r.err;
+    EXPECT_EQ(r.out.rfind("undecided: start and goal are joined only through cells that interval "
+                          "arithmetic leaves undecided at the deepest division",
+                          0),
+              0u)
+        << r.out;
+    EXPECT_NE(r.out.find("a deeper division may decide: --max-depth 5\n"), std::string::npos)
+        << r.out;
+}
+
 TEST_F(PlanCli, BadInputIsRefusedWithOneLine) {
     const std::string map = mapOf("room_wide_doors", 6);
     const std::string rect = (dir / "rect.map").string();
@@ -266,9 +304,12 @@ TEST_F(PlanCli, BadInputIsRefusedWithOneLine) {
          "--time-limit: expected a positive number of seconds, got 0"},
         {{map, "--from", "x=0,y=0", "--to", "x=0,y=6", "--seed", "-1"},
          "--seed: expected at least 0"},
-        {{rect, "--from", "x=-5,y=0,theta=0", "--to", "x=5,y=0,theta=0"},
-         "plan works on cell-tree maps (collDetPoint, collDetBox, collDetBSD, isotropicBSD, "
-         "L-collDetBSD) so far, not on analytic maps"},
+        {{map, "--from", "x=0,y=0", "--to", "x=0,y=6", "--max-depth", "9"},
+         "--max-depth: only for analytic maps"},
+        {{rect, "--from", "x=-5,y=0,theta=0", "--to", "x=5,y=0,theta=0", "--max-depth", "31"},
+         "--max-depth: expected 1 to 30, got 31"},
+        {{rect, "--from", "x=-5,y=0,theta=0", "--to", "x=5,y=0,theta=0", "--max-depth", "0"},
+         "--max-depth: expected at least 1"},
         {{(dir / "missing.map").string(), "--from", "x=0", "--to", "x=1"}, "missing.map"},
     };
     for (const Case& c : cases) {

@@ -148,7 +148,8 @@ CellTree PreciseDivision::cells() {
         const std::size_t p = patch.back();
         todo.pop_back();
         patch.pop_back();
-        if (p != static_cast<std::size_t>(-1)) out[p].upper = static_cast<std::uint32_t>(out.size());
+        if (p != static_cast<std::size_t>(-1))
+            out[p].upper = static_cast<std::uint32_t>(out.size());
         const Cell& c = nodes_[n];
         if (c.kind == CellTree::Kind::Split) {
             out.push_back({CellTree::Kind::Split, c.dof, 0, c.at});
