@@ -9,6 +9,7 @@ option(ORIENTEER_BUILD_BENCH "Build the Google Benchmark programs in tests/bench
 option(ORIENTEER_FUZZ "Build the libFuzzer harnesses in tests/fuzz (needs clang)" OFF)
 option(ORIENTEER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(ORIENTEER_MPI "Build cspace to run across MPI ranks (docs/cluster.md) when MPI is found" ON)
+option(ORIENTEER_OMPL "Build cspace plan's OMPL planners (docs/cspace.md) when OMPL is found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -58,6 +59,16 @@ if(ORIENTEER_MPI)
   endif()
 endif()
 message(STATUS "Orienteer: MPI ${ORIENTEER_HAVE_MPI}")
+# OMPL (Debian libompl-dev): `cspace plan --planner rrtconnect|kpiece|…` (docs/cspace.md).
+# Optional: without it `cspace plan` has its own cell planner only.
+set(ORIENTEER_HAVE_OMPL OFF)
+if(ORIENTEER_OMPL)
+  find_package(ompl QUIET)
+  if(OMPL_FOUND)
+    set(ORIENTEER_HAVE_OMPL ON)
+  endif()
+endif()
+message(STATUS "Orienteer: OMPL ${ORIENTEER_HAVE_OMPL}")
 
 add_subdirectory(kernel)
 add_subdirectory(mapmakers)

@@ -15,6 +15,12 @@ set(ORIENTEER_CGAL_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/mesh_solid_3d.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/mesh_footprint_2d.cpp)
 list(REMOVE_ITEM ORIENTEER_MAPMAKERS_SOURCES ${ORIENTEER_CGAL_SOURCES})
+# OMPL's planners (src/motion/ompl_plan.cpp) or, without OMPL, their refusal (no_ompl.cpp).
+if(ORIENTEER_HAVE_OMPL)
+  list(REMOVE_ITEM ORIENTEER_MAPMAKERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/motion/no_ompl.cpp)
+else()
+  list(REMOVE_ITEM ORIENTEER_MAPMAKERS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/motion/ompl_plan.cpp)
+endif()
 add_library(orienteer_mesh_cgal OBJECT ${ORIENTEER_CGAL_SOURCES})
 target_include_directories(orienteer_mesh_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(orienteer_mesh_cgal PRIVATE CGAL::CGAL Eigen3::Eigen orienteer_warnings)
@@ -34,3 +40,11 @@ target_link_libraries(orienteer_mapmakers
   PUBLIC orienteer::kernel nlohmann_json::nlohmann_json
   PRIVATE fcl Qhull::qhull_r TBB::tbb assimp::assimp gmp mpfr urdfdom::urdfdom_model
           console_bridge::console_bridge orienteer_warnings)
+if(ORIENTEER_HAVE_OMPL)
+  # OMPL's headers as system headers: its warnings are not ours.
+  target_include_directories(orienteer_mapmakers SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  # libompl itself: the rest of OMPL_LIBRARIES (Boost's development libraries) it links on its own.
+  list(GET OMPL_LIBRARIES 0 orienteer_ompl_library)
+  target_link_libraries(orienteer_mapmakers PRIVATE ${orienteer_ompl_library})
+  target_compile_definitions(orienteer_mapmakers PUBLIC ORIENTEER_HAVE_OMPL=1)
+endif()

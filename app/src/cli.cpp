@@ -27,12 +27,14 @@ Usage:
   cspace validate SCENE MAP [--samples N] [--seed S] [--band B]
       Compare the map with direct interference tests at random configurations; exit 1 when a
       conservative map answers wrong (cspace validate --help explains the report).
-  cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] [--time-limit S]
+  cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner NAME] [--time-limit S]
       [--seed N] [--max-depth D]
       A safe path over a cell-tree or analytic map (an analytic map is divided by interval
-      arithmetic, refined to at most depth D, default 12, where the route is undecided): prints "path: <n> waypoints, length <L>" and writes
-      PATH.csv (without -o, the CSV follows on standard output); "no path: <why>" (exit 3)
-      when the map proves that none exists; "undecided: <why>" (exit 4) otherwise.
+      arithmetic, refined to at most depth D, default 12, where the route is undecided), or
+      with --planner rrtconnect|kpiece|prm|... OMPL's planner (in a build with OMPL): prints
+      "path: <n> waypoints, length <L>" and writes PATH.csv (without -o, the CSV follows on
+      standard output); "no path: <why>" (exit 3) when the map proves that none exists;
+      "undecided: <why>" (exit 4) otherwise.
   cspace check SCENE --at CONFIG | --batch CONFIGS.csv
       Pose the bodies and test them for interference directly (the ground truth).
   cspace info SCENE|MAP

@@ -23,7 +23,7 @@
 namespace orienteer::cli {
 
 namespace {
-const char* kUsage = "cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] "
+const char* kUsage = "cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner NAME] "
                      "[--time-limit S] [--seed N] [--max-depth D]";
 
 std::string pathCsv(const Scene& dofScene, const std::vector<std::vector<double>>& path) {
@@ -46,16 +46,22 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     for (auto& a : args)
         if (a == "-o") a = "--output";
     const ParsedArgs p = parseArgs(
-        args, {"--from", "--to", "--output", "--planner", "--time-limit", "--seed", "--max-depth"}, {}, kUsage);
+        args, {"--from", "--to", "--output", "--planner", "--time-limit", "--seed", "--max-depth"},
+        {}, kUsage);
     if (p.positional.size() != 1)
         throw CliError(std::string("expected one MAP (usage: ") + kUsage + ")");
     if (!p.has("--from") || !p.has("--to"))
         throw CliError(std::string("--from and --to are required (usage: ") + kUsage + ")");
     if (auto o = p.get("--output"); o && o->empty()) throw CliError("-o: expected a file name");
-    if (auto planner = p.get("--planner"); planner && *planner != "cells")
-        throw CliError("--planner: unknown planner '" + *planner +
-                       "' (this build has 'cells', the search over the map's cells; the OMPL "
-                       "planners are not built in)");
+    const std::string planner = p.get("--planner").value_or("cells");
+    const std::vector<std::string> ompl = omplPlannerNames();
+    if (planner != "cells" && std::find(ompl.begin(), ompl.end(), planner) == ompl.end()) {
+        std::string known = "'cells', the search over the map's cells";
+        for (const std::string& n : ompl)
+            known += ", '" + n + "'";
+        throw CliError("--planner: unknown planner '" + planner + "' (this build has " + known +
+                       (ompl.empty() ? "; the OMPL planners are not built in)" : ", OMPL's)"));
+    }
     PlanOptions options;
     if (auto t = p.get("--time-limit")) {
         options.timeLimit = numberOption("--time-limit", *t);
@@ -73,6 +79,9 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
         throw CliError(mapPath + ": plan works on cell-tree and analytic maps, not on " +
                        m.map->method() + " maps");
     if (auto d = p.get("--max-depth")) {
+        if (planner != "cells")
+            throw CliError("--max-depth: only with --planner cells (OMPL's planners do not "
+                           "divide the map)");
         if (!precise)
             throw CliError("--max-depth: only for analytic maps (a cell-tree map has its own "
                            "cells; map it deeper instead)");
@@ -89,8 +98,12 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
 
     PlanResult r;
     try {
-        r = tree ? planOnCellTree(*tree, m.header.dofs, from.values, to.values, options)
-                 : planOnPreciseMap(*precise, from.values, to.values, options);
+        if (planner != "cells")
+            r = planWithOmpl(*m.map, m.header.dofs, from.values, to.values, planner, options);
+        else if (tree)
+            r = planOnCellTree(*tree, m.header.dofs, from.values, to.values, options);
+        else
+            r = planOnPreciseMap(*precise, from.values, to.values, options);
     } catch (const PlanInputError& e) {
         const bool start = e.end == PlanInputError::End::Start;
         throw CliError(std::string(start ? "--from \"" : "--to \"") +
@@ -99,19 +112,22 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
         err << "cspace plan: cancelled; nothing written\n";
         return kExitFailure;
     }
-    if (precise)
+    if (planner != "cells")
+        err << "cspace plan: OMPL's " << planner << ", every motion checked by the map's exact "
+            << "trace\n";
+    else if (precise)
         err << "cspace plan: searched " << r.cellsSearched << " cells in " << r.searches
             << (r.searches == 1 ? " search" : " searches") << " of an interval division of "
             << r.cellsInMap << " cells\n";
     else
-        err << "cspace plan: searched " << r.cellsSearched << " of " << r.cellsInMap
-            << " cells\n";
+        err << "cspace plan: searched " << r.cellsSearched << " of " << r.cellsInMap << " cells\n";
     if (r.status == PlanStatus::NoPath) {
         out << "no path: " << r.why << "\n";
         return kExitNoPath;
     }
     if (r.status == PlanStatus::Undecided) {
         out << "undecided: " << r.why;
+        // (OMPL's results cross no cells.)
         if (precise && r.contactCellsOnRoute > 0) {
             out << "; a deeper division may decide: --max-depth "
                 << std::min(30, options.maxDepth + 2);

@@ -9,6 +9,9 @@ list(FILTER cli_tests EXCLUDE REGEX "/mpi_[^/]*_test\\.cpp$")
 orienteer_add_gtest(cli_tests LABEL cli SOURCES ${cli_tests}
   LIBS orienteer_test_process GTest::gtest_main)
 add_dependencies(cli_tests cspace)
+if(ORIENTEER_HAVE_OMPL)
+  target_compile_definitions(cli_tests PRIVATE ORIENTEER_HAVE_OMPL=1) # `plan --planner rrtconnect`
+endif()
 if(TARGET orienteer)
   add_dependencies(cli_tests orienteer)
   target_compile_definitions(cli_tests PRIVATE ORIENTEER_HAVE_GUI=1)

@@ -278,6 +278,25 @@ TEST_F(PlanCli, OnAnAnalyticMapAPathThatTraceAndCheckAcceptAndProofsOfNoPath) {
         << r.out;
 }
 
+#ifdef ORIENTEER_HAVE_OMPL
+// --planner NAME: OMPL's planner, the map its validity checker and exact trace its motion check.
+TEST_F(PlanCli, AnOmplPlannerWritesAPathThatTraceAndCheckAccept) {
+    const std::string map = mapOf("square_room_wide_doors", 0, "analytic");
+    auto r = runProgram("cspace", {"plan", map, "--from", "x=0,y=0", "--to", "x=0,y=6", "--planner",
+                                   "rrtconnect", "--seed", "3"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("OMPL's rrtconnect"), std::string::npos) << r.err;
+    expectSafe("square_room_wide_doors", map, parseCsv(r.out.substr(r.out.find('\n') + 1)),
+               {false, false});
+    // Where the cell planner proves no path, OMPL runs to its limit and proves nothing.
+    r = runProgram("cspace",
+                   {"plan", mapOf("square_room_narrow_doors", 0, "analytic"), "--from", "x=0,y=0",
+                    "--to", "x=6,y=0", "--planner", "kpiece", "--time-limit", "0.3"});
+    EXPECT_EQ(r.status, 4) << r.out << r.err;
+    EXPECT_EQ(r.out.rfind("undecided: OMPL's kpiece found no path in 0.3 s", 0), 0u) << r.out;
+}
+#endif
+
 TEST_F(PlanCli, BadInputIsRefusedWithOneLine) {
     const std::string map = mapOf("room_wide_doors", 6);
     const std::string rect = (dir / "rect.map").string();
@@ -298,8 +317,11 @@ TEST_F(PlanCli, BadInputIsRefusedWithOneLine) {
         {{map, "--from", "x=0,y=0", "--to", "x=0.1,y=2.5"},
          "--to \"x=0.1,y=2.5\": goal lies in a contact cell (depth"},
         {{map, "--from", "x=0,y=0"}, "--from and --to are required"},
-        {{map, "--from", "x=0,y=0", "--to", "x=0,y=6", "--planner", "rrtconnect"},
-         "--planner: unknown planner 'rrtconnect'"},
+        {{map, "--from", "x=0,y=0", "--to", "x=0,y=6", "--planner", "nonsense"},
+         "--planner: unknown planner 'nonsense' (this build has 'cells'"},
+        {{map, "--from", "x=0,y=0", "--to", "x=0,y=6", "--planner", "rrtconnect", "--max-depth",
+          "9"},
+         "--max-depth: only with --planner cells"},
         {{map, "--from", "x=0,y=0", "--to", "x=0,y=6", "--time-limit", "0"},
          "--time-limit: expected a positive number of seconds, got 0"},
         {{map, "--from", "x=0,y=0", "--to", "x=0,y=6", "--seed", "-1"},

@@ -531,3 +531,70 @@ TEST(PlanOnPreciseMap, TimeLimitAndCancellation) {
     o.cancel = &cancel;
     EXPECT_THROW(planOnPreciseMap(map, {0, 0}, {6, 0}, o), orienteer::kernel::Cancelled);
 }
+
+// --- OMPL's planners over a map (planWithOmpl): classify as validity, exact trace as motions ---
+
+#ifdef ORIENTEER_HAVE_OMPL
+TEST(PlanWithOmpl, PlannersOnAnAnalyticMapGivePathsFclAccepts) {
+    const Scene scene = planScene("square_room_wide_doors.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    for (const std::string planner : {"rrtconnect", "kpiece", "prm"}) {
+        PlanOptions o;
+        o.timeLimit = 5;
+        const PlanResult r = planWithOmpl(map, map.dofs(), {0, 0}, {0, 6}, planner, o);
+        SCOPED_TRACE(planner);
+        expectPathSafe(scene, map, map.dofs(), r);
+        EXPECT_EQ(r.path.front(), (std::vector<double>{0, 0}));
+        EXPECT_EQ(r.path.back(), (std::vector<double>{0, 6}));
+    }
+}
+
+TEST(PlanWithOmpl, APeriodicAngleIsSo2AndTheBarTurnsThroughPi) {
+    const Scene scene = planScene("bar_through_seam.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    PlanOptions o;
+    o.timeLimit = 5;
+    const PlanResult r = planWithOmpl(map, map.dofs(), {0, 1.5}, {0, -1.5}, "rrtconnect", o);
+    expectPathSafe(scene, map, map.dofs(), r);
+    bool crosses = false; // the block stops it turning through 0
+    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
+        crosses = crosses || std::abs(r.path[i + 1][1] - r.path[i][1]) > kPi;
+    EXPECT_TRUE(crosses);
+}
+
+TEST(PlanWithOmpl, OnACellTreeMapToo) {
+    const Scene scene = loadScene(dataPath("room_wide_doors.json"));
+    const auto map = mapOf(scene, 7);
+    PlanOptions o;
+    o.timeLimit = 5;
+    expectPathSafe(scene, *map, scene.dofs,
+                   planWithOmpl(*map, scene.dofs, {0, 0}, {0, 6}, "kpiece", o));
+}
+
+TEST(PlanWithOmpl, AnInfeasibleQueryIsUndecidedAtTheTimeLimitAndBadInputIsRefused) {
+    const Scene scene = planScene("square_room_narrow_doors.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    PlanOptions o;
+    o.timeLimit = 0.2;
+    const PlanResult r = planWithOmpl(map, map.dofs(), {0, 0}, {6, 0}, "rrtconnect", o);
+    EXPECT_EQ(r.status, PlanStatus::Undecided);
+    EXPECT_NE(r.why.find("a sampling planner proves nothing"), std::string::npos) << r.why;
+    EXPECT_THROW(planWithOmpl(map, map.dofs(), {0, 0}, {6, 0}, "nonsense", o),
+                 std::invalid_argument);
+    EXPECT_THROW(planWithOmpl(map, map.dofs(), {0, 3.5}, {6, 0}, "rrtconnect", o), PlanInputError);
+    std::atomic<bool> cancel{true};
+    o.cancel = &cancel;
+    EXPECT_THROW(planWithOmpl(map, map.dofs(), {0, 0}, {6, 0}, "rrtconnect", o),
+                 orienteer::kernel::Cancelled);
+    const std::vector<std::string> names = omplPlannerNames();
+    EXPECT_NE(std::find(names.begin(), names.end(), "rrtconnect"), names.end());
+}
+#else
+TEST(PlanWithOmpl, ABuildWithoutOmplRefusesEveryPlanner) {
+    EXPECT_TRUE(omplPlannerNames().empty());
+    const Scene scene = planScene("square_room_wide_doors.json");
+    const PreciseMap map = PreciseMap::build(scene);
+    EXPECT_THROW(planWithOmpl(map, map.dofs(), {0, 0}, {0, 6}, "rrtconnect"),
+                 std::invalid_argument);
+}
+#endif

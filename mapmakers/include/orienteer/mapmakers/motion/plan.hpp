@@ -93,4 +93,20 @@ PlanResult planOnCellTree(const CellTree& map, const std::vector<Dof>& dofs,
 PlanResult planOnPreciseMap(const PreciseMap& map, const std::vector<double>& from,
                             const std::vector<double>& to, const PlanOptions& options = {});
 
+/// The OMPL geometric planners planWithOmpl runs, by name (rrtconnect, kpiece, prm, …); empty
+/// when this build has no OMPL (CMake option ORIENTEER_OMPL, Debian libompl-dev).
+std::vector<std::string> omplPlannerNames();
+
+/// Runs OMPL's planner `planner` (a name of omplPlannerNames()) from `from` to `to`: `map`'s
+/// classify is its state validity checker (safe or not), `map`'s exact trace the short way
+/// round its motion validator, so every segment of a returned path traces safe. DOFs that wrap
+/// are SO2. OMPL proves nothing: no path within the time limit is Undecided. OMPL's process-wide
+/// seed is options.seed of the first call in the process (later seeds are ignored). Throws
+/// PlanInputError when start or goal is outside the ranges or not safe, std::invalid_argument
+/// for an unknown planner or wrong sizes (every planner, in a build without OMPL),
+/// kernel::Cancelled when cancelled.
+PlanResult planWithOmpl(const CSpaceMap& map, const std::vector<Dof>& dofs,
+                        const std::vector<double>& from, const std::vector<double>& to,
+                        const std::string& planner, const PlanOptions& options = {});
+
 } // namespace orienteer::mapmakers
