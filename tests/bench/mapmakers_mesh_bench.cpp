@@ -50,9 +50,7 @@
 #include "orienteer/mapmakers/scene/mesh.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/math/bv/OBBRSS.h>
-#include <fcl/narrowphase/collision.h>
+#include "bench/omplapp_fcl_check.hpp"
 
 #include <poll.h>
 #include <signal.h>
@@ -114,59 +112,6 @@ template <class F> void repeat(int reps, F&& run) {
         if (run() > 5.0) break;
 }
 
-std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> rawBvh(const RawMesh& mesh,
-                                                    const Eigen::Vector3d& shift) {
-    std::vector<fcl::Vector3d> points;
-    points.reserve(mesh.vertices.size());
-    for (const auto& v : mesh.vertices)
-        points.push_back(v + shift);
-    std::vector<fcl::Triangle> triangles;
-    triangles.reserve(mesh.triangles.size());
-    for (const auto& t : mesh.triangles)
-        triangles.emplace_back(t[0], t[1], t[2]);
-    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-    bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
-    bvh->addSubModel(points, triangles);
-    bvh->endModel();
-    return bvh;
-}
-
-// docs/scene-format.md "The pose": p_world = t + R p_body, R the product of the rotate DOFs in
-// listed order.
-fcl::Transform3d pose(const std::vector<Dof>& dofs, const double* q) {
-    Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d t = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < dofs.size(); ++k) {
-        const int axis = static_cast<int>(dofs[k].axis);
-        if (dofs[k].type == DofType::Translate)
-            t[axis] += q[k];
-        else
-            r = r * Eigen::AngleAxisd(q[k], Eigen::Vector3d::Unit(axis)).toRotationMatrix();
-    }
-    fcl::Transform3d x = fcl::Transform3d::Identity();
-    x.linear() = r;
-    x.translation() = t;
-    return x;
-}
-
-// The cfg's key = value (the [problem] section; cli_import.cpp reads the same file).
-std::map<std::string, std::string> cfgKeys(const fs::path& cfg) {
-    std::map<std::string, std::string> keys;
-    std::ifstream in(cfg);
-    std::string line;
-    auto trim = [](std::string s) {
-        const auto a = s.find_first_not_of(" \t\r");
-        if (a == std::string::npos) return std::string();
-        return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-    };
-    while (std::getline(in, line)) {
-        const auto eq = line.find('=');
-        if (eq != std::string::npos)
-            keys.emplace(trim(line.substr(0, eq)), trim(line.substr(eq + 1)));
-    }
-    return keys;
-}
-
 [[noreturn]] void child(const Options& o, const fs::path& cfg, const fs::path& tmp) {
     try {
         const std::string scenePath = (tmp / (cfg.stem().string() + ".json")).string();
@@ -199,22 +144,10 @@ std::map<std::string, std::string> cfgKeys(const fs::path& cfg) {
                     std::uniform_real_distribution<double>(dofs[k].lo, dofs[k].hi)(rng);
 
         // OMPL.app's check: raw triangles, robot about its vertex mean (z dropped when planar).
-        const auto keys = cfgKeys(cfg);
-        const RawMesh robotRaw = readMeshFile((cfg.parent_path() / keys.at("robot")).string());
-        const RawMesh worldRaw = readMeshFile((cfg.parent_path() / keys.at("world")).string());
-        Eigen::Vector3d centre = vertexMean(robotRaw);
-        if (scene.dims == 2) centre.z() = 0;
-        const auto robot = rawBvh(robotRaw, -centre);
-        const auto world = rawBvh(worldRaw, Eigen::Vector3d::Zero());
-        const fcl::Transform3d identity = fcl::Transform3d::Identity();
+        const orienteer::bench::OmplAppCheck fclCheck(cfg, dofs, scene.dims);
         // A check of the check: OMPL.app's start and goal are valid, so FCL must find them free
         // (the pose convention and the robot's shift right) and the map should too.
-        auto fclFree = [&](const std::vector<double>& q) {
-            fcl::CollisionRequestd request;
-            fcl::CollisionResultd result;
-            fcl::collide(robot.get(), pose(dofs, q.data()), world.get(), identity, request, result);
-            return !result.isCollision();
-        };
+        auto fclFree = [&](const std::vector<double>& q) { return fclCheck.free(q.data()); };
         const std::vector<double> goal = scene.nomads[0].goal.value_or(scene.nomads[0].initial);
         send(std::string("endsfree ") + (fclFree(scene.nomads[0].initial) ? "1" : "0") +
              (fclFree(goal) ? "1" : "0"));
@@ -222,13 +155,8 @@ std::map<std::string, std::string> cfgKeys(const fs::path& cfg) {
         send("stage fcl");
         repeat(o.reps, [&] {
             const double t0 = now();
-            for (std::size_t i = 0; i < o.n; ++i) {
-                fcl::CollisionRequestd request;
-                fcl::CollisionResultd result;
-                fcl::collide(robot.get(), pose(dofs, configs.data() + i * d), world.get(), identity,
-                             request, result);
-                hit[i] = result.isCollision();
-            }
+            for (std::size_t i = 0; i < o.n; ++i)
+                hit[i] = !fclCheck.free(configs.data() + i * d);
             const double s = now() - t0;
             send("fcl " + num(s));
             return s;

@@ -13,22 +13,40 @@
 // infeasible ones: the start walled in). --benchmark_* flags (the `bench` target passes them) are
 // ignored.
 //
+// Beside them, in a build with OMPL, OMPL.app's own planning of each OMPL.app problem: RRTConnect
+// and KPIECE1 at their defaults on OMPL's SE(2) space, states checked by FCL on the raw meshes
+// (omplapp_fcl_check.hpp), motions by OMPL's DiscreteMotionValidator (its default resolution),
+// the .cfg's time limit; success and median time over the seeds (one process-wide OMPL seed,
+// fixed first: the runs are its consecutive draws), and how many of OMPL's solutions have a
+// segment that the analytic map's exact trace (short way round) rejects.
+//
 // Columns: map ms (PreciseMap::build, median over the seeds), then over the seeds: ok (found /
 // seeds, or the verdict: "no path", "undecided"), plan ms, map+plan ms, length, cells (the final
 // division's), searches (refinements + 1), traced (returned segments the map's trace accepts /
 // all). Medians throughout.
 #include "bench/bench_timing.hpp"
+#include "bench/omplapp_fcl_check.hpp"
 #include "orienteer/mapmakers/io/ompl_problem.hpp"
 #include "orienteer/mapmakers/motion/plan.hpp"
 #include "orienteer/mapmakers/periodic.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 
+#ifdef ORIENTEER_HAVE_OMPL
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#endif
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -120,6 +138,69 @@ void run(const Problem& p, const Settings& s) {
                 median(cells), median(searches), traced, segments);
 }
 
+#ifdef ORIENTEER_HAVE_OMPL
+/// OMPL.app's planning of a planar problem (see the head of the file): one table row a planner.
+void runOmpl(const fs::path& cfg, int seeds) {
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+    const Scene scene = loadOmplProblem(cfg.string());
+    const PreciseMap map = PreciseMap::build(scene);
+    const std::vector<Dof>& dofs = scene.dofs; // robot.x, robot.y, robot.theta
+    const orienteer::bench::OmplAppCheck fcl(cfg, dofs, scene.dims);
+    const auto keys = orienteer::bench::cfgKeys(cfg);
+    const double timeLimit = keys.count("time_limit") ? std::stod(keys.at("time_limit")) : 20;
+    const std::vector<double> from = sceneValues(scene, false), to = sceneValues(scene, true);
+    for (const char* name : {"RRTConnect", "KPIECE1"}) {
+        std::printf("%-26s %-10s ", cfg.stem().c_str(), name);
+        std::fflush(stdout);
+        std::vector<double> secs;
+        std::size_t found = 0, rejected = 0;
+        for (int seed = 1; seed <= seeds; ++seed) {
+            auto space = std::make_shared<ob::SE2StateSpace>();
+            ob::RealVectorBounds bounds(2);
+            for (int k = 0; k < 2; ++k) {
+                bounds.setLow(k, dofs[static_cast<std::size_t>(k)].lo);
+                bounds.setHigh(k, dofs[static_cast<std::size_t>(k)].hi);
+            }
+            space->setBounds(bounds);
+            og::SimpleSetup setup(space);
+            auto config = [&](const ob::State* st) {
+                const auto* se2 = st->as<ob::SE2StateSpace::StateType>();
+                return std::vector<double>{se2->getX(), se2->getY(),
+                                           wrapValue(dofs[2], se2->getYaw())};
+            };
+            setup.setStateValidityChecker(
+                [&](const ob::State* st) { return fcl.free(config(st).data()); });
+            ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+            start->setXY(from[0], from[1]);
+            start->setYaw(std::remainder(from[2], 2 * std::numbers::pi));
+            goal->setXY(to[0], to[1]);
+            goal->setYaw(std::remainder(to[2], 2 * std::numbers::pi));
+            setup.setStartAndGoalStates(start, goal);
+            const auto si = setup.getSpaceInformation();
+            if (std::string(name) == "RRTConnect")
+                setup.setPlanner(std::make_shared<og::RRTConnect>(si));
+            else
+                setup.setPlanner(std::make_shared<og::KPIECE1>(si));
+            const double t0 = now();
+            const bool solved = setup.solve(timeLimit) == ob::PlannerStatus::EXACT_SOLUTION;
+            secs.push_back(now() - t0);
+            if (!solved) continue;
+            ++found;
+            const og::PathGeometric& path = setup.getSolutionPath();
+            bool accepted = true;
+            for (std::size_t i = 0; i + 1 < path.getStateCount() && accepted; ++i)
+                accepted =
+                    traceShortWay(map, dofs, config(path.getState(i)), config(path.getState(i + 1)))
+                        .classification == Classification::Safe;
+            rejected += !accepted;
+        }
+        std::printf("%5zu/%-4zu %10.3f %12zu/%zu\n", found, secs.size(), median(secs), rejected,
+                    found);
+    }
+}
+#endif
+
 /// The .cfg of an OMPL.app problem in data or data/2D; empty when absent.
 fs::path findCfg(const fs::path& data, const std::string& name) {
     for (const fs::path& d : {data, data / "2D"})
@@ -189,5 +270,22 @@ int main(int argc, char** argv) {
                 "total ms", "length", "cells", "searches", "traced");
     for (const Problem& p : problems)
         if (only.empty() || p.name.find(only) != std::string::npos) run(p, s);
+#ifdef ORIENTEER_HAVE_OMPL
+    std::printf("\nOMPL.app: FCL on the raw meshes, discrete motion checks, the .cfg time limit\n");
+    std::printf("%-26s %-10s %10s %10s %14s\n", "problem", "planner", "ok", "median s",
+                "trace rejects");
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(1);
+    for (const char* name : {"BugTrap_planar", "Maze_planar"}) {
+        const fs::path cfg = findCfg(data, name);
+        if (cfg.empty() || !(only.empty() || std::string(name).find(only) != std::string::npos))
+            continue;
+        try {
+            runOmpl(cfg, s.seeds);
+        } catch (const std::exception& e) {
+            std::printf("skipped: %s\n", e.what());
+        }
+    }
+#endif
     return 0;
 }
