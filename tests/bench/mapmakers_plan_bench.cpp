@@ -15,6 +15,7 @@
 // Columns: map s (one build), leaves, then over the seeds: ok (found / seeds, or the verdict the
 // map proves: "no path", "undecided"), plan ms (median; includes building the leaf graph), length
 // (median), waypoints (median), traced (returned segments the map's trace accepts / all).
+#include "bench/plan_tally.hpp"
 #include "orienteer/mapmakers/io/ompl_problem.hpp"
 #include "orienteer/mapmakers/motion/plan.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
@@ -59,15 +60,6 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::vector<double> sceneValues(const Scene& s, bool goal) {
-    std::vector<double> q;
-    for (const Nomad& n : s.nomads) {
-        const auto& v = goal && n.goal ? *n.goal : n.initial;
-        q.insert(q.end(), v.begin(), v.end());
-    }
-    return q;
-}
-
 Scene cuboidsWindow() {
     std::ifstream in(kRoot / "resources/scenes/cuboids.json");
     nlohmann::json j = nlohmann::json::parse(in);
@@ -77,15 +69,9 @@ Scene cuboidsWindow() {
 }
 
 void run(const Problem& p, int seeds) {
-    std::printf("%-22s ", p.name.c_str());
-    std::fflush(stdout);
-    Scene scene;
-    try {
-        scene = p.scene();
-    } catch (const std::exception& e) {
-        std::printf("skipped: %s\n", e.what());
-        return;
-    }
+    const std::optional<Scene> loaded = orienteer::bench::openProblem(p.name, 22, p.scene);
+    if (!loaded) return;
+    const Scene& scene = *loaded;
     ProjectionOptions o;
     o.depth = p.depth;
     o.dofDepths = p.dofDepths;
@@ -93,11 +79,11 @@ void run(const Problem& p, int seeds) {
     const auto map = buildOmnimodelMap(scene, "collDetBSD", o);
     const double mapSeconds = seconds(t0);
     const std::vector<Dof>& dofs = scene.dofs;
-    const std::vector<double> from = p.from.empty() ? sceneValues(scene, false) : p.from;
-    const std::vector<double> to = p.to.empty() ? sceneValues(scene, true) : p.to;
-    std::vector<double> ms, length, waypoints;
-    std::size_t found = 0, segments = 0, traced = 0;
-    std::string verdict;
+    const std::vector<double> from =
+        p.from.empty() ? orienteer::bench::sceneValues(scene, false) : p.from;
+    const std::vector<double> to = p.to.empty() ? orienteer::bench::sceneValues(scene, true) : p.to;
+    std::vector<double> ms, waypoints;
+    orienteer::bench::PlanTally tally;
     for (int seed = 1; seed <= seeds; ++seed) {
         PlanOptions options;
         options.seed = static_cast<std::uint64_t>(seed);
@@ -107,34 +93,21 @@ void run(const Problem& p, int seeds) {
         try {
             r = planOnCellTree(*map, dofs, from, to, options);
         } catch (const PlanInputError& e) {
-            verdict = e.what();
+            tally.verdict = e.what();
             break;
         }
         ms.push_back(1e3 * seconds(t1));
-        if (r.status != PlanStatus::Found) {
-            verdict = r.status == PlanStatus::NoPath ? "no path" : "undecided";
-            continue;
-        }
-        ++found;
-        length.push_back(r.length);
-        waypoints.push_back(static_cast<double>(r.path.size()));
-        for (std::size_t i = 0; i + 1 < r.path.size(); ++i, ++segments)
-            traced += traceShortWay(*map, dofs, r.path[i], r.path[i + 1]).classification ==
-                      Classification::Safe;
+        if (tally.add(r, *map, dofs)) waypoints.push_back(static_cast<double>(r.path.size()));
     }
     std::printf("%2d %-14s %8.3f %8zu ", p.depth, p.dofDepths.empty() ? "" : "(per DOF)",
                 mapSeconds, map->leafCount());
     if (ms.empty()) {
-        std::printf("%s\n", verdict.c_str());
+        std::printf("%s\n", tally.verdict.c_str());
         return;
     }
-    char ok[32];
-    if (found)
-        std::snprintf(ok, sizeof ok, "%zu/%zu", found, ms.size());
-    else
-        std::snprintf(ok, sizeof ok, "%s", verdict.c_str());
-    std::printf("%-10s %9.3f %8.3f %9.0f %7zu/%zu\n", ok, median(ms), median(length),
-                median(waypoints), traced, segments);
+
+    std::printf("%-10s %9.3f %8.3f %9.0f %7zu/%zu\n", tally.ok(ms.size()).c_str(), median(ms),
+                median(tally.length), median(waypoints), tally.traced, tally.segments);
 }
 
 } // namespace

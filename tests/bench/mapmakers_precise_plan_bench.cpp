@@ -26,6 +26,7 @@
 // all). Medians throughout.
 #include "bench/bench_timing.hpp"
 #include "bench/omplapp_fcl_check.hpp"
+#include "bench/plan_tally.hpp"
 #include "orienteer/mapmakers/io/ompl_problem.hpp"
 #include "orienteer/mapmakers/motion/plan.hpp"
 #include "orienteer/mapmakers/periodic.hpp"
@@ -68,30 +69,15 @@ struct Settings {
     int startDepth = PlanOptions{}.startDepth, maxDepth = PlanOptions{}.maxDepth;
 };
 
-std::vector<double> sceneValues(const Scene& s, bool goal) {
-    std::vector<double> q;
-    for (const Nomad& n : s.nomads) {
-        const auto& v = goal && n.goal ? *n.goal : n.initial;
-        q.insert(q.end(), v.begin(), v.end());
-    }
-    return q;
-}
-
 void run(const Problem& p, const Settings& s) {
-    std::printf("%-26s ", p.name.c_str());
-    std::fflush(stdout);
-    Scene scene;
-    try {
-        scene = p.scene();
-    } catch (const std::exception& e) {
-        std::printf("skipped: %s\n", e.what());
-        return;
-    }
-    const std::vector<double> from = p.from.empty() ? sceneValues(scene, false) : p.from;
-    const std::vector<double> to = p.to.empty() ? sceneValues(scene, true) : p.to;
-    std::vector<double> mapMs, planMs, totalMs, length, cells, searches;
-    std::size_t found = 0, segments = 0, traced = 0;
-    std::string verdict;
+    const std::optional<Scene> loaded = orienteer::bench::openProblem(p.name, 26, p.scene);
+    if (!loaded) return;
+    const Scene& scene = *loaded;
+    const std::vector<double> from =
+        p.from.empty() ? orienteer::bench::sceneValues(scene, false) : p.from;
+    const std::vector<double> to = p.to.empty() ? orienteer::bench::sceneValues(scene, true) : p.to;
+    std::vector<double> mapMs, planMs, totalMs, cells, searches;
+    orienteer::bench::PlanTally tally;
     for (int seed = 1; seed <= s.seeds; ++seed) {
         const double t0 = now();
         const PreciseMap map = PreciseMap::build(scene);
@@ -105,7 +91,7 @@ void run(const Problem& p, const Settings& s) {
         try {
             r = planOnPreciseMap(map, from, to, o);
         } catch (const PlanInputError& e) {
-            verdict = e.what();
+            tally.verdict = e.what();
             break;
         }
         const double t2 = now();
@@ -114,28 +100,16 @@ void run(const Problem& p, const Settings& s) {
         totalMs.push_back(1e3 * (t2 - t0));
         cells.push_back(static_cast<double>(r.cellsInMap));
         searches.push_back(static_cast<double>(r.searches));
-        if (r.status != PlanStatus::Found) {
-            verdict = r.status == PlanStatus::NoPath ? "no path" : "undecided";
-            continue;
-        }
-        ++found;
-        length.push_back(r.length);
-        for (std::size_t i = 0; i + 1 < r.path.size(); ++i, ++segments)
-            traced += traceShortWay(map, map.dofs(), r.path[i], r.path[i + 1]).classification ==
-                      Classification::Safe;
+        tally.add(r, map, map.dofs());
     }
     if (planMs.empty()) {
-        std::printf("%s\n", verdict.c_str());
+        std::printf("%s\n", tally.verdict.c_str());
         return;
     }
-    char ok[32];
-    if (found)
-        std::snprintf(ok, sizeof ok, "%zu/%zu", found, planMs.size());
-    else
-        std::snprintf(ok, sizeof ok, "%s", verdict.c_str());
-    std::printf("%8.2f %-10s %9.2f %9.2f %8.2f %8.0f %8.0f %5zu/%zu\n", median(mapMs), ok,
-                median(planMs), median(totalMs), length.empty() ? 0.0 : median(length),
-                median(cells), median(searches), traced, segments);
+    std::printf("%8.2f %-10s %9.2f %9.2f %8.2f %8.0f %8.0f %5zu/%zu\n", median(mapMs),
+                tally.ok(planMs.size()).c_str(), median(planMs), median(totalMs),
+                tally.length.empty() ? 0.0 : median(tally.length), median(cells), median(searches),
+                tally.traced, tally.segments);
 }
 
 #ifdef ORIENTEER_HAVE_OMPL
@@ -149,7 +123,8 @@ void runOmpl(const fs::path& cfg, int seeds) {
     const orienteer::bench::OmplAppCheck fcl(cfg, dofs, scene.dims);
     const auto keys = orienteer::bench::cfgKeys(cfg);
     const double timeLimit = keys.count("time_limit") ? std::stod(keys.at("time_limit")) : 20;
-    const std::vector<double> from = sceneValues(scene, false), to = sceneValues(scene, true);
+    const std::vector<double> from = orienteer::bench::sceneValues(scene, false),
+                              to = orienteer::bench::sceneValues(scene, true);
     for (const char* name : {"RRTConnect", "KPIECE1"}) {
         std::printf("%-26s %-10s ", cfg.stem().c_str(), name);
         std::fflush(stdout);

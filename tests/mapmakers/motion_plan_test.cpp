@@ -92,6 +92,14 @@ void expectPathSafe(const Scene& scene, const CSpaceMap& map, const std::vector<
     EXPECT_NEAR(r.length, length, 1e-9 * (1 + length));
 }
 
+/// Some segment of the path crosses ±π of DOF k: its rows differ there by more than half a turn,
+/// the short way round.
+bool crossesSeam(const PlanResult& r, std::size_t k) {
+    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
+        if (std::abs(r.path[i + 1][k] - r.path[i][k]) > kPi) return true;
+    return false;
+}
+
 /// [0, 4] × [−π, π] (θ periodic when asked): x < 2 → (θ < 0 ? A safe : B contact);
 /// x ≥ 2 → C prohibited.
 CellTree seamTree() {
@@ -282,11 +290,7 @@ TEST(PlanOnCellTree, ABarTurnsThroughTheSeamWhenZeroIsBlocked) {
     ASSERT_TRUE(wraps(dofs[1]));
     const PlanResult r = planOnCellTree(*map, dofs, {0, 1.5}, {0, -1.5});
     expectPathSafe(scene, *map, dofs, r);
-    // Some segment crosses ±π: its rows differ by more than half a turn, the short way round.
-    bool crosses = false;
-    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
-        crosses = crosses || std::abs(r.path[i + 1][1] - r.path[i][1]) > kPi;
-    EXPECT_TRUE(crosses);
+    EXPECT_TRUE(crossesSeam(r, 1));
     // Round through π: 2π − 3 at least, and the shortcuts come close.
     EXPECT_GT(r.length, 2 * kPi - 3 - 1e-9);
     EXPECT_LT(r.length, 2 * kPi - 3 + 0.5);
@@ -467,10 +471,7 @@ TEST(PlanOnPreciseMap, ABarTurnsThroughTheSeamWhenZeroIsBlocked) {
     ASSERT_TRUE(wraps(map.dofs()[1]));
     const PlanResult r = planOnPreciseMap(map, {0, 1.5}, {0, -1.5});
     expectPathSafe(scene, map, map.dofs(), r);
-    bool crosses = false;
-    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
-        crosses = crosses || std::abs(r.path[i + 1][1] - r.path[i][1]) > kPi;
-    EXPECT_TRUE(crosses);
+    EXPECT_TRUE(crossesSeam(r, 1));
     EXPECT_GT(r.length, 2 * kPi - 3 - 1e-9);
     EXPECT_LT(r.length, 2 * kPi - 3 + 0.5);
     // The same query with the angle an interval: the block walls the two ends apart, a proof.
@@ -556,10 +557,7 @@ TEST(PlanWithOmpl, APeriodicAngleIsSo2AndTheBarTurnsThroughPi) {
     o.timeLimit = 5;
     const PlanResult r = planWithOmpl(map, map.dofs(), {0, 1.5}, {0, -1.5}, "rrtconnect", o);
     expectPathSafe(scene, map, map.dofs(), r);
-    bool crosses = false; // the block stops it turning through 0
-    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
-        crosses = crosses || std::abs(r.path[i + 1][1] - r.path[i][1]) > kPi;
-    EXPECT_TRUE(crosses);
+    EXPECT_TRUE(crossesSeam(r, 1)); // the block stops it turning through 0
 }
 
 TEST(PlanWithOmpl, OnACellTreeMapToo) {
