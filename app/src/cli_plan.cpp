@@ -4,6 +4,7 @@
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"
+#include "orienteer/mapmakers/io/path_csv.hpp"
 #include "orienteer/mapmakers/io/scene_file.hpp"
 #include "orienteer/mapmakers/motion/plan.hpp"
 
@@ -23,20 +24,6 @@ namespace orienteer::cli {
 namespace {
 const char* kUsage = "cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] "
                      "[--time-limit S] [--seed N]";
-
-std::string pathCsv(const Scene& dofScene, const std::vector<std::vector<double>>& path) {
-    std::ostringstream o;
-    for (std::size_t k = 0; k < dofScene.dofs.size(); ++k)
-        o << (k ? "," : "") << dofScene.dofs[k].fullName;
-    o << "\n" << std::setprecision(17);
-    for (const auto& q : path) {
-        for (std::size_t k = 0; k < q.size(); ++k)
-            o << (k ? "," : "") << q[k];
-        o << "\n";
-    }
-    return o.str();
-}
-
 } // namespace
 
 int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
@@ -111,7 +98,7 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
         out << "\n";
         return kExitUndecided;
     }
-    const std::string csv = pathCsv(m.dofScene, r.path);
+    const std::string csv = pathCsv(m.dofScene.dofs, r.path);
     if (auto o = p.get("--output")) {
         try {
             writeFileAtomically(*o, csv);

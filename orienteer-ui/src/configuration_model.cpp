@@ -98,6 +98,10 @@ void ConfigurationModel::reset() {
     moveTo(mm::initialConfiguration(scene_));
 }
 
+void ConfigurationModel::placeAt(const mm::Configuration& q) {
+    moveTo(clamped(q));
+}
+
 MoveOutcome ConfigurationModel::solidMove(const mm::Configuration& to) {
     const mm::Configuration from = q_;
     const double length = mm::shortWayLength(scene_.dofs, from.values, to.values);

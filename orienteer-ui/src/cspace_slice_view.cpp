@@ -1,5 +1,6 @@
 #include "orienteer/ui/cspace_slice_view.hpp"
 
+#include "orienteer/mapmakers/periodic.hpp"
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_surface.hpp"
@@ -45,6 +46,24 @@ bool CSpaceSliceView::canClassify() const {
 QColor CSpaceSliceView::colour(mm::Classification c) {
     if (c == mm::Classification::Safe) return QColor(200, 235, 200);
     return ClassificationIndicator::colour(c);
+}
+
+QColor CSpaceSliceView::pathColour() {
+    return QColor(20, 70, 210);
+}
+
+QColor CSpaceSliceView::wallColour() {
+    return QColor(120, 30, 150);
+}
+
+void CSpaceSliceView::setPath(std::vector<std::vector<double>> path) {
+    path_ = std::move(path);
+    refreshSlice();
+}
+
+void CSpaceSliceView::setWall(std::vector<mm::CellBox> wall) {
+    wall_ = std::move(wall);
+    refreshSlice();
 }
 
 void CSpaceSliceView::setAxes(std::size_t u, std::size_t v) {
@@ -126,6 +145,43 @@ QPoint CSpaceSliceView::pixelOf(double u, double v) const {
                   std::clamp(static_cast<int>(std::floor((1 - fv) * height())), 0, height() - 1));
 }
 
+QPointF CSpaceSliceView::pointOf(double u, double v) const {
+    const mm::Dof& du = model_->scene().dofs[u_];
+    const mm::Dof& dv = model_->scene().dofs[v_];
+    const double fu = du.hi > du.lo ? (u - du.lo) / (du.hi - du.lo) : 0.5;
+    const double fv = dv.hi > dv.lo ? (v - dv.lo) / (dv.hi - dv.lo) : 0.5;
+    return QPointF(fu * width(), (1 - fv) * height());
+}
+
+void CSpaceSliceView::drawOverlays(QPainter& painter) const {
+    const mm::Configuration& q = model_->configuration();
+    const std::vector<mm::Dof>& dofs = model_->scene().dofs;
+    // The wall's cells that meet the slice plane: every DOF but u and v inside the cell.
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(wallColour());
+    for (const mm::CellBox& box : wall_) {
+        if (box.lo.size() != q.size()) continue;
+        bool meets = true;
+        for (std::size_t k = 0; k < q.size() && meets; ++k)
+            if (k != u_ && k != v_) meets = box.lo[k] <= q[k] && q[k] <= box.hi[k];
+        if (meets)
+            painter.drawRect(QRectF(pointOf(box.lo[u_], box.hi[v_]),
+                                    pointOf(box.hi[u_], box.lo[v_])));
+    }
+    painter.setBrush(Qt::NoBrush);
+    if (path_.size() < 2) return;
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    painter.setPen(QPen(pathColour(), 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    for (std::size_t i = 0; i + 1 < path_.size(); ++i)
+        for (const mm::SegmentPiece& piece : mm::splitAtSeams(dofs, path_[i], path_[i + 1]))
+            painter.drawLine(pointOf(piece.from[u_], piece.from[v_]),
+                             pointOf(piece.to[u_], piece.to[v_]));
+    painter.setBrush(pathColour());
+    for (const auto& w : path_)
+        painter.drawEllipse(pointOf(w[u_], w[v_]), 3, 3);
+    painter.setBrush(Qt::NoBrush);
+}
+
 void CSpaceSliceView::valuesAt(QPoint pixel, double& u, double& v) const {
     const mm::Dof& du = model_->scene().dofs[u_];
     const mm::Dof& dv = model_->scene().dofs[v_];
@@ -165,6 +221,7 @@ void CSpaceSliceView::draw() {
     }
     QImage image = grid.scaled(size(), Qt::IgnoreAspectRatio, Qt::FastTransformation);
     QPainter painter(&image);
+    drawOverlays(painter);
     const mm::Configuration& q = model_->configuration();
     const QPoint c = pixelOf(q[u_], q[v_]);
     painter.setPen(QPen(QColor(20, 20, 20), 1));

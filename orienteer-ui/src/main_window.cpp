@@ -8,6 +8,7 @@
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 #include "orienteer/ui/dof_panel.hpp"
+#include "orienteer/ui/plan_panel.hpp"
 #include "orienteer/ui/scene_source.hpp"
 #include "orienteer/ui/space_mouse.hpp"
 #include "orienteer/ui/workspace_view.hpp"
@@ -164,7 +165,9 @@ void MainWindow::setScene(const mm::Scene& scene) {
         throw;
     }
     job_->cancel();
-    // The old slice view watches the old model: it goes first.
+    // The old plan panel and slice view watch the old model (and view): they go first.
+    if (auto* old = findChild<QDockWidget*>("planDock")) delete old->widget();
+    plan_ = nullptr;
     if (auto* old = findChild<QDockWidget*>("sliceDock")) delete old->widget();
     slice_ = nullptr;
     delete model_;
@@ -251,6 +254,16 @@ void MainWindow::setScene(const mm::Scene& scene) {
     }
     delete sliceDock->widget();
     sliceDock->setWidget(slicePane);
+    auto* planDock = findChild<QDockWidget*>("planDock");
+    if (!planDock) {
+        planDock = new QDockWidget("Plan", this);
+        planDock->setObjectName("planDock");
+        addDockWidget(Qt::RightDockWidgetArea, planDock);
+        viewMenu_->addAction(planDock->toggleViewAction());
+    }
+    plan_ = new PlanPanel(model_, view_, slice_, planDock);
+    connect(plan_, &PlanPanel::errorOccurred, this, &MainWindow::reportError);
+    planDock->setWidget(plan_);
     const bool restored =
         newDocks && useSettings_ && restoreState(QSettings().value("windowState").toByteArray());
     if (scene.dimension() < 2)

@@ -5,7 +5,8 @@
 
 #include "orienteer/kernel/cancelled.hpp"
 
-#include <QMetaObject>
+#include "orienteer/ui/queued_call.hpp"
+
 #include <QPointer>
 
 #include <exception>
@@ -45,14 +46,7 @@ bool MapBuildJob::start(const mm::Scene& scene, const MapBuildRequest& request) 
     running_ = true;
     QPointer<MapBuildJob> self(this);
     // Everything the worker reports goes through queued calls into this object's thread.
-    auto post = [self](auto&& f) {
-        QMetaObject::invokeMethod(
-            self.data(),
-            [self, f = std::forward<decltype(f)>(f)]() mutable {
-                if (self) f(*self);
-            },
-            Qt::QueuedConnection);
-    };
+    auto post = [self](auto&& f) { queuedCall(self, std::forward<decltype(f)>(f)); };
     worker_ = std::thread([this, scene, request, post] {
         try {
             std::shared_ptr<const mm::CSpaceMap> map;

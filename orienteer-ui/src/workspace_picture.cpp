@@ -107,6 +107,15 @@ vtkSmartPointer<vtkActor> bodyActor(const BodyGeometry& geometry, int dims, cons
     return actor;
 }
 
+vtkSmartPointer<vtkMatrix4x4> vtkMatrixOf(const Eigen::Isometry3d& pose) {
+    auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
+    const Eigen::Matrix4d m = pose.matrix();
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            matrix->SetElement(r, c, m(r, c));
+    return matrix;
+}
+
 } // namespace
 
 WorkspacePicture::WorkspacePicture(const mapmakers::Scene& scene, vtkRenderer* renderer)
@@ -117,7 +126,7 @@ WorkspacePicture::WorkspacePicture(const mapmakers::Scene& scene, const SceneGeo
     : scene_(scene), renderer_(renderer) {
     const int dims = scene_.dims;
     // 2-D layers are seen from +z: workspace below obstacles below moving bodies.
-    const double layer = dims == 2 ? 1e-3 * scene_.size() : 0;
+    const double layer = layer_ = dims == 2 ? 1e-3 * scene_.size() : 0;
     renderer_->SetBackground(kBackground.data());
 
     vtkNew<vtkOutlineSource> outline;
@@ -176,13 +185,27 @@ QColor WorkspacePicture::bodyColour(std::size_t index) {
 
 void WorkspacePicture::pose(const mapmakers::Configuration& q) {
     const std::vector<Eigen::Isometry3d> poses = mapmakers::movingPoses(scene_, q);
-    for (std::size_t i = 0; i < moving_.size() && i < poses.size(); ++i) {
-        vtkNew<vtkMatrix4x4> matrix;
-        const Eigen::Matrix4d m = poses[i].matrix();
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c)
-                matrix->SetElement(r, c, m(r, c));
-        moving_[i]->SetUserMatrix(matrix);
+    for (std::size_t i = 0; i < moving_.size() && i < poses.size(); ++i)
+        moving_[i]->SetUserMatrix(vtkMatrixOf(poses[i]));
+}
+
+void WorkspacePicture::setGhosts(const std::vector<mapmakers::Configuration>& poses) {
+    for (const auto& ghost : ghosts_)
+        renderer_->RemoveActor(ghost);
+    ghosts_.clear();
+    ghostPoses_ = poses.size();
+    for (const mapmakers::Configuration& q : poses) {
+        const std::vector<Eigen::Isometry3d> bodies = mapmakers::movingPoses(scene_, q);
+        for (std::size_t i = 0; i < moving_.size() && i < bodies.size(); ++i) {
+            auto ghost = vtkSmartPointer<vtkActor>::New();
+            ghost->SetMapper(moving_[i]->GetMapper()); // the body's own geometry
+            ghost->GetProperty()->DeepCopy(moving_[i]->GetProperty());
+            ghost->GetProperty()->SetOpacity(kGhostOpacity);
+            ghost->SetUserMatrix(vtkMatrixOf(bodies[i]));
+            ghost->SetPosition(0, 0, -0.5 * layer_); // between obstacles and bodies in 2-D
+            renderer_->AddActor(ghost);
+            ghosts_.push_back(ghost);
+        }
     }
 }
 

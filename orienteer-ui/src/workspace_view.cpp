@@ -47,6 +47,15 @@ void WorkspaceView::showConfiguration(const mm::Configuration& q, const mm::Chec
     renderNow();
 }
 
+void WorkspaceView::setGhosts(const std::vector<mm::Configuration>& poses) {
+    picture_->setGhosts(poses);
+    renderNow();
+}
+
+std::size_t WorkspaceView::ghostCount() const {
+    return picture_->ghostCount();
+}
+
 void WorkspaceView::resetView() {
     userCamera_ = false;
     picture_->frame(atLeastOne(size()));

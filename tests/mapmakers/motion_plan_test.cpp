@@ -381,3 +381,39 @@ TEST(PlanOnCellTree, SixDofCuboidRoundABlock) {
     const PlanResult r = planOnCellTree(*map, dofs, from, to);
     expectPathSafe(scene, *map, dofs, r, 0.02);
 }
+
+TEST(PlanOnCellTree, TheWallOfANoPathProofIsProhibitedAndSurroundsTheStart) {
+    const Scene scene = loadScene(dataPath("room_narrow_doors.json"));
+    const PlanResult r = planOnCellTree(*mapOf(scene, 7), scene.dofs, {0, 0}, {6, 0});
+    ASSERT_EQ(r.status, PlanStatus::NoPath) << r.why;
+    ASSERT_FALSE(r.wall.empty());
+    // FCL finds every wall cell prohibited at its centre and near each corner.
+    const InterferenceChecker truth(scene);
+    for (const CellBox& box : r.wall) {
+        ASSERT_EQ(box.lo.size(), 2u);
+        for (int corner = 0; corner < 5; ++corner) {
+            Configuration q{{0, 0}};
+            for (int k = 0; k < 2; ++k) {
+                const double f = corner == 4 ? 0.5 : ((corner >> k) & 1 ? 0.99 : 0.01);
+                q[k] = box.lo[k] + f * (box.hi[k] - box.lo[k]);
+            }
+            EXPECT_EQ(truth.classify(q), Classification::Prohibited)
+                << formatConfiguration(scene, q);
+        }
+    }
+    // It surrounds the start: every ray out of the room (to radius 7, the doors included)
+    // enters some wall cell.
+    for (int ray = 0; ray < 72; ++ray) {
+        const double a = ray * kPi / 36;
+        bool walled = false;
+        for (int s = 0; s <= 700 && !walled; ++s) {
+            const double x = 0.01 * s * std::cos(a), y = 0.01 * s * std::sin(a);
+            for (const CellBox& box : r.wall)
+                walled = walled || (box.lo[0] <= x && x <= box.hi[0] && box.lo[1] <= y &&
+                                    y <= box.hi[1]);
+        }
+        EXPECT_TRUE(walled) << "ray at " << ray * 5 << "°";
+    }
+    // A path found carries no wall.
+    EXPECT_TRUE(planOnCellTree(*mapOf(scene, 7), scene.dofs, {-2, -2}, {2, 2.1}).wall.empty());
+}

@@ -363,7 +363,7 @@ class Planner {
             }
         }
         const std::vector<Leaf> goalLeaves = open(to);
-        std::vector<char> done(n, 0);
+        std::vector<char> done(n, 0), wall(n, 0);
         std::vector<CellGraph::Adjacency> next;
         std::size_t reached = 0;
         double volume = 0;
@@ -385,6 +385,7 @@ class Planner {
             graph_.neighbours(a, next);
             for (const CellGraph::Adjacency& e : next) {
                 const CellTree::Kind k = graph_.kind(e.leaf);
+                if (k == CellTree::Kind::Prohibited) wall[e.leaf] = 1;
                 if (done[e.leaf] || k == CellTree::Kind::Prohibited) continue;
                 const std::uint32_t step = k == CellTree::Kind::Contact ? 1 : 0;
                 if (cost[a] + step < cost[e.leaf]) {
@@ -402,6 +403,11 @@ class Planner {
               << " cells, " << 100 * volume
               << " % of the C-space) is walled in by prohibited cells and does not hold the goal";
             result_.why = o.str();
+            for (Leaf l = 0; l < n; ++l)
+                if (wall[l]) {
+                    const auto lo = graph_.lo(l), hi = graph_.hi(l);
+                    result_.wall.push_back({{lo.begin(), lo.end()}, {hi.begin(), hi.end()}});
+                }
             return result_;
         }
         result_.status = PlanStatus::Undecided;

@@ -84,6 +84,10 @@ class ConfigurationModel : public QObject {
     /// configuration"), act solid or not: a reset is a fresh start, not a move of the bodies, and
     /// the way home from behind a wall.
     void reset();
+    /// Puts the bodies at q (clamped and wrapped as requestMove does), act solid or not: a point
+    /// of a planned path, whose every segment the planner has already traced safe, is shown
+    /// where it is rather than reached by a straight step from wherever the bodies were.
+    void placeAt(const mapmakers::Configuration& q);
 
     /// Classifies q with the current source (map, else checker). Throws std::runtime_error when
     /// there is neither.

@@ -14,16 +14,25 @@
 // Optionally (context menu, or setSurfaceDof) the view shows the map over three DOFs — u, v and
 // a third w — as the contoured C-obstacle surface of thesis Figure 6.7 (CSpaceSurface), with a
 // marker at the current configuration; dragging then orbits the camera, the wheel zooms.
+//
+// Over the 2-D slice the Plan panel draws a planned path — each short-way segment projected onto
+// (u, v), cut where it crosses a periodic seam (periodic.hpp splitAtSeams) so a path round
+// through ±π leaves at one edge and comes back at the other — and, after a proof that no path
+// exists, the wall of the proof: its prohibited cells that meet the slice plane.
 #include "orienteer/mapmakers/classification.hpp"
+#include "orienteer/mapmakers/motion/plan.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/ui/image_view.hpp"
 
 #include <QPoint>
+#include <QPointF>
 
 #include <cstddef>
 #include <memory>
 #include <optional>
 #include <vector>
+
+class QPainter;
 
 namespace orienteer::ui {
 
@@ -56,6 +65,15 @@ class CSpaceSliceView : public ImageView {
 
     static QColor colour(mapmakers::Classification c);
 
+    /// The path overlay (waypoints in C-space order; fewer than two: none).
+    void setPath(std::vector<std::vector<double>> path);
+    const std::vector<std::vector<double>>& path() const { return path_; }
+    /// The wall overlay: boxes of C-space, drawn where they meet the slice plane (empty: none).
+    void setWall(std::vector<mapmakers::CellBox> wall);
+    const std::vector<mapmakers::CellBox>& wall() const { return wall_; }
+    static QColor pathColour();
+    static QColor wallColour();
+
     /// Shows the 3-D surface over u, v and w (w distinct from both, < dimension;
     /// std::invalid_argument otherwise), or the 2-D slice again for nullopt. setAxes keeps the
     /// mode (a w equal to the new u or v leaves it).
@@ -80,6 +98,9 @@ class CSpaceSliceView : public ImageView {
     void refreshSlice();
     void resample();
     void draw();
+    void drawOverlays(QPainter& painter) const;
+    /// Pixel position (not rounded) of (u, v) in the current image.
+    QPointF pointOf(double u, double v) const;
     void refreshSurface();
     bool canClassify() const;
 
@@ -98,6 +119,8 @@ class CSpaceSliceView : public ImageView {
     const void* surfaceMap_ = nullptr;
     bool surfaceSampled_ = false;
     QPoint lastMouse_;
+    std::vector<std::vector<double>> path_;
+    std::vector<mapmakers::CellBox> wall_;
 };
 
 } // namespace orienteer::ui

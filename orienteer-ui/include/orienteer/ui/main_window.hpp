@@ -34,6 +34,7 @@ class ClassificationIndicator;
 class CSpaceSliceView;
 class ConfigurationModel;
 class DofPanel;
+class PlanPanel;
 class SpaceMouse;
 class WorkspaceView;
 
@@ -102,6 +103,8 @@ class MainWindow : public QMainWindow {
     WorkspaceView* workspaceView() const { return view_; }
     DofPanel* dofPanel() const { return panel_; }
     CSpaceSliceView* sliceView() const { return slice_; }
+    /// The Plan dock's panel (null until a scene is open).
+    PlanPanel* planPanel() const { return plan_; }
     ClassificationIndicator* indicator() const { return indicator_; }
     QAction* actSolidAction() const { return actSolid_; }
     MapBuildJob* buildJob() const { return job_; }
@@ -135,6 +138,7 @@ class MainWindow : public QMainWindow {
     WorkspaceView* view_ = nullptr;
     DofPanel* panel_ = nullptr;
     CSpaceSliceView* slice_ = nullptr;
+    PlanPanel* plan_ = nullptr;
     ClassificationIndicator* indicator_ = nullptr;
     QLabel* source_ = nullptr;
     QLabel* status_ = nullptr;

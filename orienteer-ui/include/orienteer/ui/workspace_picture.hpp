@@ -35,6 +35,14 @@ class WorkspacePicture {
     /// Moves every moving body to its pose at q (q must have Scene::dimension() values).
     void pose(const mapmakers::Configuration& q);
 
+    /// Ghosts: translucent copies of every moving body, one set posed at each of `poses` (a
+    /// planned path's points; empty removes them). In 2-D they lie beneath the bodies, above the
+    /// obstacles.
+    void setGhosts(const std::vector<mapmakers::Configuration>& poses);
+    std::size_t ghostCount() const { return ghostPoses_; }
+    /// How opaque a ghost is (0 clear, 1 solid).
+    static constexpr double kGhostOpacity = 0.35;
+
     /// Points the camera so the whole workspace box fits an image of `size`.
     void frame(QSize size);
 
@@ -50,6 +58,9 @@ class WorkspacePicture {
     mapmakers::Scene scene_;
     vtkRenderer* renderer_;
     std::vector<vtkSmartPointer<vtkActor>> moving_; ///< parallel to Scene::movingBodies()
+    std::vector<vtkSmartPointer<vtkActor>> ghosts_;
+    std::size_t ghostPoses_ = 0;
+    double layer_ = 0; ///< 2-D: the z spacing of the drawing layers
 };
 
 } // namespace orienteer::ui

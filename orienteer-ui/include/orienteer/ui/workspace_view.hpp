@@ -11,6 +11,7 @@
 #include <QPoint>
 
 #include <memory>
+#include <vector>
 
 namespace orienteer::ui {
 
@@ -32,6 +33,10 @@ class WorkspaceView : public ImageView {
     /// Poses the bodies at q, outlines the colliding ones of `report` (may be null) and
     /// renders.
     void showConfiguration(const mapmakers::Configuration& q, const mapmakers::CheckReport* report);
+    /// Translucent ghosts of the bodies at `poses` (WorkspacePicture::setGhosts; empty: none),
+    /// shown from the next render on.
+    void setGhosts(const std::vector<mapmakers::Configuration>& poses);
+    std::size_t ghostCount() const;
     /// The camera that frames the whole workspace box.
     void resetView();
     /// Renders at the widget's current size now (also done on resize).

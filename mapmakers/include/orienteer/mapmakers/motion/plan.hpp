@@ -35,6 +35,11 @@ struct PlanOptions {
 
 enum class PlanStatus { Found, NoPath, Undecided };
 
+/// A closed box of C-space, one [lo, hi] a DOF (a leaf of the map's division).
+struct CellBox {
+    std::vector<double> lo, hi;
+};
+
 struct PlanResult {
     PlanStatus status = PlanStatus::Undecided;
     /// Found: the waypoints, first the start and last the goal as given; consecutive ones are
@@ -48,6 +53,10 @@ struct PlanResult {
     /// and the deepest of them (C-space depth in its most divided DOF).
     std::size_t contactCellsOnRoute = 0;
     int contactDepth = 0;
+    /// NoPath: the wall of the proof, the prohibited leaves face-adjacent (seam included) to the
+    /// start's component of non-prohibited leaves. Every configuration in them is prohibited on
+    /// a conservative map, and every way out of the component enters one. In tree order.
+    std::vector<CellBox> wall;
 };
 
 /// The start or goal is not a configuration the planner can start from or reach.
