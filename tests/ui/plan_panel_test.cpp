@@ -85,6 +85,12 @@ QPoint slicePixel(const CSpaceSliceView& view, const mm::Scene& scene, double u,
                                               size.height())));
 }
 
+/// With ORIENTEER_SCREENSHOT_DIR set, the window as a PNG there, to look at.
+void saveToLookAt(MainWindow& window, const char* name) {
+    if (const char* dir = std::getenv("ORIENTEER_SCREENSHOT_DIR"))
+        window.grab().save(QString(dir) + "/" + name);
+}
+
 bool colourNear(const QImage& image, QPoint p, const QColor& c, int radius = 1) {
     for (int dy = -radius; dy <= radius; ++dy)
         for (int dx = -radius; dx <= radius; ++dx) {
@@ -153,9 +159,7 @@ TEST(PlanPanel, APathOutOfTheRoomShowsInTheSliceAndAsGhosts) {
     EXPECT_NEAR(seen.greenF(), a * body.greenF() + (1 - a) * floor.greenF(), 0.04);
     EXPECT_NEAR(seen.blueF(), a * body.blueF() + (1 - a) * floor.blueF(), 0.04);
 
-    // ORIENTEER_SCREENSHOT_DIR set: the window with its path, to look at.
-    if (const char* dir = std::getenv("ORIENTEER_SCREENSHOT_DIR"))
-        w.window.grab().save(QString(dir) + "/plan_panel.png");
+    saveToLookAt(w.window, "plan_path.png");
 
     // The slider and Play move the bodies along the path; FCL finds each place free.
     const mm::InterferenceChecker truth(w.scene());
@@ -238,13 +242,31 @@ TEST(PlanPanel, NoPathShowsWhyAndTheWallOfTheProof) {
             EXPECT_EQ(truth.classify(q), mm::Classification::Prohibited)
                 << mm::formatConfiguration(w.scene(), q);
         }
-    // Over the slice: the wall's cells line the inner faces of the walls' C-obstacles (each wall
-    // grown by the disc's radius 0.5: faces at ±2.5; the map's cells are 1/8 wide there), in the
-    // wall colour; the room's middle, the goal outside and a far corner are not.
+    // Over the slice the wall lines the start's component: walking out of the room across each
+    // wall (grown by the disc's radius 0.5, its inner face at ±2.5), the first pixel that is
+    // neither safe nor contact is the wall's colour, not the prohibited colour beneath. The
+    // room's middle, the goal outside and a far corner are not the wall's colour.
+    saveToLookAt(w.window, "plan_no_path.png");
     const QImage slice = w.slice().image();
     const QColor wall = CSpaceSliceView::wallColour();
-    for (auto [x, y] : {std::pair{2.56, 2.0}, {-2.56, -1.0}, {1.0, 2.56}, {1.0, -2.56}})
-        EXPECT_EQ(slice.pixelColor(slicePixel(w.slice(), w.scene(), x, y)), wall) << x << "," << y;
+    const QColor safe = CSpaceSliceView::colour(mm::Classification::Safe);
+    const QColor contact = CSpaceSliceView::colour(mm::Classification::Contact);
+    struct Walk {
+        double x0, y0, x1, y1;
+    };
+    for (const Walk& walk :
+         {Walk{1, 2, 4, 2}, Walk{-1, -1, -4, -1}, Walk{1, 1, 1, 4}, Walk{1, -1, 1, -4}}) {
+        const QPoint a = slicePixel(w.slice(), w.scene(), walk.x0, walk.y0);
+        const QPoint b = slicePixel(w.slice(), w.scene(), walk.x1, walk.y1);
+        const int steps = std::max(std::abs(b.x() - a.x()), std::abs(b.y() - a.y()));
+        QColor first;
+        for (int i = 0; i <= steps && !first.isValid(); ++i) {
+            const QPoint p = a + (b - a) * i / steps;
+            const QColor c = slice.pixelColor(p);
+            if (c != safe && c != contact) first = c;
+        }
+        EXPECT_EQ(first, wall) << "walking from " << walk.x0 << "," << walk.y0;
+    }
     for (auto [x, y] : {std::pair{1.0, 1.0}, {6.0, 1.0}, {-7.0, 7.0}, {1.0, -1.5}})
         EXPECT_NE(slice.pixelColor(slicePixel(w.slice(), w.scene(), x, y)), wall) << x << "," << y;
     // A new plan clears it.
