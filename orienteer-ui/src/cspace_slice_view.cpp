@@ -165,8 +165,8 @@ void CSpaceSliceView::drawOverlays(QPainter& painter) const {
         for (std::size_t k = 0; k < q.size() && meets; ++k)
             if (k != u_ && k != v_) meets = box.lo[k] <= q[k] && q[k] <= box.hi[k];
         if (meets)
-            painter.drawRect(QRectF(pointOf(box.lo[u_], box.hi[v_]),
-                                    pointOf(box.hi[u_], box.lo[v_])));
+            painter.drawRect(
+                QRectF(pointOf(box.lo[u_], box.hi[v_]), pointOf(box.hi[u_], box.lo[v_])));
     }
     painter.setBrush(Qt::NoBrush);
     if (path_.size() < 2) return;

@@ -85,11 +85,6 @@ PlanPanel::PlanPanel(ConfigurationModel* model, WorkspaceView* view, CSpaceSlice
     run->addWidget(cancelButton_);
     layout->addLayout(run);
     layout->addWidget(busy_);
-    outcome_ = new QLabel(this);
-    outcome_->setObjectName("planOutcome");
-    outcome_->setWordWrap(true);
-    outcome_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    layout->addWidget(outcome_);
 
     auto* along = new QHBoxLayout;
     playButton_ = new QPushButton("Play", this);
@@ -102,12 +97,18 @@ PlanPanel::PlanPanel(ConfigurationModel* model, WorkspaceView* view, CSpaceSlice
     along->addWidget(slider_, 1);
     along->addWidget(exportButton_);
     layout->addLayout(along);
-    layout->addStretch(1);
+    // The outcome takes the rest of the panel: a long "no path: …" wraps over as many lines as
+    // it needs (a dock does not grow a word-wrapped label by itself).
+    outcome_ = new QLabel(this);
+    outcome_->setObjectName("planOutcome");
+    outcome_->setWordWrap(true);
+    outcome_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    outcome_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(outcome_, 1);
     player_ = new QTimer(this);
     player_->setInterval(kPlayTickMs);
 
-    connect(startHere, &QPushButton::clicked, this,
-            [this] { setStart(model_->configuration()); });
+    connect(startHere, &QPushButton::clicked, this, [this] { setStart(model_->configuration()); });
     connect(goalHere, &QPushButton::clicked, this, [this] { setGoal(model_->configuration()); });
     connect(sceneGoal_, &QPushButton::clicked, this, &PlanPanel::useSceneGoal);
     connect(planButton_, &QPushButton::clicked, this, &PlanPanel::plan);
@@ -270,8 +271,7 @@ void PlanPanel::setPlaying(bool on) {
         playFrom_ = slider_->value();
         playClock_.start();
         player_->start();
-    }
-    else
+    } else
         player_->stop();
     const QSignalBlocker block(playButton_);
     playButton_->setChecked(on);
@@ -285,8 +285,7 @@ bool PlanPanel::playing() const {
 void PlanPanel::exportPath(const QString& path) const {
     if (!result_ || result_->status != mm::PlanStatus::Found)
         throw std::logic_error("there is no path to export");
-    mm::writeFileAtomically(path.toStdString(),
-                            mm::pathCsv(model_->scene().dofs, result_->path));
+    mm::writeFileAtomically(path.toStdString(), mm::pathCsv(model_->scene().dofs, result_->path));
 }
 
 bool PlanPanel::tryExportPath(const QString& path) {

@@ -409,8 +409,8 @@ TEST(PlanOnCellTree, TheWallOfANoPathProofIsProhibitedAndSurroundsTheStart) {
         for (int s = 0; s <= 700 && !walled; ++s) {
             const double x = 0.01 * s * std::cos(a), y = 0.01 * s * std::sin(a);
             for (const CellBox& box : r.wall)
-                walled = walled || (box.lo[0] <= x && x <= box.hi[0] && box.lo[1] <= y &&
-                                    y <= box.hi[1]);
+                walled = walled ||
+                         (box.lo[0] <= x && x <= box.hi[0] && box.lo[1] <= y && y <= box.hi[1]);
         }
         EXPECT_TRUE(walled) << "ray at " << ray * 5 << "°";
     }

@@ -21,8 +21,8 @@
 
 #include <QApplication>
 #include <QDir>
-#include <QLabel>
 #include <QFileInfo>
+#include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -80,9 +80,9 @@ QPoint slicePixel(const CSpaceSliceView& view, const mm::Scene& scene, double u,
     const mm::Dof& du = scene.dofs[view.uDof()];
     const mm::Dof& dv = scene.dofs[view.vDof()];
     const QSize size = view.image().size();
-    return QPoint(static_cast<int>(std::floor((u - du.lo) / (du.hi - du.lo) * size.width())),
-                  static_cast<int>(std::floor((1 - (v - dv.lo) / (dv.hi - dv.lo)) *
-                                              size.height())));
+    return QPoint(
+        static_cast<int>(std::floor((u - du.lo) / (du.hi - du.lo) * size.width())),
+        static_cast<int>(std::floor((1 - (v - dv.lo) / (dv.hi - dv.lo)) * size.height())));
 }
 
 /// With ORIENTEER_SCREENSHOT_DIR set, the window as a PNG there, to look at.
@@ -152,7 +152,8 @@ TEST(PlanPanel, APathOutOfTheRoomShowsInTheSliceAndAsGhosts) {
     const double k = workspace.height() / (2 * scale);
     const QPoint goal(static_cast<int>(workspace.width() / 2 + k * 0),
                       static_cast<int>(workspace.height() / 2 - k * 6));
-    const QColor body = WorkspacePicture::bodyColour(0), floor = WorkspacePicture::workspaceColour();
+    const QColor body = WorkspacePicture::bodyColour(0),
+                 floor = WorkspacePicture::workspaceColour();
     const double a = WorkspacePicture::kGhostOpacity;
     const QColor seen = workspace.pixelColor(goal);
     EXPECT_NEAR(seen.redF(), a * body.redF() + (1 - a) * floor.redF(), 0.04);
@@ -225,6 +226,9 @@ TEST(PlanPanel, NoPathShowsWhyAndTheWallOfTheProof) {
     const QString outcome = w.panel().outcomeLabel()->text();
     EXPECT_TRUE(outcome.startsWith("no path: ")) << outcome.toStdString();
     EXPECT_TRUE(outcome.contains("walled in by prohibited cells")) << outcome.toStdString();
+    QLabel* label = w.panel().outcomeLabel(); // the whole sentence shows, wrapped
+    EXPECT_GE(label->height(), label->heightForWidth(label->width()));
+    EXPECT_GT(label->heightForWidth(label->width()), 2 * label->fontMetrics().height());
     EXPECT_FALSE(w.panel().exportButton()->isEnabled());
     EXPECT_FALSE(w.panel().playButton()->isEnabled());
     // The wall's cells are prohibited through and through: FCL at their centres and corners.
@@ -331,17 +335,16 @@ TEST(PlanPanel, AStartInsideAnObstacleOrAMapWithoutAPlannerIsExplained) {
     PlanWindow w("room_wide_doors.json");
     w.panel().setStart(mm::Configuration{{3.5, 2}}); // inside the east wall
     const QString outcome = w.plan();
-    EXPECT_EQ(outcome, "start is prohibited by the map")
-        << outcome.toStdString();
+    EXPECT_EQ(outcome, "start is prohibited by the map") << outcome.toStdString();
     EXPECT_TRUE(w.panel().outcomeLabel()->text().startsWith("cannot plan: "));
     EXPECT_FALSE(w.panel().result());
 
     // A precise map: its planner is not here yet, and the panel says so.
     MainWindow window(false);
     window.setScene(mm::parseScene(orienteer::test::kThinWall, "thin_wall"));
-    window.setMap(std::make_shared<const mm::PreciseMap>(
-                      mm::PreciseMap::build(window.model()->scene())),
-                  "test");
+    window.setMap(
+        std::make_shared<const mm::PreciseMap>(mm::PreciseMap::build(window.model()->scene())),
+        "test");
     PlanPanel& panel = *window.planPanel();
     panel.setGoal(mm::Configuration{{4, 0}});
     QSignalSpy ended(&panel, &PlanPanel::planEnded);
