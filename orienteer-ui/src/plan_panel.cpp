@@ -53,15 +53,17 @@ PlanPanel::PlanPanel(ConfigurationModel* model, WorkspaceView* view, CSpaceSlice
     sceneGoal_ = new QPushButton("Scene goal", this);
     sceneGoal_->setObjectName("sceneGoal");
     sceneGoal_->setToolTip("Plan to the scene's goal configuration");
+    // Each end's buttons on its own row and its values beneath, wrapping: the panel stays
+    // narrow however many DOFs the scene has.
     ends->addWidget(new QLabel("Start", this), 0, 0);
-    ends->addWidget(startLabel_, 0, 1);
     ends->addWidget(startHere, 0, 2);
-    ends->addWidget(new QLabel("Goal", this), 1, 0);
-    ends->addWidget(goalLabel_, 1, 1);
+    ends->addWidget(startLabel_, 1, 0, 1, 3);
+    ends->addWidget(new QLabel("Goal", this), 2, 0);
     auto* goalButtons = new QHBoxLayout;
     goalButtons->addWidget(goalHere);
     goalButtons->addWidget(sceneGoal_);
-    ends->addLayout(goalButtons, 1, 2);
+    ends->addLayout(goalButtons, 2, 2);
+    ends->addWidget(goalLabel_, 3, 0, 1, 3);
     ends->setColumnStretch(1, 1);
     layout->addLayout(ends);
 
@@ -79,8 +81,10 @@ PlanPanel::PlanPanel(ConfigurationModel* model, WorkspaceView* view, CSpaceSlice
     busy_ = new QProgressBar(this);
     busy_->setRange(0, 0); // the planner reports no fraction: a busy bar
     busy_->setVisible(false);
-    run->addWidget(new QLabel("Time limit", this));
-    run->addWidget(timeLimit_);
+    auto* limit = new QHBoxLayout;
+    limit->addWidget(new QLabel("Time limit", this));
+    limit->addWidget(timeLimit_, 1);
+    layout->addLayout(limit);
     run->addWidget(planButton_);
     run->addWidget(cancelButton_);
     layout->addLayout(run);
@@ -154,7 +158,8 @@ PlanPanel::~PlanPanel() {
 }
 
 QString PlanPanel::describe(const mm::Configuration& q) const {
-    return QString::fromStdString(mm::formatConfiguration(model_->scene(), q));
+    // A space after each comma so the line can wrap between values.
+    return QString::fromStdString(mm::formatConfiguration(model_->scene(), q)).replace(",", ", ");
 }
 
 void PlanPanel::setStart(const mm::Configuration& q) {
