@@ -1,0 +1,294 @@
+#include "bench/plot/bench_plot.hpp"
+
+#include <GL/osmesa.h>
+#include <dlfcn.h>
+
+#include <vtkAxis.h>
+#include <vtkCallbackCommand.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkCommand.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkPNGWriter.h>
+#include <vtkPen.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+namespace orienteer::bench::plot {
+
+namespace {
+
+template <class T> using Ptr = vtkSmartPointer<T>;
+
+std::string libraryDefining(const char* symbol) {
+    void* address = dlsym(RTLD_DEFAULT, symbol);
+    Dl_info info{};
+    if (address == nullptr || dladdr(address, &info) == 0 || info.dli_fname == nullptr) return {};
+    return info.dli_fname;
+}
+
+// docs/architecture.md "Rendering": GL must resolve into libOSMesa and GLEW's lookups into the
+// project's remedy library, or every picture is silently black.
+void checkLinkOrder() {
+    const std::string gl = libraryDefining("glClear");
+    const std::string lookup = libraryDefining("glXGetProcAddressARB");
+    if (gl.find("libOSMesa") == std::string::npos ||
+        lookup.find("orienteer_glremedy") == std::string::npos)
+        throw PlotError("bench plots need libOSMesa and liborienteer_glremedy first on the "
+                        "executable's link line (glClear resolves into '" +
+                        gl + "', glXGetProcAddressARB into '" + lookup + "')");
+}
+
+/// An OSMesa context (GL 3.2 core, RGBA, depth 24) on a buffer of its own, current for the
+/// object's lifetime, with a vtkGenericOpenGLRenderWindow told so.
+class Canvas {
+  public:
+    Canvas(int width, int height)
+        : width_(width), height_(height),
+          pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0) {
+        checkLinkOrder();
+        const int attributes[] = {OSMESA_FORMAT,
+                                  OSMESA_RGBA,
+                                  OSMESA_DEPTH_BITS,
+                                  24,
+                                  OSMESA_STENCIL_BITS,
+                                  8,
+                                  OSMESA_PROFILE,
+                                  OSMESA_CORE_PROFILE,
+                                  OSMESA_CONTEXT_MAJOR_VERSION,
+                                  3,
+                                  OSMESA_CONTEXT_MINOR_VERSION,
+                                  2,
+                                  0};
+        context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+        if (context_ == nullptr)
+            throw PlotError("OSMesa refused an OpenGL 3.2 core-profile context (Debian package "
+                            "libosmesa6)");
+        makeCurrent();
+        window_ = Ptr<vtkGenericOpenGLRenderWindow>::New();
+        observer_ = Ptr<vtkCallbackCommand>::New();
+        observer_->SetClientData(this);
+        observer_->SetCallback(&Canvas::onWindowEvent);
+        for (unsigned long event :
+             {vtkCommand::WindowMakeCurrentEvent, vtkCommand::WindowIsCurrentEvent,
+              vtkCommand::WindowSupportsOpenGLEvent, vtkCommand::WindowIsDirectEvent})
+            window_->AddObserver(event, observer_);
+        window_->SetMultiSamples(0);
+        window_->SetSize(width, height);
+        window_->SetIsDirect(true);
+        window_->SetSupportsOpenGL(true);
+        window_->SetIsCurrent(true);
+        // VTK draws into its own framebuffer and blits it into OSMesa's (our buffer).
+        window_->SetFrameBlitModeToBlitToCurrent();
+        renderer_ = Ptr<vtkRenderer>::New();
+        renderer_->SetBackground(1, 1, 1);
+        window_->AddRenderer(renderer_);
+    }
+    ~Canvas() {
+        makeCurrent();
+        window_->Finalize();
+        window_->RemoveObserver(observer_);
+        renderer_ = nullptr;
+        window_ = nullptr;
+        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+        OSMesaDestroyContext(context_);
+    }
+    Canvas(const Canvas&) = delete;
+    Canvas& operator=(const Canvas&) = delete;
+
+    vtkRenderer* renderer() const { return renderer_; }
+
+    /// Renders and returns the picture, bottom row first (VTK's image order), alpha 255.
+    Ptr<vtkImageData> render() {
+        makeCurrent();
+        window_->Render();
+        glFinish();
+        auto image = Ptr<vtkImageData>::New();
+        image->SetDimensions(width_, height_, 1);
+        image->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+        auto* out = static_cast<unsigned char*>(image->GetScalarPointer());
+        std::memcpy(out, pixels_.data(), pixels_.size());
+        for (std::size_t i = 3; i < pixels_.size(); i += 4)
+            out[i] = 0xff;
+        return image;
+    }
+
+  private:
+    void makeCurrent() {
+        if (!OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_))
+            throw PlotError("OSMesaMakeCurrent failed for a " + std::to_string(width_) + "x" +
+                            std::to_string(height_) + " buffer");
+        OSMesaPixelStore(OSMESA_Y_UP, 1); // bottom row first, as vtkImageData
+        if (window_) window_->SetIsCurrent(true);
+    }
+    static void onWindowEvent(vtkObject*, unsigned long event, void* self, void* data) {
+        auto* owner = static_cast<Canvas*>(self);
+        switch (event) {
+        case vtkCommand::WindowMakeCurrentEvent:
+            owner->makeCurrent();
+            break;
+        case vtkCommand::WindowIsCurrentEvent:
+            *static_cast<bool*>(data) = OSMesaGetCurrentContext() == owner->context_;
+            break;
+        case vtkCommand::WindowSupportsOpenGLEvent:
+        case vtkCommand::WindowIsDirectEvent:
+            *static_cast<int*>(data) = 1;
+            break;
+        default:
+            break;
+        }
+    }
+
+    int width_, height_;
+    std::vector<unsigned char> pixels_;
+    OSMesaContext context_ = nullptr;
+    Ptr<vtkGenericOpenGLRenderWindow> window_;
+    Ptr<vtkRenderer> renderer_;
+    Ptr<vtkCallbackCommand> observer_;
+};
+
+void styleAxis(vtkAxis* axis, const std::string& title) {
+    axis->SetTitle(title);
+    axis->GetTitleProperties()->SetFontSize(16);
+    axis->GetTitleProperties()->BoldOff();
+    axis->GetLabelProperties()->SetFontSize(13);
+    axis->SetGridVisible(true);
+}
+
+/// Decades around [lo, hi] for a log axis (VTK's automatic range cuts curves at the ends).
+void fixLogRange(vtkAxis* axis, double lo, double hi) {
+    if (!(lo > 0) || !(hi >= lo)) return;
+    const double a = std::pow(10.0, std::floor(std::log10(lo)));
+    double b = std::pow(10.0, std::ceil(std::log10(hi)));
+    if (b <= a) b = a * 10;
+    axis->SetBehavior(vtkAxis::FIXED);
+    axis->SetUnscaledRange(a, b);
+}
+
+} // namespace
+
+Rgb colour(std::size_t i) {
+    // Colour-blind-safe palette (Okabe & Ito), darkened yellow for a white background.
+    static const Rgb kPalette[] = {{0, 114, 178},  {213, 94, 0},  {0, 158, 115}, {204, 121, 167},
+                                   {86, 180, 233}, {230, 159, 0}, {0, 0, 0},     {170, 140, 0}};
+    return kPalette[i % (sizeof kPalette / sizeof kPalette[0])];
+}
+
+std::string outputPath(const std::string& dir, const std::string& file) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw PlotError("--plot " + dir + ": cannot create the directory (" + ec.message() + ")");
+    return dir + "/" + file;
+}
+
+void writePng(const Chart& chart, const std::string& path) {
+    if (chart.width <= 0 || chart.height <= 0)
+        throw PlotError(path + ": chart size must be positive");
+    Canvas canvas(chart.width, chart.height);
+    auto xy = Ptr<vtkChartXY>::New();
+    xy->SetTitle(chart.title);
+    xy->GetTitleProperties()->SetFontSize(18);
+    xy->SetShowLegend(true);
+    xy->GetLegend()->SetLabelSize(13);
+    xy->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+    xy->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+    styleAxis(xy->GetAxis(vtkAxis::BOTTOM), chart.xTitle);
+    styleAxis(xy->GetAxis(vtkAxis::LEFT), chart.yTitle);
+
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    double xlo = lo, xhi = -lo;
+    std::size_t drawn = 0;
+    for (const Series& s : chart.series) {
+        if (s.x.size() != s.y.size())
+            throw PlotError(path + ": series '" + s.name + "' has " + std::to_string(s.x.size()) +
+                            " x values but " + std::to_string(s.y.size()) + " y values");
+        auto table = Ptr<vtkTable>::New();
+        auto xs = Ptr<vtkDoubleArray>::New();
+        auto ys = Ptr<vtkDoubleArray>::New();
+        xs->SetName("x");
+        ys->SetName(s.name.c_str());
+        for (std::size_t i = 0; i < s.x.size(); ++i) {
+            if (!std::isfinite(s.y[i]) || (chart.logY && s.y[i] <= 0)) continue;
+            xs->InsertNextValue(s.x[i]);
+            ys->InsertNextValue(s.y[i]);
+            lo = std::min(lo, s.y[i]);
+            hi = std::max(hi, s.y[i]);
+            xlo = std::min(xlo, s.x[i]);
+            xhi = std::max(xhi, s.x[i]);
+        }
+        if (xs->GetNumberOfTuples() == 0) continue;
+        table->AddColumn(xs);
+        table->AddColumn(ys);
+        vtkPlot* p = xy->AddPlot(chart.pointsOnly ? vtkChart::POINTS : vtkChart::LINE);
+        p->SetInputData(table, 0, 1);
+        p->SetLabel(s.name);
+        p->SetColor(s.rgb[0], s.rgb[1], s.rgb[2], 255);
+        p->SetWidth(s.dashed ? 2.0f : 2.5f);
+        if (s.dashed) p->GetPen()->SetLineType(vtkPen::DASH_LINE);
+        if (auto* points = vtkPlotPoints::SafeDownCast(p)) {
+            points->SetMarkerStyle(s.dashed ? vtkPlotPoints::CROSS : vtkPlotPoints::CIRCLE);
+            points->SetMarkerSize(chart.pointsOnly ? 12.0f : 8.0f);
+        }
+        ++drawn;
+    }
+    if (drawn == 0) throw PlotError(path + ": '" + chart.title + "' has no points to draw");
+    vtkAxis* y = xy->GetAxis(vtkAxis::LEFT);
+    if (chart.logY) {
+        y->SetLogScale(true);
+        fixLogRange(y, lo, hi);
+    }
+    vtkAxis* x = xy->GetAxis(vtkAxis::BOTTOM);
+    if (!chart.xLabels.empty()) {
+        auto positions = Ptr<vtkDoubleArray>::New();
+        auto labels = Ptr<vtkStringArray>::New();
+        for (const auto& [at, text] : chart.xLabels) {
+            positions->InsertNextValue(at);
+            labels->InsertNextValue(text);
+            xlo = std::min(xlo, at);
+            xhi = std::max(xhi, at);
+        }
+        x->SetCustomTickPositions(positions, labels);
+        x->GetLabelProperties()->SetOrientation(25);
+        x->GetLabelProperties()->SetJustificationToRight();
+        x->SetBehavior(vtkAxis::FIXED);
+        x->SetRange(xlo - 0.5, xhi + 0.5);
+    }
+
+    auto actor = Ptr<vtkContextActor>::New();
+    actor->GetScene()->AddItem(xy);
+    canvas.renderer()->AddActor(actor);
+    auto image = canvas.render();
+
+    // Written beside the target then renamed: never a half-written PNG at `path`.
+    const std::string partial = path + ".partial";
+    auto writer = Ptr<vtkPNGWriter>::New();
+    writer->SetFileName(partial.c_str());
+    writer->SetInputData(image);
+    writer->Write();
+    std::error_code ec;
+    if (writer->GetErrorCode() != 0 || !std::filesystem::exists(partial))
+        throw PlotError(path + ": cannot write the PNG");
+    std::filesystem::rename(partial, path, ec);
+    if (ec) {
+        std::filesystem::remove(partial, ec);
+        throw PlotError(path + ": cannot write the PNG (" + ec.message() + ")");
+    }
+}
+
+} // namespace orienteer::bench::plot
