@@ -5,12 +5,15 @@
 // tree size, then the fitted growth
 // exponents and classify latency / batch throughput on the two record maps next to FCL.
 //
-// Run: build/bin/mapmakers_multibody_bench      (prints the tables; about a minute)
+// Run: build/bin/mapmakers_multibody_bench [--plot DIR]   (prints the tables; about a minute)
+// --plot DIR: also Figs 7.2, 7.3 and 8.10 as PNG charts (fig7_2.png, fig7_3.png, fig8_10.png),
+// the thesis's quoted values (§7.3: m = 6; §8.5: N = 6 with link-link) as dashed points.
 //
 // Geometry follows the thesis's cases: convex bodies of 8 planes (octagons), non-convex bodies the
 // union of an octagon and a 4-plane rectangle. Nomads sit on a ring among four blocks; links are
 // 2 units long, the arm's base in the middle of four blocks that the first link can reach.
 #include "bench/bench_timing.hpp"
+#include "bench/plot/bench_plot.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
@@ -183,17 +186,44 @@ void queries(const char* label, const Scene& scene) {
                 median(near) * 1e6, batch * 1e6, fcl * 1e6, fcl / batch);
 }
 
+namespace plot = orienteer::bench::plot;
+
+/// Series of values against 1..n (the count of nomads or links); negative values left out.
+plot::Series counted(std::string name, const std::vector<double>& v, std::size_t colour,
+                     bool dashed = false, int first = 1) {
+    plot::Series s{std::move(name), {}, {}, plot::colour(colour), dashed};
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (v[i] >= 0) s.x.push_back(first + static_cast<double>(i)), s.y.push_back(v[i]);
+    return s;
+}
+
+plot::Chart chart(std::string title, std::string x, std::string y) {
+    plot::Chart c;
+    c.title = std::move(title);
+    c.xTitle = std::move(x);
+    c.yTitle = std::move(y);
+    c.logY = true;
+    return c;
+}
+
 } // namespace
 
-int main() {
+int main(int argc, char** argv) {
+    const std::string plotDir = plot::takePlotDir(argc, argv);
+    if (argc > 1) {
+        std::fprintf(stderr, "usage: %s [--plot DIR]\n", argv[0]);
+        return 2;
+    }
     std::printf("Figures 7.2 / 7.3: precise maps of m 2-D x-y-theta nomads (C-space 3m-D)\n");
     std::printf("%-12s %2s | %10s %8s %8s %7s | %10s %8s %8s %7s\n", "", "m", "convex s", "MB",
                 "nodes", "pairs", "nonconv s", "MB", "nodes", "pairs");
-    std::vector<double> convexT, nonT;
+    std::vector<double> convexT, nonT, convexMb, nonMb;
     for (int m = 1; m <= 6; ++m) {
         const Measure c = measure(nomadScene(m, true)), u = measure(nomadScene(m, false));
         convexT.push_back(c.seconds);
         nonT.push_back(u.seconds);
+        convexMb.push_back(c.peakMb);
+        nonMb.push_back(u.peakMb);
         std::printf("%-12s %2d | %10.5f %8.2f %8zu %7zu | %10.5f %8.2f %8zu %7zu\n", "nomads", m,
                     c.seconds, c.peakMb, c.nodes, c.pairs, u.seconds, u.peakMb, u.nodes, u.pairs);
     }
@@ -205,12 +235,13 @@ int main() {
     std::printf("Figure 8.10: precise maps of 2-D revolute arms with N links (C-space N-D)\n");
     std::printf("%-12s %2s | %10s %8s %10s %8s | %10s %8s %10s %8s\n", "", "N", "cvx no-ll s", "MB",
                 "cvx ll s", "MB", "ncv no-ll s", "MB", "ncv ll s", "MB");
-    std::vector<std::vector<double>> series(4);
+    std::vector<std::vector<double>> series(4), seriesMb(4);
     for (int n = 1; n <= 6; ++n) {
         Measure r[4];
         for (int k = 0; k < 4; ++k) {
             r[k] = measure(armScene(n, k < 2, k % 2 == 1));
             series[k].push_back(r[k].seconds);
+            seriesMb[k].push_back(r[k].peakMb);
         }
         std::printf("%-12s %2d | %10.5f %8.2f %10.5f %8.2f | %10.5f %8.2f %10.5f %8.2f\n", "links",
                     n, r[0].seconds, r[0].peakMb, r[1].seconds, r[1].peakMb, r[2].seconds,
@@ -220,6 +251,27 @@ int main() {
     std::printf("fitted exponent t ~ N^k (N = 2..6): convex %.2f / %.2f (without / with "
                 "link-link), non-convex %.2f / %.2f (thesis: O(N^3) with link-link)\n\n",
                 exponent(series[0]), exponent(series[1]), exponent(series[2]), exponent(series[3]));
+
+    if (!plotDir.empty()) {
+        auto t = chart("Figure 7.2: time vs. number of 2-D x-y-theta nomads", "nomads, m",
+                       "build time, s");
+        t.series = {counted("convex", convexT, 0), counted("non-convex", nonT, 1),
+                    counted("thesis, m = 6 (SG Onyx)", {60}, 6, true, 6)};
+        plot::save(t, plotDir, "fig7_2.png");
+        auto m = chart("Figure 7.3: peak memory vs. number of 2-D x-y-theta nomads", "nomads, m",
+                       "peak heap of the build, MB");
+        m.series = {counted("convex", convexMb, 0), counted("non-convex", nonMb, 1),
+                    counted("thesis, m = 6", {30}, 6, true, 6)};
+        plot::save(m, plotDir, "fig7_3.png");
+        auto a = chart("Figure 8.10: time vs. number of links, 2-D revolute arm", "links, N",
+                       "build time, s");
+        const char* names[4] = {"convex, no link-link", "convex, link-link",
+                                "non-convex, no link-link", "non-convex, link-link"};
+        for (int k = 0; k < 4; ++k)
+            a.series.push_back(counted(names[k], series[k], static_cast<std::size_t>(k)));
+        a.series.push_back(counted("thesis, N = 6 with link-link (~4 min)", {240}, 6, true, 6));
+        plot::save(a, plotDir, "fig8_10.png");
+    }
 
     std::printf("Queries (medians; cold = scattered, near = a slider drag; batch and FCL per "
                 "configuration)\n");

@@ -1,7 +1,8 @@
 // Thesis Table 6.6 case by case: build time, peak memory, flats of the precise (analytic) C-space
 // map, next to the thesis figures (SGI Onyx R4400 150 MHz; * = Origin R10000), plus classify
 // latency and batch throughput next to FCL's direct check.
-// Run: build/bin/mapmakers_precise_bench   (prints one table; medians)
+// Run: build/bin/mapmakers_precise_bench [--plot DIR]   (prints one table; medians)
+// --plot DIR: also the speed-up and memory ratios per row as a chart (DIR/table6_6.png).
 //
 // Columns: build s = median of 5 builds; peak MB = the build's own peak heap use, as the map
 // records it (PreciseBuildInfo::peakBytes, counted by the counting allocator:
@@ -11,6 +12,7 @@
 // bisection), each after the previous one; drag us = median classify along a slider drag through
 // such a point (one DOF, steps of 1/2000 of its range).
 #include "bench/bench_timing.hpp"
+#include "bench/plot/bench_plot.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
@@ -56,9 +58,44 @@ Scene variant(const Case& c) {
     return parseScene(j.dump(), path);
 }
 
+namespace plot = orienteer::bench::plot;
+
+/// One Table 6.6 row for the chart: thesis s / build s, thesis MB / peak MB (< 0: unknown).
+struct Ratio {
+    std::string row;
+    double speedup, memory;
+};
+
+void plotRatios(const std::vector<Ratio>& ratios, const std::string& dir) {
+    plot::Chart c;
+    c.title = "Table 6.6: thesis / ours per row (precise maps)";
+    c.xTitle = "Table 6.6 row";
+    c.yTitle = "ratio, thesis / ours";
+    c.logY = c.pointsOnly = true;
+    c.height = 720;
+    plot::Series speed{"build time: thesis s / ours", {}, {}, plot::colour(0), false};
+    plot::Series memory{
+        "peak memory: thesis MB / ours (target 20)", {}, {}, plot::colour(1), false};
+    for (std::size_t i = 0; i < ratios.size(); ++i) {
+        c.xLabels.emplace_back(static_cast<double>(i), ratios[i].row);
+        speed.x.push_back(static_cast<double>(i));
+        speed.y.push_back(ratios[i].speedup);
+        if (ratios[i].memory > 0)
+            memory.x.push_back(static_cast<double>(i)), memory.y.push_back(ratios[i].memory);
+    }
+    c.series = {speed, memory};
+    plot::save(c, dir, "table6_6.png");
+}
+
 } // namespace
 
-int main() {
+int main(int argc, char** argv) {
+    const std::string plotDir = plot::takePlotDir(argc, argv);
+    if (argc > 1) {
+        std::fprintf(stderr, "usage: %s [--plot DIR]\n", argv[0]);
+        return 2;
+    }
+    std::vector<Ratio> ratios;
     const std::vector<Case> cases = {
         {"Cuboids", "cuboids.json", {"x", "y", "z"}, 0.28, 0.6, "B"},
         {"3-D Plunger & shaft", "plunger_shaft_3d.json", {"x", "y", "z"}, 9.69, 1.3, "B"},
@@ -195,6 +232,10 @@ int main() {
                     map->obstacle().nodeCount(), map->buildInfo().piecePairs, median(cold) * 1e6,
                     median(near) * 1e6, median(drag) * 1e6, fcl / batch);
         std::fflush(stdout);
+        const auto bytes = map->buildInfo().peakBytes;
+        ratios.push_back({std::string(c.label) + " (" + dofs + ")", c.thesisSeconds / build,
+                          bytes ? c.thesisMb * 1024 * 1024 / static_cast<double>(*bytes) : -1});
     }
+    if (!plotDir.empty()) plotRatios(ratios, plotDir);
     return 0;
 }

@@ -213,6 +213,7 @@ void writePng(const Chart& chart, const std::string& path) {
 
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     double xlo = lo, xhi = -lo;
+    bool integralX = true; // depths, counts: ticks on whole numbers only
     std::size_t drawn = 0;
     for (const Series& s : chart.series) {
         if (s.x.size() != s.y.size())
@@ -231,6 +232,7 @@ void writePng(const Chart& chart, const std::string& path) {
             hi = std::max(hi, s.y[i]);
             xlo = std::min(xlo, s.x[i]);
             xhi = std::max(xhi, s.x[i]);
+            integralX = integralX && s.x[i] == std::round(s.x[i]);
         }
         if (xs->GetNumberOfTuples() == 0) continue;
         table->AddColumn(xs);
@@ -254,7 +256,15 @@ void writePng(const Chart& chart, const std::string& path) {
         fixLogRange(y, lo, hi);
     }
     vtkAxis* x = xy->GetAxis(vtkAxis::BOTTOM);
-    if (!chart.xLabels.empty()) {
+    if (chart.xLabels.empty() && integralX && xhi - xlo <= 24) {
+        auto positions = Ptr<vtkDoubleArray>::New();
+        for (double at = xlo; at <= xhi; ++at)
+            positions->InsertNextValue(at);
+        x->SetCustomTickPositions(positions);
+        x->SetBehavior(vtkAxis::FIXED);
+        const double pad = xhi > xlo ? 0.02 * (xhi - xlo) : 0.5;
+        x->SetRange(xlo - pad, xhi + pad);
+    } else if (!chart.xLabels.empty()) {
         auto positions = Ptr<vtkDoubleArray>::New();
         auto labels = Ptr<vtkStringArray>::New();
         for (const auto& [at, text] : chart.xLabels) {
