@@ -316,6 +316,7 @@ void plotCase(const Case& c, const Rows& rows, const std::string& dir) {
                        : f.what == Measured::Contact ? "CONTACT, % of C-space volume"
                                                      : "peak heap of the projection, MB";
         chart.logY = f.logY;
+        chart.layered = f.what == Measured::Contact; // four methods agree on contact %
         for (std::size_t i = 0; i < 5; ++i) {
             plot::Series ours{std::string(methodName(kMethods[i])), {}, {}, plot::colour(i), false};
             plot::Series thesis{ours.name + " (thesis)", {}, {}, plot::colour(i), true};

@@ -173,8 +173,9 @@ void styleAxis(vtkAxis* axis, const std::string& title) {
 /// Decades around [lo, hi] for a log axis (VTK's automatic range cuts curves at the ends).
 void fixLogRange(vtkAxis* axis, double lo, double hi) {
     if (!(lo > 0) || !(hi >= lo)) return;
-    const double a = std::pow(10.0, std::floor(std::log10(lo)));
-    double b = std::pow(10.0, std::ceil(std::log10(hi)));
+    // A little headroom: a point just under a decade is not drawn on the frame.
+    const double a = std::pow(10.0, std::floor(std::log10(lo / 1.3)));
+    double b = std::pow(10.0, std::ceil(std::log10(hi * 1.3)));
     if (b <= a) b = a * 10;
     axis->SetBehavior(vtkAxis::FIXED);
     axis->SetUnscaledRange(a, b);
@@ -241,11 +242,15 @@ void writePng(const Chart& chart, const std::string& path) {
         p->SetInputData(table, 0, 1);
         p->SetLabel(s.name);
         p->SetColor(s.rgb[0], s.rgb[1], s.rgb[2], 255);
-        p->SetWidth(s.dashed ? 2.0f : 2.5f);
+        const float under =
+            chart.layered
+                ? 2.5f * static_cast<float>(chart.series.size() - 1 - (&s - chart.series.data()))
+                : 0.0f;
+        p->SetWidth((s.dashed ? 2.0f : 2.5f) + under);
         if (s.dashed) p->GetPen()->SetLineType(vtkPen::DASH_LINE);
         if (auto* points = vtkPlotPoints::SafeDownCast(p)) {
             points->SetMarkerStyle(s.dashed ? vtkPlotPoints::CROSS : vtkPlotPoints::CIRCLE);
-            points->SetMarkerSize(chart.pointsOnly ? 12.0f : 8.0f);
+            points->SetMarkerSize((chart.pointsOnly ? 12.0f : 8.0f) + under);
         }
         ++drawn;
     }

@@ -36,6 +36,9 @@ struct Chart {
     std::string xTitle, yTitle;
     bool logY = false;
     bool pointsOnly = false; ///< markers without lines (categories on x, e.g. Table 6.6 rows)
+    /// Earlier series drawn wider, so series that coincide (e.g. the same contact % from four
+    /// methods) show as nested bands instead of hiding each other.
+    bool layered = false;
     /// Optional tick labels on x (categories); empty: numeric ticks.
     std::vector<std::pair<double, std::string>> xLabels;
     std::vector<Series> series;
