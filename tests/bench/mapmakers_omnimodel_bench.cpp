@@ -17,7 +17,7 @@
 // PNG charts into DIR (fig5_20.png ...; Appendix B's seconds dashed beside ours). Google Benchmark
 // flags (--benchmark_*) run the registered micro-benchmarks instead.
 //
-// Then §5.12's bitten-sphere series (Figs 5.30–5.32), scenes generated from
+// First §5.12's bitten-sphere series (Figs 5.30–5.32), scenes generated from
 // resources/scenes/bitten_sphere_2d.json: a medium disc (the template's obstacle disc) with n tiny
 // discs (the template's bite radius) centred on its perimeter at random angles (seed 1) cut
 // away; nomads a small disc (radius 0.1) and a medium one (the obstacle's size). Fig. 5.31
@@ -555,12 +555,12 @@ int main(int argc, char** argv) {
         benchmark::Shutdown();
         return 0;
     }
+    bitten::run(quick, reps, threads, plotDir);
     const std::vector<Case> cs = cases(quick);
     for (const Case& c : cs) {
         const Rows rows = printCase(c, reps, threads, maxSeconds);
         if (!plotDir.empty()) plotCase(c, rows, plotDir);
     }
-    bitten::run(quick, reps, threads, plotDir);
     printThreadSpeedup(cs, reps);
     return 0;
 }
