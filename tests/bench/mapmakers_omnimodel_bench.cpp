@@ -317,9 +317,11 @@ void plotCase(const Case& c, const Rows& rows, const std::string& dir) {
                                                      : "peak heap of the projection, MB";
         chart.logY = f.logY;
         chart.layered = f.what == Measured::Contact; // four methods agree on contact %
+        chart.y2Title = "thesis time, s (Appendix B)";
         for (std::size_t i = 0; i < 5; ++i) {
             plot::Series ours{std::string(methodName(kMethods[i])), {}, {}, plot::colour(i), false};
-            plot::Series thesis{ours.name + " (thesis)", {}, {}, plot::colour(i), true};
+            // Linear axis: the thesis's seconds on their own (right-hand) scale.
+            plot::Series thesis{ours.name + " (thesis)", {}, {}, plot::colour(i), true, !f.logY};
             for (const auto& [depth, row] : rows) {
                 const Run& r = row[i];
                 const double y = f.what == Measured::Time      ? r.seconds

@@ -214,7 +214,9 @@ void writePng(const Chart& chart, const std::string& path) {
 
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     double xlo = lo, xhi = -lo;
-    bool integralX = true; // depths, counts: ticks on whole numbers only
+    bool integralX = true;                         // depths, counts: ticks on whole numbers only
+    bool right = false;                            // a series on the right-hand axis
+    std::vector<std::pair<double, double>> placed; // left-axis points, for the legend's corner
     std::size_t drawn = 0;
     for (const Series& s : chart.series) {
         if (s.x.size() != s.y.size())
@@ -229,8 +231,7 @@ void writePng(const Chart& chart, const std::string& path) {
             if (!std::isfinite(s.y[i]) || (chart.logY && s.y[i] <= 0)) continue;
             xs->InsertNextValue(s.x[i]);
             ys->InsertNextValue(s.y[i]);
-            lo = std::min(lo, s.y[i]);
-            hi = std::max(hi, s.y[i]);
+            if (!s.rightAxis) lo = std::min(lo, s.y[i]), hi = std::max(hi, s.y[i]);
             xlo = std::min(xlo, s.x[i]);
             xhi = std::max(xhi, s.x[i]);
             integralX = integralX && s.x[i] == std::round(s.x[i]);
@@ -244,17 +245,40 @@ void writePng(const Chart& chart, const std::string& path) {
         p->SetColor(s.rgb[0], s.rgb[1], s.rgb[2], 255);
         const float under =
             chart.layered
-                ? 2.5f * static_cast<float>(chart.series.size() - 1 - (&s - chart.series.data()))
+                ? 1.5f * static_cast<float>(chart.series.size() - 1 - (&s - chart.series.data()))
                 : 0.0f;
         p->SetWidth((s.dashed ? 2.0f : 2.5f) + under);
         if (s.dashed) p->GetPen()->SetLineType(vtkPen::DASH_LINE);
         if (auto* points = vtkPlotPoints::SafeDownCast(p)) {
             points->SetMarkerStyle(s.dashed ? vtkPlotPoints::CROSS : vtkPlotPoints::CIRCLE);
-            points->SetMarkerSize((chart.pointsOnly ? 12.0f : 8.0f) + under);
+            points->SetMarkerSize((chart.pointsOnly ? 12.0f : 8.0f) + 0.5f * under);
+        }
+        if (s.rightAxis) {
+            xy->SetPlotCorner(p, 1); // x bottom, y right
+            right = true;
+        } else {
+            for (vtkIdType i = 0; i < xs->GetNumberOfTuples(); ++i)
+                placed.emplace_back(xs->GetValue(i), ys->GetValue(i));
         }
         ++drawn;
     }
     if (drawn == 0) throw PlotError(path + ": '" + chart.title + "' has no points to draw");
+    if (right) styleAxis(xy->GetAxis(vtkAxis::RIGHT), chart.y2Title);
+    // The legend goes in the upper corner that fewer left-axis points reach.
+    {
+        const auto level = [&](double v) { return chart.logY ? std::log10(v) : v; };
+        const double ylo = level(lo), yhi = level(hi);
+        int leftHits = 0, rightHits = 0;
+        for (const auto& [px, py] : placed) {
+            const double u = xhi > xlo ? (px - xlo) / (xhi - xlo) : 0.5;
+            const double v = yhi > ylo ? (level(py) - ylo) / (yhi - ylo) : 0.5;
+            if (v < 0.6) continue;
+            leftHits += u < 0.45;
+            rightHits += u > 0.55;
+        }
+        xy->GetLegend()->SetHorizontalAlignment(
+            leftHits > rightHits && !right ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
+    }
     vtkAxis* y = xy->GetAxis(vtkAxis::LEFT);
     if (chart.logY) {
         y->SetLogScale(true);

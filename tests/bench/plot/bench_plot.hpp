@@ -29,11 +29,15 @@ struct Series {
     std::vector<double> x, y;
     Rgb rgb{0, 0, 0};
     bool dashed = false; ///< the thesis's values: dashed, crosses; ours: solid, circles
+    /// Scaled on the right-hand y axis (Chart::y2Title): thesis seconds beside ours on a linear
+    /// axis, where thousands of times apart one curve would lie flat on zero.
+    bool rightAxis = false;
 };
 
 struct Chart {
     std::string title; ///< carries the thesis figure / table number
     std::string xTitle, yTitle;
+    std::string y2Title; ///< the right-hand axis, for series with rightAxis
     bool logY = false;
     bool pointsOnly = false; ///< markers without lines (categories on x, e.g. Table 6.6 rows)
     /// Earlier series drawn wider, so series that coincide (e.g. the same contact % from four

@@ -170,3 +170,28 @@ TEST(BenchPlot, TakePlotDirRemovesTheFlag) {
     EXPECT_STREQ(argv[1], "--quick");
     EXPECT_STREQ(argv[2], "--reps");
 }
+
+TEST(BenchPlot, RightAxisKeepsAThousandTimesSlowerSeriesReadable) {
+    // Ours in ms on the left, the thesis's in s on the right: both curves rise across the
+    // picture instead of one lying flat on zero.
+    plot::Chart c;
+    c.title = "Figure 5.28: two scales";
+    c.xTitle = "depth";
+    c.yTitle = "ours, s";
+    c.y2Title = "thesis, s";
+    c.series.push_back(
+        {"ours", {3, 4, 5, 6, 7}, {0.001, 0.002, 0.003, 0.004, 0.005}, plot::colour(0), false});
+    c.series.push_back({"thesis", {3, 4, 5, 6, 7}, {1, 2, 3, 4, 5}, plot::colour(1), true, true});
+    const std::string path = scratch("right.png");
+    plot::writePng(c, path);
+    const auto pic = load(path);
+    for (std::size_t k = 0; k < 2; ++k) {
+        std::optional<double> l, r;
+        for (int d = 0; d < 20 && !(l && r); ++d) {
+            if (!l) l = pic->rowOf(c.series[k].rgb, c.width * 3 / 10 + d);
+            if (!r) r = pic->rowOf(c.series[k].rgb, c.width * 8 / 10 + d);
+        }
+        ASSERT_TRUE(l && r) << c.series[k].name;
+        EXPECT_GT(*l, *r + 150) << c.series[k].name << " is flat";
+    }
+}
