@@ -241,7 +241,14 @@ void writePng(const Chart& chart, const std::string& path) {
         table->AddColumn(ys);
         vtkPlot* p = xy->AddPlot(chart.pointsOnly ? vtkChart::POINTS : vtkChart::LINE);
         p->SetInputData(table, 0, 1);
-        p->SetLabel(s.name);
+        // A series drawn exactly over an earlier one says so in the legend.
+        std::string label = s.name;
+        for (const Series* e = chart.series.data(); e != &s; ++e)
+            if (e->x == s.x && e->y == s.y && e->rightAxis == s.rightAxis) {
+                label += " (= " + e->name + ")";
+                break;
+            }
+        p->SetLabel(label);
         p->SetColor(s.rgb[0], s.rgb[1], s.rgb[2], 255);
         const float under =
             chart.layered
