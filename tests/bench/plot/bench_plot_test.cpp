@@ -15,6 +15,8 @@
 #include <optional>
 #include <string>
 
+#include <unistd.h>
+
 namespace plot = orienteer::bench::plot;
 namespace fs = std::filesystem;
 
@@ -61,12 +63,24 @@ std::unique_ptr<Picture> load(const std::string& path) {
     return p;
 }
 
-std::string scratch(const std::string& name) {
-    const fs::path dir =
-        fs::temp_directory_path() / ("bench_plot_test_" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    return (dir / name).string();
+fs::path scratchDir() {
+    return fs::temp_directory_path() / ("bench_plot_test_" + std::to_string(getpid()));
 }
+
+std::string scratch(const std::string& name) {
+    fs::create_directories(scratchDir());
+    return (scratchDir() / name).string();
+}
+
+// The pictures go when the test process ends.
+struct RemoveScratch : ::testing::Environment {
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(scratchDir(), ec);
+    }
+};
+[[maybe_unused]] const auto* const kRemoveScratch =
+    ::testing::AddGlobalTestEnvironment(new RemoveScratch);
 
 plot::Chart exponential(bool logY) {
     plot::Chart c;
