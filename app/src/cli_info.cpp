@@ -38,7 +38,7 @@ std::string pieces(const Shape& shape, int dims, const Eigen::AlignedBox3d* clip
 }
 
 const char* dofTypeName(DofType t) {
-    return t == DofType::Translate ? "translate" : "rotate";
+    return t == DofType::Translate ? "translate" : t == DofType::Rotate ? "rotate" : "parameter";
 }
 
 // True when the file parses as a JSON object with a "workspace" key, i.e. it means to be a scene.
@@ -124,9 +124,17 @@ int runInfo(const Args& args, std::ostream& out, std::ostream&) {
     }
     out << "C-space dimension: " << scene.dimension() << "\n";
     out << "DOFs:\n";
-    for (const auto& d : scene.dofs)
-        out << "  " << d.fullName << " " << dofTypeName(d.type) << " " << axisName(d.axis) << " ["
-            << num(d.lo) << ", " << num(d.hi) << "]" << (d.periodic ? " periodic" : "") << "\n";
+    for (std::size_t i = 0; i < scene.dofs.size(); ++i) {
+        const Dof& d = scene.dofs[i];
+        out << "  " << d.fullName << " " << dofTypeName(d.type);
+        if (d.type != DofType::Parameter) out << " " << axisName(d.axis);
+        out << " [" << num(d.lo) << ", " << num(d.hi) << "]" << (d.periodic ? " periodic" : "");
+        if (d.type == DofType::Parameter)
+            out << " value " << num(scene.parameters[i - scene.firstParameter()].value);
+        out << "\n";
+    }
+    for (const auto& [name, value] : scene.fixedParameters)
+        out << "  param." << name << " fixed at " << num(value) << "\n";
     if (scene.hasGoal()) {
         const auto goal = scene.goalValues();
         out << "goal:";

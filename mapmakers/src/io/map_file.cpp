@@ -40,7 +40,7 @@ std::string num(double v) {
 }
 
 const char* typeName(DofType t) {
-    return t == DofType::Translate ? "translate" : "rotate";
+    return t == DofType::Translate ? "translate" : t == DofType::Rotate ? "rotate" : "parameter";
 }
 
 std::string serialiseHeader(const MapFileHeader& h, std::uint64_t payloadBytes,
@@ -132,7 +132,8 @@ MapFileContents parse(const std::string& path, const std::string& bytes, bool wa
             if (hi.empty() || (in >> extra))
                 fail(path,
                      where() +
-                         "expected 'dof NAME translate|rotate x|y|z LO HI [periodic|bounded]'");
+                         "expected 'dof NAME translate|rotate|parameter x|y|z LO HI "
+                         "[periodic|bounded]'");
             Dof d;
             d.fullName = name;
             d.name = name.substr(name.rfind('.') == std::string::npos ? 0 : name.rfind('.') + 1);
@@ -140,8 +141,11 @@ MapFileContents parse(const std::string& path, const std::string& bytes, bool wa
                 d.type = DofType::Translate;
             else if (type == "rotate")
                 d.type = DofType::Rotate;
+            else if (type == "parameter") // a design parameter (docs/maps.md "Map files")
+                d.type = DofType::Parameter;
             else
-                fail(path, where() + "expected DOF type translate or rotate, found '" + type + "'");
+                fail(path, where() + "expected DOF type translate, rotate or parameter, found '" +
+                               type + "'");
             if (axis == "x")
                 d.axis = Axis::X;
             else if (axis == "y")

@@ -36,7 +36,7 @@ double NomadMotion::maxTranslation() const {
 }
 
 RelativeMotion NomadMotion::relative() const {
-    return RelativeMotion{dims_, PoseChain::nomad(dofs_)};
+    return RelativeMotion{dims_, PoseChain::nomad(dofs_), {}, {}};
 }
 
 ContactCounts& ContactCounts::operator+=(const ContactCounts& o) {
@@ -55,6 +55,19 @@ Expr faceVertexExpr(const Algebra& a, const Halfspace& face, const Eigen::Vector
         e.add(a.t(i), face.normal[i]);
     e.addConstant(dot(face.normal, rotate(a.r(), v)));
     e.addConstant(Poly{{0, face.offset}});
+    e.clean();
+    return e;
+}
+
+Expr faceVertexExpr(const Algebra& a, const Halfspace& face, const Eigen::Vector3d& v,
+                    const std::vector<double>& offsetRates,
+                    const std::vector<Eigen::Vector3d>& vertexRates) {
+    Expr e = faceVertexExpr(a, face, v);
+    for (std::size_t k = 0; k < a.parameterCount(); ++k) {
+        Poly rate = dot(face.normal, rotate(a.r(), vertexRates[k]));
+        rate[0] += offsetRates[k];
+        e.addProduct(rate, a.parameterShift(k), 1.0);
+    }
     e.clean();
     return e;
 }
@@ -137,18 +150,25 @@ Set PairObstacleBuilder::obstacle(const ConvexPiece& fixed, const ConvexPiece& m
 
     // Type A: each moving face, union over fixed vertices (§6.4.1, §6.4.3), written in the
     // moving body's frame with the fixed body posed by the inverse motion.
-    for (const Halfspace& face : moving.halfspaces) {
+    const bool designed = forward.parameterCount() > 0;
+    for (std::size_t f = 0; f < moving.halfspaces.size(); ++f) {
+        const Halfspace& face = moving.halfspaces[f];
         std::vector<Expr> terms;
-        for (const auto& w : fixed.vertices)
-            terms.push_back(faceVertexExpr(inverse, face, w));
+        for (std::size_t i = 0; i < fixed.vertices.size(); ++i)
+            terms.push_back(designed ? faceVertexExpr(inverse, face, fixed.vertices[i],
+                                                      moving.offsetRates[f], fixed.vertexRates[i])
+                                     : faceVertexExpr(inverse, face, fixed.vertices[i]));
         local.typeA += terms.size();
         halfspaces.push_back(uniteExprs(reduceMin(std::move(terms)), inverse));
     }
     // Type B: each fixed face, union over moving vertices (§6.4.2, §6.4.3).
-    for (const Halfspace& face : fixed.halfspaces) {
+    for (std::size_t f = 0; f < fixed.halfspaces.size(); ++f) {
+        const Halfspace& face = fixed.halfspaces[f];
         std::vector<Expr> terms;
-        for (const auto& v : moving.vertices)
-            terms.push_back(faceVertexExpr(forward, face, v));
+        for (std::size_t i = 0; i < moving.vertices.size(); ++i)
+            terms.push_back(designed ? faceVertexExpr(forward, face, moving.vertices[i],
+                                                      fixed.offsetRates[f], moving.vertexRates[i])
+                                     : faceVertexExpr(forward, face, moving.vertices[i]));
         local.typeB += terms.size();
         halfspaces.push_back(uniteExprs(reduceMin(std::move(terms)), forward));
     }

@@ -11,6 +11,13 @@ namespace orienteer::mapmakers::trig {
 /// c·p + d = 0. Type B directly; Type A is this with the roles swapped (the inverse motion).
 Expr faceVertexExpr(const Algebra& a, const Halfspace& face, const Eigen::Vector3d& v);
 
+/// The same with design parameters (RelativeMotion::parameters): the face's offset and the
+/// vertex move with rates d offset/d p_k and d v/d p_k, so the term gains
+/// Σ_k (p_k − p0_k)(c·R dv_k + dd_k), still affine in each p_k.
+Expr faceVertexExpr(const Algebra& a, const Halfspace& face, const Eigen::Vector3d& v,
+                    const std::vector<double>& offsetRates,
+                    const std::vector<Eigen::Vector3d>& vertexRates);
+
 /// Type C (§6.6) over an algebra: axis u = (R e) × o, both signs, as a signed distance; nullopt
 /// when the edges are parallel for every orientation.
 std::optional<Set> typeCAxis(const Eigen::Vector3d& e, const Eigen::Vector3d& o,

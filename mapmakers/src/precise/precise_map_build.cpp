@@ -2,6 +2,8 @@
 // manipulators) — as a union over convex piece pairs of contact-constraint obstacles.
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
+#include "design_rates.hpp"
+
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene/pose.hpp"
 #include "orienteer/mapmakers/scene/pose_chain.hpp"
@@ -27,19 +29,39 @@ void refuseCurved(const Shape& shape, const std::string& what) {
                           kCurvedMethods);
 }
 
-// Radius about the body origin of a nomad piece (orientation independent).
-double radius(const ConvexPiece& p) {
+// How far vertex i of p can move over the parameter box (0 without design parameters).
+double designReach(const ConvexPiece& p, std::size_t i, const std::vector<double>& maxShift) {
     double r = 0;
-    for (const auto& v : p.vertices)
-        r = std::max(r, v.norm());
+    if (p.vertexRates.empty()) return r;
+    for (std::size_t k = 0; k < maxShift.size(); ++k)
+        r += p.vertexRates[i][k].norm() * maxShift[k];
     return r;
 }
 
-Eigen::AlignedBox3d bounds(const ConvexPiece& p) {
+// Radius about the body origin of a nomad piece (orientation independent), over every design.
+double radius(const ConvexPiece& p, const std::vector<double>& maxShift) {
+    double r = 0;
+    for (std::size_t i = 0; i < p.vertices.size(); ++i)
+        r = std::max(r, p.vertices[i].norm() + designReach(p, i, maxShift));
+    return r;
+}
+
+Eigen::AlignedBox3d bounds(const ConvexPiece& p, const std::vector<double>& maxShift) {
     Eigen::AlignedBox3d b;
-    for (const auto& v : p.vertices)
-        b.extend(v);
+    for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+        const Eigen::Vector3d r = Eigen::Vector3d::Constant(designReach(p, i, maxShift));
+        b.extend(p.vertices[i] - r);
+        b.extend(p.vertices[i] + r);
+    }
     return b;
+}
+
+// Per parameter, the largest |p − p0| over its range.
+std::vector<double> maxShifts(const Scene& scene) {
+    std::vector<double> out;
+    for (const Parameter& p : scene.parameters)
+        out.push_back(std::max(p.value - p.lo, p.hi - p.value));
+    return out;
 }
 
 } // namespace
@@ -55,7 +77,9 @@ struct MovingBody {
     std::vector<Eigen::AlignedBox3d> reach;
 };
 
-std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance) {
+std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance,
+                                     const DesignEnds& ends) {
+    const std::vector<double> shifts = maxShifts(scene);
     std::vector<MovingBody> out;
     std::vector<std::vector<Dof>> armDofs(scene.manipulators.size());
     for (std::size_t i = 0; i < scene.dofs.size(); ++i)
@@ -70,9 +94,13 @@ std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance) {
                       ? PoseChain::nomad(scene.nomads[ref.body].dofs)
                       : PoseChain::link(scene.manipulators[ref.body], armDofs[ref.body], ref.link);
         b.pieces = movingPieces(scene, ref);
+        if (!scene.parameters.empty())
+            attachDesignRates(
+                scene, ends, [&ref](const Scene& s) { return movingPieces(s, ref); }, b.pieces,
+                b.name);
         const auto [tLo, tHi] = b.chain.translationBounds();
         for (const ConvexPiece& p : b.pieces) {
-            const double r = radius(p) + 2 * tolerance;
+            const double r = radius(p, shifts) + 2 * tolerance;
             Eigen::AlignedBox3d reach(tLo - Eigen::Vector3d::Constant(r),
                                       tHi + Eigen::Vector3d::Constant(r));
             if (scene.dims == 2) {
@@ -97,7 +125,21 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
     for (const Body& b : scene.obstacles)
         refuseCurved(b.shape, "obstacle '" + b.name + "'");
     const double tolerance = options.tolerance > 0 ? options.tolerance : 1e-9 * scene.size();
-    const std::vector<MovingBody> bodies = movingBodies(scene, tolerance);
+    if (!scene.parameters.empty() && scene.dims == 3)
+        throw PreciseMapError("scene '" + scene.name +
+                              "': analytic maps over design parameters are 2-D only (the Type C "
+                              "terms of 3-D pieces are not built over parameters); fix the "
+                              "parameters (--fix) or use an omnimodel method");
+    const DesignEnds ends = designEnds(scene);
+    const std::vector<double> shifts = maxShifts(scene);
+    const std::vector<MovingBody> bodies = movingBodies(scene, tolerance, ends);
+    // The design parameters' dimensions and the values the pieces were taken at (§9.7).
+    std::vector<kernel::Dimension> paramDims;
+    std::vector<double> paramBase;
+    for (const Parameter& p : scene.parameters) {
+        paramDims.push_back(kernel::Dimension::named("param." + p.name));
+        paramBase.push_back(p.value);
+    }
 
     PreciseBuildInfo info;
     for (const MovingBody& b : bodies)
@@ -105,6 +147,10 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
     std::vector<std::vector<ConvexPiece>> obstacles;
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
         obstacles.push_back(obstaclePieces(scene, i));
+        if (!scene.parameters.empty())
+            attachDesignRates(
+                scene, ends, [i](const Scene& s) { return obstaclePieces(s, i); }, obstacles.back(),
+                "obstacle '" + scene.obstacles[i].name + "'");
         info.obstaclePieces += obstacles.back().size();
     }
 
@@ -121,11 +167,11 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
             // One algebra per body against the world, shared by every obstacle piece.
             auto& slot = worldBuilders[cp.a];
             if (!slot)
-                slot = std::make_unique<PairObstacleBuilder>(RelativeMotion{scene.dims, a.chain},
-                                                             options.contact);
+                slot = std::make_unique<PairObstacleBuilder>(
+                    RelativeMotion{scene.dims, a.chain, paramDims, paramBase}, options.contact);
             const PairObstacleBuilder& builder = *slot;
             for (const ConvexPiece& op : obstacles[cp.b]) {
-                const Eigen::AlignedBox3d ob = bounds(op);
+                const Eigen::AlignedBox3d ob = bounds(op, shifts);
                 for (std::size_t k = 0; k < a.pieces.size(); ++k) {
                     if (!a.reach[k].intersects(ob)) {
                         ++info.piecePairsCulled;
@@ -138,7 +184,9 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
         } else {
             const MovingBody& b = bodies[cp.b];
             const PairObstacleBuilder builder(
-                RelativeMotion{scene.dims, PoseChain::relative(b.chain, a.chain)}, options.contact);
+                RelativeMotion{scene.dims, PoseChain::relative(b.chain, a.chain), paramDims,
+                               paramBase},
+                options.contact);
             ++info.bodyPairs;
             for (std::size_t k = 0; k < a.pieces.size(); ++k)
                 for (std::size_t l = 0; l < b.pieces.size(); ++l) {

@@ -228,7 +228,7 @@ Set uniteExprs(const std::vector<Expr>& terms, const Algebra& algebra) {
 }
 
 RelativeMotion inverted(const RelativeMotion& m) {
-    return RelativeMotion{m.dims, m.chain.inverse()};
+    return RelativeMotion{m.dims, m.chain.inverse(), m.parameters, m.parameterBase};
 }
 
 } // namespace orienteer::mapmakers::trig

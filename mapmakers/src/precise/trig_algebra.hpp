@@ -171,6 +171,12 @@ class Algebra {
                     for (auto [d, c] : s.coef)
                         if (std::find(transDims_.begin(), transDims_.end(), d) == transDims_.end())
                             transDims_.push_back(d);
+        // Design parameters enter like translations: affinely, beside them (§9.7).
+        for (Dimension d : motion.parameters) {
+            paramDims_.push_back(transDims_.size());
+            transDims_.push_back(d);
+        }
+        parameterBase_ = motion.parameterBase;
         // Rotations merge with their like neighbours in the rotation-only sequence (two
         // z-rotations separated by a translation are one cumulative angle for R, §8.3).
         std::vector<std::pair<Eigen::Vector3d, LinearExpr>> sequence;
@@ -207,6 +213,14 @@ class Algebra {
     const PolyMat& r() const { return r_; }
     const Expr& t(int i) const { return t_[i]; }
     double maxTranslation() const { return maxTranslation_; }
+    std::size_t parameterCount() const { return paramDims_.size(); }
+    /// p_k − p0_k as an expression (affine, monomial 1).
+    Expr parameterShift(std::size_t k) const {
+        Expr e(transDims_.size());
+        e.at(0).coef[paramDims_[k]] = 1;
+        e.at(0).c = -parameterBase_[k];
+        return e;
+    }
     std::size_t factorCount() const { return factors_.size(); }
     const LinearExpr& factor(std::size_t f) const { return factors_[f]; }
     /// Memo of emitted monomials: every term of a pair shares a few of them, and building one
@@ -293,6 +307,8 @@ class Algebra {
 
     int dims_;
     std::vector<Dimension> transDims_;
+    std::vector<std::size_t> paramDims_; // indices into transDims_ of the design parameters
+    std::vector<double> parameterBase_;
     std::vector<LinearExpr> factors_;
     PolyMat r_;
     std::array<Expr, 3> t_ = {Expr(0), Expr(0), Expr(0)};

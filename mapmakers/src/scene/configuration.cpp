@@ -38,6 +38,8 @@ Configuration initialConfiguration(const Scene& scene) {
     for (const auto& ref : scene.dofRefs) {
         if (ref.owner == DofRef::Owner::Nomad)
             q.values.push_back(scene.nomads[ref.body].initial[ref.index]);
+        else if (ref.owner == DofRef::Owner::Parameter)
+            q.values.push_back(scene.parameters[ref.body].value);
         else
             q.values.push_back(scene.manipulators[ref.body].initial[ref.index]);
     }

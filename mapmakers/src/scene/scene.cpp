@@ -103,6 +103,9 @@ std::vector<double> Scene::goalValues() const {
         const auto& v = m.goal ? *m.goal : m.initial;
         out.insert(out.end(), v.begin(), v.end());
     }
+    // A plan keeps the design (docs/scene-format.md "Design parameters").
+    for (const auto& p : parameters)
+        out.push_back(p.value);
     return out;
 }
 

@@ -1,5 +1,6 @@
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 
+#include "orienteer/mapmakers/scene/affine_expression.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/geometry_2d.hpp"
 #include "orienteer/mapmakers/scene/mesh.hpp"
@@ -36,7 +37,10 @@ constexpr long kMaxShapeDepth = 100;
 
 class Loader {
   public:
-    explicit Loader(std::string file) : file_(std::move(file)) {
+    /// `fixed`: parameters given a value from outside (designAt()): the file's value is replaced
+    /// and the parameter is no dimension of the scene.
+    Loader(std::string file, std::map<std::string, double> fixed)
+        : file_(std::move(file)), fixed_(std::move(fixed)) {
         baseDir_ = std::filesystem::path(file_).parent_path();
     }
 
@@ -72,7 +76,11 @@ class Loader {
     }
 
     double number(const json& j, const std::string& path) const {
-        if (!j.is_number()) fail(path, "expected a number, got " + describe(j));
+        if (j.is_string() && shapeDepth_ > 0) return expression(j.get<std::string>(), path);
+        if (!j.is_number())
+            fail(path, std::string("expected a number") +
+                           (shapeDepth_ > 0 ? " or an expression of parameters (string)" : "") +
+                           ", got " + describe(j));
         const double v = j.get<double>();
         if (!std::isfinite(v)) fail(path, "expected a finite number");
         return v;
@@ -131,8 +139,93 @@ class Loader {
         return axis(j, path, 3);
     }
 
+    // --- design parameters (docs/scene-format.md "Design parameters") ------------------------
+    // A shape's number given as a string: an affine expression of the parameters, evaluated at
+    // the design being loaded (each parameter's value, or the one designAt() fixed).
+    double expression(const std::string& text, const std::string& path) const {
+        AffineForm f;
+        try {
+            f = parseAffine(text);
+        } catch (const ExpressionError& e) {
+            fail(path, e.what());
+        }
+        for (const auto& [n, a] : f.coef) {
+            if (!values_.contains(n)) {
+                std::string known;
+                for (const auto& [k, v] : values_)
+                    known += (known.empty() ? "" : ", ") + k;
+                fail(path, "unknown parameter '" + n + "' in \"" + text + "\" (" +
+                               (known.empty() ? std::string("the scene has no \"parameters\"")
+                                              : "parameters: " + known) +
+                               ")");
+            }
+            used_.insert(n);
+        }
+        const double v = f.evaluate(values_);
+        if (!std::isfinite(v)) fail(path, "\"" + text + "\" is not finite");
+        return v;
+    }
+
+    void parameters(const json& list, Scene& sc) {
+        array(list, "parameters", "a list of {\"name\", \"range\", \"value\"}");
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const std::string p = index("parameters", i);
+            const json& o = list[i];
+            keys(o, p, {"name", "range", "value"}, {"name", "range"});
+            Parameter par;
+            par.name = name(o["name"], join(p, "name"));
+            if (!std::isalpha(static_cast<unsigned char>(par.name[0])) && par.name[0] != '_')
+                fail(join(p, "name"),
+                     "a parameter name must start with a letter or '_', got '" + par.name + "'");
+            for (char c : par.name)
+                if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
+                    fail(join(p, "name"), "a parameter name holds letters, digits and '_' only, "
+                                          "got '" + par.name + "'");
+            if (values_.contains(par.name))
+                fail(join(p, "name"), "duplicate parameter name '" + par.name + "'");
+            std::tie(par.lo, par.hi) = range(o["range"], join(p, "range"));
+            par.value = std::clamp(0.0, par.lo, par.hi);
+            if (o.contains("value")) {
+                par.value = number(o["value"], join(p, "value"));
+                if (par.value < par.lo || par.value > par.hi)
+                    fail(join(p, "value"), "value " + fmt(par.value) + " is outside the range [" +
+                                               fmt(par.lo) + ", " + fmt(par.hi) + "]");
+            }
+            if (auto it = fixed_.find(par.name); it != fixed_.end()) {
+                if (it->second < par.lo || it->second > par.hi)
+                    fail(join(p, "range"), "the fixed value param." + par.name + "=" +
+                                               fmt(it->second) + " is outside the range [" +
+                                               fmt(par.lo) + ", " + fmt(par.hi) + "]");
+                values_[par.name] = it->second;
+                sc.fixedParameters[par.name] = it->second;
+            } else {
+                values_[par.name] = par.value;
+                sc.parameters.push_back(par);
+            }
+            paths_[par.name] = join(p, "name");
+        }
+        for (const auto& [n, v] : fixed_)
+            if (!values_.contains(n)) fail("parameters", "no parameter '" + n + "' to fix");
+    }
+
+    void checkParametersUsed() const {
+        for (const auto& [n, path] : paths_)
+            if (!used_.contains(n))
+                fail(path, "parameter '" + n +
+                               "' is used by no shape (expected an expression naming it)");
+    }
+
     // --- shapes -----------------------------------------------------------------------------
     Shape shape(const json& j, const std::string& path, int dims) const {
+        ++shapeDepth_;
+        struct Leave {
+            int& depth;
+            ~Leave() { --depth; }
+        } leave{shapeDepth_};
+        return shapeNode(j, path, dims);
+    }
+
+    Shape shapeNode(const json& j, const std::string& path, int dims) const {
         // Every later stage recurses over the tree; a bound keeps hostile files from exhausting
         // the stack.
         if (std::count(path.begin(), path.end(), '.') > kMaxShapeDepth)
@@ -557,7 +650,8 @@ class Loader {
     Scene scene(const json& root) {
         keys(
             root, "",
-            {"name", "description", "workspace", "obstacles", "nomads", "manipulators", "mapmaker"},
+            {"name", "description", "workspace", "parameters", "obstacles", "nomads", "manipulators",
+             "mapmaker"},
             {"workspace"});
         Scene sc;
         if (root.contains("name")) {
@@ -581,6 +675,9 @@ class Loader {
         for (int k = 0; k < dims; ++k)
             std::tie(sc.boxLo[k], sc.boxHi[k]) = range(ws["box"][k], index("workspace.box", k));
 
+        if (root.contains("parameters")) parameters(root["parameters"], sc);
+        if (!fixed_.empty() && !root.contains("parameters"))
+            fail("parameters", "the scene has no parameters to fix");
         if (root.contains("obstacles")) {
             array(root["obstacles"], "obstacles", "a list of obstacles");
             for (std::size_t i = 0; i < root["obstacles"].size(); ++i) {
@@ -692,12 +789,29 @@ class Loader {
                 sc.dofRefs.push_back({DofRef::Owner::Manipulator, i, k++});
             }
         }
+        checkParametersUsed();
+        for (std::size_t i = 0; i < sc.parameters.size(); ++i) {
+            const Parameter& par = sc.parameters[i];
+            Dof d;
+            d.name = par.name;
+            d.fullName = "param." + par.name;
+            d.type = DofType::Parameter;
+            d.lo = par.lo;
+            d.hi = par.hi;
+            sc.dofs.push_back(d);
+            sc.dofRefs.push_back({DofRef::Owner::Parameter, i, 0});
+        }
         sc.notes = notes_;
         return sc;
     }
 
   private:
     std::string file_;
+    std::map<std::string, double> fixed_;
+    std::map<std::string, double> values_;      // every parameter's value in this design
+    std::map<std::string, std::string> paths_;  // parameter → JSON path of its name
+    mutable std::set<std::string> used_;        // parameters some shape's expression names
+    mutable int shapeDepth_ = 0;                // > 0 while reading a shape
     std::filesystem::path baseDir_;
     std::set<std::string> bodyNames_;
     mutable std::map<std::string, std::shared_ptr<const RawMesh>> rawMeshes_;
@@ -729,9 +843,16 @@ std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::siz
     return {line, col};
 }
 
-} // namespace
+// Round-trip text of a parameter value (hash and messages).
+std::string formatNumber(double v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+}
 
-Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
+Scene parseDesign(const std::string& jsonText, const std::string& sourceName,
+                  const std::map<std::string, double>& fixed) {
     json root;
     // Duplicate keys would silently keep the last value; refuse them like unknown keys.
     std::vector<std::set<std::string>> seen;
@@ -763,9 +884,14 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
     if (!dupKey.empty())
         throw SceneError(sourceName + ": duplicate key '" + dupKey.front() +
                          "' (each key may appear once per object)");
-    Loader loader(sourceName);
+    Loader loader(sourceName, fixed);
     Scene scene = loader.scene(root);
-    scene.contentHash = fnv1a64(root.dump());
+    std::string canonical = root.dump();
+    // A fixed design is another scene: its maps must not pass for maps of the family.
+    for (const auto& [n, v] : scene.fixedParameters)
+        canonical += "|param." + n + "=" + formatNumber(v);
+    scene.contentHash = fnv1a64(canonical);
+    if (!scene.parameters.empty() || !scene.fixedParameters.empty()) scene.sourceText = jsonText;
     if (scene.name.empty()) {
         std::string stem = sourceName;
         if (auto slash = stem.find_last_of('/'); slash != std::string::npos)
@@ -775,6 +901,65 @@ Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
         scene.name = stem.empty() ? "scene" : stem;
     }
     return scene;
+}
+
+} // namespace
+
+Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
+    Scene scene = parseDesign(jsonText, sourceName, {});
+    // A shape valid at the parameters' values may not be at other designs (a box whose lo
+    // passes its hi): every shape is affine in the parameters, so the corners of the parameter
+    // box bound what the range can do (all of them up to 4 parameters, then each end alone).
+    const std::size_t k = scene.parameters.size();
+    std::vector<std::map<std::string, double>> corners;
+    if (k > 0 && k <= 4) {
+        for (std::size_t mask = 0; mask < (std::size_t{1} << k); ++mask) {
+            std::map<std::string, double> c;
+            for (std::size_t i = 0; i < k; ++i)
+                c[scene.parameters[i].name] =
+                    mask >> i & 1 ? scene.parameters[i].hi : scene.parameters[i].lo;
+            corners.push_back(std::move(c));
+        }
+    } else {
+        for (const Parameter& p : scene.parameters)
+            for (double v : {p.lo, p.hi})
+                corners.push_back({{p.name, v}});
+    }
+    for (const auto& c : corners) {
+        try {
+            parseDesign(jsonText, sourceName, c);
+        } catch (const SceneError& e) {
+            std::string at;
+            for (const auto& [n, v] : c)
+                at += (at.empty() ? "" : ",") + ("param." + n + "=" + formatNumber(v));
+            throw SceneError(std::string(e.what()) + " (in the design " + at +
+                             ", at the ends of the parameter ranges)");
+        }
+    }
+    return scene;
+}
+
+Scene designAt(const Scene& scene, const std::map<std::string, double>& fixed) {
+    if (fixed.empty()) return scene;
+    std::map<std::string, double> all = scene.fixedParameters;
+    for (const auto& [n, v] : fixed)
+        all[n] = v;
+    Scene out = parseDesign(scene.sourceText, scene.path.empty() ? "scene" : scene.path, all);
+    out.path = scene.path;
+    out.name = scene.name;
+    return out;
+}
+
+Scene designAt(const Scene& scene, const std::vector<double>& parameterValues) {
+    if (parameterValues.size() != scene.parameters.size())
+        throw std::invalid_argument("designAt: expected " +
+                                    std::to_string(scene.parameters.size()) +
+                                    " parameter values, got " +
+                                    std::to_string(parameterValues.size()));
+    std::map<std::string, double> fixed;
+    for (std::size_t i = 0; i < parameterValues.size(); ++i)
+        fixed[scene.parameters[i].name] = parameterValues[i];
+    return designAt(scene, fixed);
 }
 
 Scene loadScene(const std::string& path) {

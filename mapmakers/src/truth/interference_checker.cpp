@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 
+#include "design_cache.hpp"
+
 #include "body_cells.hpp"
 #include "body_poses.hpp"
 #include "mesh_surface.hpp"
@@ -152,6 +154,8 @@ double distance(fcl::GJKSolverType solver, const fcl::CollisionGeometryd& a,
 struct InterferenceChecker::Impl {
     Scene scene; ///< a copy: the checker does not depend on the caller's scene
     double tolerance = 0;
+    /// Scenes with design parameters: the checkers of other designs than the scene's own.
+    std::unique_ptr<truth::DesignCache<InterferenceChecker>> designs;
     double gjkTolerance = 0; ///< GJK's own convergence tolerance, far below `tolerance`
     int dims = 2;
     double halfHeight = 1;
@@ -380,6 +384,8 @@ InterferenceChecker::InterferenceChecker(const Scene& scene, double tolerance)
     m.scene = scene;
     m.tolerance = tolerance > 0 ? tolerance : 1e-9 * scene.size();
     m.gjkTolerance = 1e-3 * m.tolerance;
+    if (!scene.parameters.empty())
+        m.designs = std::make_unique<truth::DesignCache<InterferenceChecker>>(m.scene, m.tolerance);
     m.dims = scene.dims;
     m.halfHeight = scene.size();
     // In 3-D a mesh is a surface; every other cell then also needs its surface to meet it.
@@ -430,11 +436,15 @@ InterferenceChecker::InterferenceChecker(InterferenceChecker&&) noexcept = defau
 InterferenceChecker& InterferenceChecker::operator=(InterferenceChecker&&) noexcept = default;
 
 Classification InterferenceChecker::classify(const Configuration& q) const {
-    return impl_->run(q, false).classification;
+    if (!impl_->designs) return impl_->run(q, false).classification;
+    const auto [design, dofs] = impl_->designs->at(q);
+    return design ? design->classify(dofs) : impl_->run(dofs, false).classification;
 }
 
 CheckReport InterferenceChecker::check(const Configuration& q) const {
-    return impl_->run(q, true);
+    if (!impl_->designs) return impl_->run(q, true);
+    const auto [design, dofs] = impl_->designs->at(q);
+    return design ? design->check(dofs) : impl_->run(dofs, true);
 }
 
 double InterferenceChecker::tolerance() const {

@@ -34,6 +34,21 @@ ValidationReport validateMap(const Scene& scene, const CSpaceMap& map,
         for (std::size_t k = 0; k < d; ++k)
             flat[i * d + k] =
                 std::uniform_real_distribution<double>(scene.dofs[k].lo, scene.dofs[k].hi)(rng);
+    // Design parameters (docs/scene-format.md "Design parameters"): the checker poses the
+    // concrete design of every sample, so samples share kDesigns random designs (each built
+    // once) rather than drawing a design each.
+    constexpr std::size_t kDesigns = 16;
+    const std::size_t first = scene.firstParameter();
+    if (first < d && n > 0) {
+        std::vector<double> designs(kDesigns * (d - first));
+        for (std::size_t j = 0; j < kDesigns; ++j)
+            for (std::size_t k = first; k < d; ++k)
+                designs[j * (d - first) + k - first] =
+                    std::uniform_real_distribution<double>(scene.dofs[k].lo, scene.dofs[k].hi)(rng);
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t k = first; k < d; ++k)
+                flat[i * d + k] = designs[(i % kDesigns) * (d - first) + k - first];
+    }
     std::vector<Classification> answers(n), truth(n);
     // The map's batches are thread-safe too; a large map's full tape is the slow side then.
     constexpr std::size_t kBatch = 4096;

@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/truth/piece_interference_checker.hpp"
 
+#include "design_cache.hpp"
+
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene/pose.hpp"
 
@@ -117,6 +119,8 @@ FclPiece makePiece(const ConvexPiece& piece, int dims, double halfHeight, double
 struct PieceInterferenceChecker::Impl {
     Scene scene; ///< a copy: the checker does not depend on the caller's scene
     double tolerance = 0;
+    /// Scenes with design parameters: the checkers of other designs than the scene's own.
+    std::unique_ptr<truth::DesignCache<PieceInterferenceChecker>> designs;
     std::vector<FclBody> obstacles;
     std::vector<FclBody> moving;
     std::vector<CollisionPair> pairs;
@@ -248,6 +252,9 @@ PieceInterferenceChecker::PieceInterferenceChecker(const Scene& scene, double to
     : impl_(std::make_unique<Impl>()) {
     impl_->scene = scene;
     impl_->tolerance = tolerance > 0 ? tolerance : 1e-9 * scene.size();
+    if (!scene.parameters.empty())
+        impl_->designs = std::make_unique<truth::DesignCache<PieceInterferenceChecker>>(
+            impl_->scene, impl_->tolerance);
     const double halfHeight = scene.size();
     impl_->dims = scene.dims;
     impl_->halfHeight = halfHeight;
@@ -283,11 +290,15 @@ PieceInterferenceChecker&
 PieceInterferenceChecker::operator=(PieceInterferenceChecker&&) noexcept = default;
 
 Classification PieceInterferenceChecker::classify(const Configuration& q) const {
-    return impl_->run(q, false).classification;
+    if (!impl_->designs) return impl_->run(q, false).classification;
+    const auto [design, dofs] = impl_->designs->at(q);
+    return design ? design->classify(dofs) : impl_->run(dofs, false).classification;
 }
 
 CheckReport PieceInterferenceChecker::check(const Configuration& q) const {
-    return impl_->run(q, true);
+    if (!impl_->designs) return impl_->run(q, true);
+    const auto [design, dofs] = impl_->designs->at(q);
+    return design ? design->check(dofs) : impl_->run(dofs, true);
 }
 
 double PieceInterferenceChecker::tolerance() const {

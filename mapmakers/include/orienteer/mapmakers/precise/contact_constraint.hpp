@@ -57,6 +57,12 @@ namespace orienteer::mapmakers {
 struct RelativeMotion {
     int dims = 2;
     PoseChain chain;
+    /// Design parameters (docs/scene-format.md "Design parameters", thesis §9.7): their map
+    /// dimensions and the values p0 the pieces were taken at. A piece's vertices and face
+    /// offsets move as v(p) = v + Σ (p_k − p0_k) ConvexPiece::vertexRates[k][i]; the contact
+    /// terms then hold p_k affinely beside the translations (Algebra's "translation" dims).
+    std::vector<kernel::Dimension> parameters;
+    std::vector<double> parameterBase;
 };
 
 /// A nomad's DOFs as kernel dimensions (Dimension::named(dof.fullName)).

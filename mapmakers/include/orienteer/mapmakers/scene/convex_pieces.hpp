@@ -28,6 +28,11 @@ struct ConvexPiece {
     /// 3-D only: triangles of the boundary as vertex-index triples, outward (counter-clockwise
     /// seen from outside).
     std::vector<std::array<int, 3>> triangles;
+    /// Design parameters (docs/scene-format.md "Design parameters"), filled by the analytic
+    /// mapmaker only: per vertex / per halfspace, the rate of the vertex / of the offset in each
+    /// parameter (vertexRates[i][k] = d vertices[i] / d p_k). Empty otherwise.
+    std::vector<std::vector<Eigen::Vector3d>> vertexRates;
+    std::vector<std::vector<double>> offsetRates;
     // ball
     Eigen::Vector3d center = Eigen::Vector3d::Zero();
     double radius = 0;

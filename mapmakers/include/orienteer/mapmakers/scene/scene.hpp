@@ -5,6 +5,7 @@
 #include "orienteer/mapmakers/scene/shape.hpp"
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,7 +19,9 @@ struct Body {
     Shape shape;
 };
 
-enum class DofType { Translate, Rotate };
+/// Parameter: a design parameter (docs/scene-format.md "Design parameters", thesis §9.7), a
+/// dimension of the C-space that moves no body but changes the shapes; never periodic.
+enum class DofType { Translate, Rotate, Parameter };
 
 /// One degree of freedom of the C-space. For a manipulator link the DOF is the link's joint:
 /// revolute and continuous → Rotate, prismatic → Translate; its name is the link's name.
@@ -99,10 +102,18 @@ struct Manipulator {
     std::size_t dofCount() const;
 };
 
+/// A design parameter (docs/scene-format.md "Design parameters"): shapes may hold affine
+/// expressions of it; its map dimension is `param.<name>`, after every DOF.
+struct Parameter {
+    std::string name;
+    double lo = 0, hi = 0; ///< range, lo < hi
+    double value = 0;      ///< the initial design ("value"; missing: 0 clamped into the range)
+};
+
 /// Where a DOF of the C-space comes from.
 struct DofRef {
-    enum class Owner { Nomad, Manipulator } owner = Owner::Nomad;
-    std::size_t body = 0; ///< index into Scene::nomads or Scene::manipulators
+    enum class Owner { Nomad, Manipulator, Parameter } owner = Owner::Nomad;
+    std::size_t body = 0; ///< index into Scene::nomads, Scene::manipulators or Scene::parameters
     std::size_t index =
         0; ///< index into the nomad's dofs or the manipulator's DOFs (its moving links)
 };
@@ -129,6 +140,15 @@ struct Scene {
     std::vector<Nomad> nomads;
     std::vector<Manipulator> manipulators;
     MapmakerSettings mapmaker;
+    /// Design parameters in file order; their dimensions follow every DOF in `dofs`. The shapes
+    /// above are the design at each parameter's `value`; designAt() (scene_loader.hpp) poses
+    /// others.
+    std::vector<Parameter> parameters;
+    /// The JSON text the scene was parsed from, kept when it has parameters (designAt()
+    /// re-reads it with other values); "" otherwise.
+    std::string sourceText;
+    /// Parameters fixed by designAt(), name → value (they are no longer dimensions).
+    std::map<std::string, double> fixedParameters;
     std::string path;        ///< file it was loaded from ("" when parsed from text)
     std::string contentHash; ///< 16 hex digits, FNV-1a 64 of the canonical (sorted, compact) JSON
     /// What the loader did to the file's meshes (repairs, decomposition, hulls), one line each,
@@ -136,11 +156,14 @@ struct Scene {
     std::vector<std::string> notes;
 
     /// Every DOF in C-space order (docs/scene-format.md "Configuration names"): nomads first (their
-    /// dofs in file order), then manipulators (their links in order). Built by the loader.
+    /// dofs in file order), then manipulators (their links in order), then the design parameters
+    /// (DofType::Parameter, `param.<name>`). Built by the loader.
     std::vector<Dof> dofs;
     std::vector<DofRef> dofRefs; ///< parallel to dofs
 
     std::size_t dimension() const { return dofs.size(); }
+    /// Index in `dofs` of the first design parameter (= dofs.size() without parameters).
+    std::size_t firstParameter() const { return dofs.size() - parameters.size(); }
     /// Index of a DOF by full name, or by bare name when only one DOF has it.
     /// Throws ConfigError for an unknown or ambiguous name.
     std::size_t dofIndex(const std::string& name) const;
