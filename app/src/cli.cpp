@@ -14,7 +14,10 @@ std::string cspaceHelp() {
 
 Usage:
   cspace map SCENE -o MAP [--method NAME] [--depth N] [--workspace-depth N] [--threads N]
-      Build the C-space map of SCENE and write it atomically to MAP.
+      [--fix PARAMS]
+      Build the C-space map of SCENE and write it atomically to MAP. A scene's design
+      parameters are dimensions of the map (param.<name>, after the DOFs); --fix
+      "param.w=1.2,..." maps that one design, without those dimensions.
       Methods: analytic (precise, polytopes only), collDetPoint, collDetBox, collDetBSD,
       isotropicBSD, L-collDetBSD (approximate, any geometry).
       Under mpirun -np N (approximate methods): built across the ranks, the same map;
@@ -24,7 +27,7 @@ Usage:
   cspace trace MAP --from CONFIG --to CONFIG
       Print "t=<t> <classification>" for the first non-safe point of the straight segment
       (the short way round a periodic DOF), or "t=1 safe" when the whole segment is safe.
-  cspace validate SCENE MAP [--samples N] [--seed S] [--band B]
+  cspace validate SCENE MAP [--samples N] [--seed S] [--band B] [--fix PARAMS]
       Compare the map with direct interference tests at random configurations; exit 1 when a
       conservative map answers wrong (cspace validate --help explains the report).
   cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] [--time-limit S]
@@ -42,7 +45,8 @@ Usage:
       This text.
 
 CONFIG is a comma-separated list of DOF=value, e.g. "slider.x=1.5,slider.y=0,slider.theta=0.3";
-a DOF's full name is body.dof, the bare name is accepted where unambiguous; a periodic DOF's
+a DOF's full name is body.dof (a design parameter's param.<name>), the bare name is accepted
+where unambiguous; a periodic DOF's
 value (a rotation spanning a full turn) is taken modulo 2 pi. CONFIGS.csv has a header row of
 DOF names, then one configuration a line.
 

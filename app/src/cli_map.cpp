@@ -20,7 +20,7 @@ namespace orienteer::cli {
 
 namespace {
 const char* kUsage = "cspace map SCENE -o MAP [--method NAME] [--depth N] [--workspace-depth N] "
-                     "[--threads N] [--split-depth N] [--tolerance T]";
+                     "[--threads N] [--split-depth N] [--tolerance T] [--fix PARAMS]";
 
 int buildOmnimodel(const Scene& scene, const std::string& method, const ParsedArgs& p,
                    const std::string& output, std::ostream& out, std::ostream& err) {
@@ -81,14 +81,16 @@ int runMap(const Args& rawArgs, std::ostream& out, std::ostream& err) {
         if (a == "-o") a = "--output";
     const ParsedArgs p = parseArgs(args,
                                    {"--output", "--method", "--tolerance", "--depth",
-                                    "--workspace-depth", "--threads", "--split-depth"},
+                                    "--workspace-depth", "--threads", "--split-depth", "--fix"},
                                    {}, kUsage);
     if (p.positional.size() != 1)
         throw CliError(std::string("expected one SCENE (usage: ") + kUsage + ")");
     const auto output = p.get("--output");
     if (!output || output->empty())
         throw CliError(std::string("-o MAP is required (usage: ") + kUsage + ")");
-    const Scene scene = loadSceneArg(p.positional.front());
+    Scene scene = loadSceneArg(p.positional.front());
+    // docs/cspace.md: --fix maps one design; the fixed parameters are no dimension of the map.
+    if (auto f = p.get("--fix")) scene = fixParametersArg(scene, *f);
     for (const auto& note : scene.notes)
         err << "cspace map: " << note << "\n";
     std::string method = "analytic";

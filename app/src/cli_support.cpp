@@ -2,9 +2,11 @@
 
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <csignal>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace orienteer::cli {
@@ -56,6 +58,64 @@ ParsedArgs parseArgs(const Args& args, const std::vector<std::string>& valued,
 Scene loadSceneArg(const std::string& path) {
     try {
         return loadScene(path);
+    } catch (const SceneError& e) {
+        throw CliError(e.what());
+    }
+}
+
+namespace {
+std::string formatShort(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+} // namespace
+
+Scene fixParametersArg(const Scene& scene, const std::string& text) {
+    std::map<std::string, double> fixed;
+    std::string known;
+    for (const Parameter& p : scene.parameters)
+        known += (known.empty() ? "param." : ", param.") + p.name;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        std::size_t comma = text.find(',', start);
+        if (comma == std::string::npos) comma = text.size();
+        std::string item = text.substr(start, comma - start);
+        start = comma + 1;
+        item.erase(0, item.find_first_not_of(" \t"));
+        item.erase(item.find_last_not_of(" \t") + 1);
+        const std::size_t eq = item.find('=');
+        if (eq == std::string::npos)
+            throw CliError("--fix \"" + text + "\": '" + item +
+                           "' is not NAME=VALUE (expected e.g. param.w=1.2)");
+        std::string name = item.substr(0, eq);
+        name.erase(name.find_last_not_of(" \t") + 1);
+        if (name.rfind("param.", 0) == 0) name = name.substr(6);
+        const auto it = std::find_if(scene.parameters.begin(), scene.parameters.end(),
+                                     [&](const Parameter& p) { return p.name == name; });
+        if (it == scene.parameters.end())
+            throw CliError("--fix \"" + text + "\": unknown parameter '" + item.substr(0, eq) +
+                           "' (" +
+                           (known.empty() ? std::string("the scene has no design parameters")
+                                          : "this scene has: " + known) +
+                           ")");
+        if (fixed.contains(name))
+            throw CliError("--fix \"" + text + "\": param." + name + " is given twice");
+        double v = 0;
+        try {
+            v = parseNumber(item.substr(eq + 1), "param." + name);
+        } catch (const ConfigError& e) {
+            throw CliError("--fix \"" + text + "\": " + e.what());
+        }
+        if (v < it->lo || v > it->hi)
+            throw CliError("--fix \"" + text + "\": param." + name + "=" + item.substr(eq + 1) +
+                           " is outside its range [" + formatShort(it->lo) + ", " +
+                           formatShort(it->hi) + "]");
+        fixed[name] = v;
+        if (comma == text.size()) break;
+    }
+    try {
+        return designAt(scene, fixed);
     } catch (const SceneError& e) {
         throw CliError(e.what());
     }

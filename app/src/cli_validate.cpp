@@ -19,10 +19,10 @@
 namespace orienteer::cli {
 
 namespace {
-const char* kUsage = "cspace validate SCENE MAP [--samples N] [--seed S] [--band B]";
+const char* kUsage = "cspace validate SCENE MAP [--samples N] [--seed S] [--band B] [--fix PARAMS]";
 
 const char* kHelp =
-    R"(Usage: cspace validate SCENE MAP [--samples N] [--seed S] [--band B]
+    R"(Usage: cspace validate SCENE MAP [--samples N] [--seed S] [--band B] [--fix PARAMS]
 
 Poses the bodies of SCENE at N (default 100000) uniformly random configurations in the DOF
 ranges (random seed S, default 1), tests them for interference directly with FCL, independently
@@ -46,6 +46,10 @@ prohibited. Every sample is counted in one of these lines:
                      other while a mesh's surface and the other body's do not cross: FCL's
                      surface test alone misses these, a winding-number test finds them
 
+A scene with design parameters: samples share 16 random designs, each posed as its concrete
+scene (the shapes re-read at those values). A map built with --fix is validated with the same
+--fix.
+
 The first 20 wrong answers are listed before the counts.
 "result: INVALID" when any answer is wrong. Exit status 1 when a conservative map (every method
 but collDetPoint) gives a wrong answer, 2 on bad input, 0 otherwise.
@@ -62,7 +66,7 @@ int runValidate(const Args& args, std::ostream& out, std::ostream& err) {
             out << kHelp;
             return kExitOk;
         }
-    const ParsedArgs p = parseArgs(args, {"--samples", "--seed", "--band"}, {}, kUsage);
+    const ParsedArgs p = parseArgs(args, {"--samples", "--seed", "--band", "--fix"}, {}, kUsage);
     if (p.positional.size() != 2)
         throw CliError(std::string("expected SCENE and MAP (usage: ") + kUsage + ")");
     const long long samples =
@@ -70,7 +74,8 @@ int runValidate(const Args& args, std::ostream& out, std::ostream& err) {
     const long long seed = p.has("--seed") ? integerOption("--seed", *p.get("--seed"), 0) : 1;
     const double band = p.has("--band") ? numberOption("--band", *p.get("--band")) : 1e-6;
     if (band < 0) throw CliError("--band: expected a non-negative number, got " + *p.get("--band"));
-    const Scene scene = loadSceneArg(p.positional[0]);
+    Scene scene = loadSceneArg(p.positional[0]);
+    if (auto f = p.get("--fix")) scene = fixParametersArg(scene, *f);
     const LoadedMap m = loadMapArg(p.positional[1], scene.contentHash);
     if (m.map->dofCount() != scene.dofs.size())
         throw CliError(p.positional[1] + ": the map has " + std::to_string(m.map->dofCount()) +

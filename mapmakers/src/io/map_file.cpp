@@ -130,10 +130,8 @@ MapFileContents parse(const std::string& path, const std::string& bytes, bool wa
             std::string name, type, axis, lo, hi, wrap, extra;
             in >> name >> type >> axis >> lo >> hi >> wrap;
             if (hi.empty() || (in >> extra))
-                fail(path,
-                     where() +
-                         "expected 'dof NAME translate|rotate|parameter x|y|z LO HI "
-                         "[periodic|bounded]'");
+                fail(path, where() + "expected 'dof NAME translate|rotate|parameter x|y|z LO HI "
+                                     "[periodic|bounded]'");
             Dof d;
             d.fullName = name;
             d.name = name.substr(name.rfind('.') == std::string::npos ? 0 : name.rfind('.') + 1);

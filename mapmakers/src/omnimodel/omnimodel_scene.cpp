@@ -275,6 +275,13 @@ Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
 }
 
 Omnimodel Omnimodel::fromScene(const Scene& scene) {
+    // docs/scene-format.md "Design parameters": the omnimodel's body sets are built from
+    // concrete shapes, so a parameter would be a dimension the bodies ignore.
+    if (!scene.parameters.empty())
+        throw std::invalid_argument(
+            "the omnimodel methods do not map design parameters yet (param." +
+            scene.parameters.front().name +
+            "); fix them (cspace map --fix) or use the analytic method");
     const int dims = scene.dims;
     const auto xyz = worldAxes();
     std::vector<Dimension> ws(xyz.begin(), xyz.begin() + dims);

@@ -77,8 +77,7 @@ struct MovingBody {
     std::vector<Eigen::AlignedBox3d> reach;
 };
 
-std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance,
-                                     const DesignEnds& ends) {
+std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance, const DesignEnds& ends) {
     const std::vector<double> shifts = maxShifts(scene);
     std::vector<MovingBody> out;
     std::vector<std::vector<Dof>> armDofs(scene.manipulators.size());
@@ -183,10 +182,10 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
             }
         } else {
             const MovingBody& b = bodies[cp.b];
-            const PairObstacleBuilder builder(
-                RelativeMotion{scene.dims, PoseChain::relative(b.chain, a.chain), paramDims,
-                               paramBase},
-                options.contact);
+            const PairObstacleBuilder builder(RelativeMotion{scene.dims,
+                                                             PoseChain::relative(b.chain, a.chain),
+                                                             paramDims, paramBase},
+                                              options.contact);
             ++info.bodyPairs;
             for (std::size_t k = 0; k < a.pieces.size(); ++k)
                 for (std::size_t l = 0; l < b.pieces.size(); ++l) {

@@ -180,7 +180,8 @@ class Loader {
             for (char c : par.name)
                 if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
                     fail(join(p, "name"), "a parameter name holds letters, digits and '_' only, "
-                                          "got '" + par.name + "'");
+                                          "got '" +
+                                              par.name + "'");
             if (values_.contains(par.name))
                 fail(join(p, "name"), "duplicate parameter name '" + par.name + "'");
             std::tie(par.lo, par.hi) = range(o["range"], join(p, "range"));
@@ -648,11 +649,10 @@ class Loader {
     }
 
     Scene scene(const json& root) {
-        keys(
-            root, "",
-            {"name", "description", "workspace", "parameters", "obstacles", "nomads", "manipulators",
-             "mapmaker"},
-            {"workspace"});
+        keys(root, "",
+             {"name", "description", "workspace", "parameters", "obstacles", "nomads",
+              "manipulators", "mapmaker"},
+             {"workspace"});
         Scene sc;
         if (root.contains("name")) {
             if (!root["name"].is_string() || root["name"].get<std::string>().empty())
@@ -808,10 +808,10 @@ class Loader {
   private:
     std::string file_;
     std::map<std::string, double> fixed_;
-    std::map<std::string, double> values_;      // every parameter's value in this design
-    std::map<std::string, std::string> paths_;  // parameter → JSON path of its name
-    mutable std::set<std::string> used_;        // parameters some shape's expression names
-    mutable int shapeDepth_ = 0;                // > 0 while reading a shape
+    std::map<std::string, double> values_;     // every parameter's value in this design
+    std::map<std::string, std::string> paths_; // parameter → JSON path of its name
+    mutable std::set<std::string> used_;       // parameters some shape's expression names
+    mutable int shapeDepth_ = 0;               // > 0 while reading a shape
     std::filesystem::path baseDir_;
     std::set<std::string> bodyNames_;
     mutable std::map<std::string, std::shared_ptr<const RawMesh>> rawMeshes_;
@@ -952,10 +952,9 @@ Scene designAt(const Scene& scene, const std::map<std::string, double>& fixed) {
 
 Scene designAt(const Scene& scene, const std::vector<double>& parameterValues) {
     if (parameterValues.size() != scene.parameters.size())
-        throw std::invalid_argument("designAt: expected " +
-                                    std::to_string(scene.parameters.size()) +
-                                    " parameter values, got " +
-                                    std::to_string(parameterValues.size()));
+        throw std::invalid_argument(
+            "designAt: expected " + std::to_string(scene.parameters.size()) +
+            " parameter values, got " + std::to_string(parameterValues.size()));
     std::map<std::string, double> fixed;
     for (std::size_t i = 0; i < parameterValues.size(); ++i)
         fixed[scene.parameters[i].name] = parameterValues[i];

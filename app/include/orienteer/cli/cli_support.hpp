@@ -28,6 +28,11 @@ ParsedArgs parseArgs(const Args& args, const std::vector<std::string>& valued,
 /// loadScene with SceneError turned into CliError.
 Scene loadSceneArg(const std::string& path);
 
+/// `--fix "param.w=1.2,h=3"` (docs/cspace.md "cspace map"): the design with those parameters
+/// fixed (designAt()); names are param.<name> or the bare name. CliError for an unknown name, a
+/// name given twice, a malformed number or a value outside the range.
+Scene fixParametersArg(const Scene& scene, const std::string& text);
+
 /// parseConfiguration with ConfigError turned into CliError ("--at: ...").
 Configuration parseConfigArg(const Scene& scene, const std::string& text,
                              const std::string& option = "--at");
