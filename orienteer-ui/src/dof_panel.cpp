@@ -32,6 +32,8 @@ constexpr int kSliderMinWidth = 100; // pixels: enough to drag through a range
 QString ownerName(const mm::Scene& scene, const mm::DofRef& ref) {
     if (ref.owner == mm::DofRef::Owner::Nomad)
         return QString::fromStdString("nomad " + scene.nomads[ref.body].name);
+    // docs/scene-format.md "Design parameters": the parameters' sliders, apart from the DOFs.
+    if (ref.owner == mm::DofRef::Owner::Parameter) return QStringLiteral("Design");
     return QString::fromStdString("manipulator " + scene.manipulators[ref.body].name);
 }
 
@@ -164,7 +166,9 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
         row.name = new QLabel(QString::fromStdString(dof.name) + (rotate ? " (°)" : ""), group);
         row.name->setToolTip(QString::fromStdString(dof.fullName) +
                              (rotate ? ": rotation, shown in degrees (radians inside)"
-                                     : ": translation, in scene units"));
+                              : dof.type == mm::DofType::Parameter
+                                  ? ": design parameter, in scene units"
+                                  : ": translation, in scene units"));
         row.slider =
             mm::wraps(dof)
                 ? new WrappingSlider(kSliderTicks * mm::kFullTurn / (dof.hi - dof.lo), group)

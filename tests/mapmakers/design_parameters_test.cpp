@@ -10,6 +10,7 @@
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/mapmakers/truth/map_validation.hpp"
 #include "util/sample_budget.hpp"
+#include "util/scene_error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,23 +37,6 @@ std::string wallScene(const std::string& top, const std::string& extra) {
 }
 
 const std::string kHeight = R"("parameters":[{"name":"h","range":[-2,2],"value":0.5}],)";
-
-std::string errorOf(const std::string& text) {
-    try {
-        parseScene(text, "t.json");
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
-
-#define EXPECT_ERROR(text, ...)                                                                    \
-    do {                                                                                           \
-        const std::string msg = errorOf(text);                                                     \
-        for (const char* part : {__VA_ARGS__})                                                     \
-            EXPECT_NE(msg.find(part), std::string::npos)                                           \
-                << "message: " << msg << "\nlacks: " << part;                                      \
-    } while (0)
 
 Classification classifyAt(const CSpaceMap& map, std::vector<double> q) {
     return map.classify(q);

@@ -2,6 +2,7 @@
 // message text (file, JSON path, what was expected) asserted.
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "util/scene_error.hpp"
 #include "util/spec_scene.hpp"
 
 #include <gtest/gtest.h>
@@ -25,23 +26,6 @@ std::string withShape(const std::string& shape, int dims = 2) {
            R"(},"nomads":[{"name":"n","shape":)" + shape +
            R"(,"dofs":[{"name":"x","type":"translate","axis":"x","range":[-1,1]}]}]})";
 }
-
-std::string errorOf(const std::string& text) {
-    try {
-        parseScene(text, "t.json");
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
-
-#define EXPECT_ERROR(text, ...)                                                                    \
-    do {                                                                                           \
-        const std::string msg = errorOf(text);                                                     \
-        for (const char* part : {__VA_ARGS__})                                                     \
-            EXPECT_NE(msg.find(part), std::string::npos)                                           \
-                << "message: " << msg << "\nlacks: " << part;                                      \
-    } while (0)
 
 } // namespace
 
