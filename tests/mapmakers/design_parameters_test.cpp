@@ -179,7 +179,7 @@ TEST(DesignParameters, TwoParametersInBodyAndObstacleKeepTheClosedForm) {
 TEST(DesignParameters, TurningFacesAreRefusedByTheAnalyticMapmaker) {
     // The hull's slanted edge turns as h moves its apex: the terms would not be affine in h.
     const std::string text = R"({"workspace":{"dims":2,"box":[[-10,10],[-10,10]]},)" + kHeight + R"(
-      "obstacles":[{"name":"ramp","shape":{"hull":[[0,0],[3,0],[0,"2 + h"]]}}],
+      "obstacles":[{"name":"ramp","shape":{"hull":[[0,0],[3,0],[0,"3 + h"]]}}],
       "nomads":[{"name":"n","shape":{"box":[[-0.5,0.5],[-0.5,0.5]]},"dofs":[
         {"name":"x","type":"translate","axis":"x","range":[-9,9]}],"initial":{"x":-5}}]})";
     const Scene s = parseScene(text, "t.json");

@@ -256,6 +256,9 @@ std::vector<Case> cases() {
     std::vector<Case> out;
     for (const auto& f : files) {
         const Scene s = loadScene(f.string());
+        // The omnimodel does not map design parameters (docs/scene-format.md "Design
+        // parameters"); their scenes are validated analytically (precise_validation_test.cpp).
+        if (!s.parameters.empty()) continue;
         const bool arm = !s.manipulators.empty();
         const std::size_t nd = s.dofs.size();
         std::vector<std::size_t> every(nd);

@@ -33,10 +33,10 @@ bool singleNomadPolytopes(const Scene& s) {
                         [](const Body& b) { return b.shape.isCurved(); });
 }
 
-const char* const kFiles[] = {"rectangles.json",       "cuboids.json",
-                              "housing_catch_2d.json", "housing_catch_3d.json",
-                              "plunger_shaft_3d.json", "plunger_heads_3d.json",
-                              "touch_latch_2d.json"};
+const char* const kFiles[] = {
+    "rectangles.json",       "cuboids.json",          "housing_catch_2d.json",
+    "housing_catch_3d.json", "plunger_shaft_3d.json", "plunger_heads_3d.json",
+    "touch_latch_2d.json",   "snap_fit_2d.json",      "housing_catch_lip_2d.json"};
 
 // The list below is every such scene: a new one must be added to it (and so be validated).
 TEST(PreciseValidation, ListsEverySingleNomadPolytopeScene) {
