@@ -40,8 +40,10 @@ const char* const kFiles[] = {"rectangles.json",
                               "housing_catch_3d.json",
                               "housing_catch_3d_6dof.json",
                               "housing_catch_3d_polygonised.json",
+                              "housing_catch_lip_2d.json",
                               "plunger_shaft_3d.json",
                               "plunger_heads_3d.json",
+                              "snap_fit_2d.json",
                               "touch_latch_2d.json"};
 
 // The list below is every such scene: a new one must be added to it (and so be validated).
