@@ -1,0 +1,457 @@
+// drive(): the mechanism-behaviour trace of thesis §9.6.1 over a precise map (see drive.hpp).
+//
+// Each stretch: the alternatives of tangent cones at q (drive_contact.hpp); per cone the least
+// change of the free DOFs that keeps every active constraint from closing (a small quadratic
+// programme, below); the least over the cones; then the straight stretch along that velocity to
+// the map's exact first prohibited point (traceProhibited, PreciseMap), which is the next event.
+// Invariant: every state kept has potential ≥ −tolerance/4 (docs/maps.md: within the contact band,
+// never inside the obstacle by more than its tolerance).
+#include "orienteer/mapmakers/motion/drive.hpp"
+
+#include "orienteer/mapmakers/periodic.hpp"
+#include "orienteer/mapmakers/precise/contact_constraint.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+
+#include "orienteer/kernel/cancelled.hpp"
+#include "orienteer/kernel/eval_interval.hpp"
+#include "orienteer/kernel/first_hit.hpp"
+#include "orienteer/kernel/prune.hpp"
+#include "orienteer/kernel/tape.hpp"
+
+#include "drive_contact.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace orienteer::mapmakers {
+
+namespace {
+
+using detail::ActiveConstraint;
+using detail::Cone;
+
+/// The least-norm x with A x ≥ b (rows of A: constraints), or nothing when none exists. The
+/// optimum is the least-norm solution of the equalities of its active rows, so the least-norm
+/// feasible one among every subset's is it (exact; the cones met here have a handful of rows).
+std::optional<Eigen::VectorXd> leastChange(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+    const Eigen::Index m = A.rows(), f = A.cols();
+    const double slack = 1e-12 * (1 + (m > 0 ? b.cwiseAbs().maxCoeff() : 0.0));
+    auto feasible = [&](const Eigen::VectorXd& x) {
+        return m == 0 || ((A * x - b).array() >= -slack).all();
+    };
+    if (f == 0)
+        return feasible(Eigen::VectorXd()) ? std::optional(Eigen::VectorXd()) : std::nullopt;
+    std::optional<Eigen::VectorXd> best;
+    if (feasible(Eigen::VectorXd::Zero(f))) return Eigen::VectorXd::Zero(f);
+    const Eigen::Index rows = std::min<Eigen::Index>(m, 14);
+    for (std::uint32_t mask = 1; mask < (1u << rows); ++mask) {
+        std::vector<Eigen::Index> idx;
+        for (Eigen::Index i = 0; i < rows; ++i)
+            if (mask & (1u << i)) idx.push_back(i);
+        if (static_cast<Eigen::Index>(idx.size()) > f) continue;
+        Eigen::MatrixXd As(idx.size(), f);
+        Eigen::VectorXd bs(idx.size());
+        for (std::size_t k = 0; k < idx.size(); ++k) {
+            As.row(k) = A.row(idx[k]);
+            bs(k) = b(idx[k]);
+        }
+        const Eigen::VectorXd x = As.completeOrthogonalDecomposition().solve(bs);
+        if (!((As * x - bs).cwiseAbs().array() <= slack + 1e-9 * x.norm()).all()) continue;
+        if (feasible(x) && (!best || x.squaredNorm() < best->squaredNorm())) best = x;
+    }
+    return best;
+}
+
+struct Motion {
+    std::vector<double> velocity; ///< per DOF, per unit of t
+    Cone cone;
+    double change = 0; ///< |free part|²
+};
+
+class Driver {
+  public:
+    Driver(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options)
+        : map_(map), dofs_(map.dofs()), request_(request), tol_(map.tolerance()),
+          curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
+          options_(options),
+          analyser_(map.tape(), map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
+        n_ = dofs_.size();
+        for (std::size_t k = 0; k < n_; ++k) {
+            dims_.push_back(kernel::Dimension::named(dofs_[k].fullName));
+            if (request.roles[k] == DriveRole::Free) free_.push_back(k);
+        }
+        rate_.assign(n_, 0.0);
+        for (std::size_t k = 0; k < n_; ++k)
+            if (request.roles[k] == DriveRole::Driven)
+                rate_[k] = wraps(dofs_[k]) ? shortWayEnd(std::span(&dofs_[k], 1),
+                                                         std::span(&request.from[k], 1),
+                                                         std::span(&request.target[k], 1))[0] -
+                                                 request.from[k]
+                                           : request.target[k] - request.from[k];
+    }
+
+    DriveResult run();
+
+  private:
+    bool ok(std::span<const double> q) const { return map_.potential(q) >= -0.25 * tol_; }
+    std::optional<Motion> motion(const std::vector<Cone>& cones, std::span<const double> q) const;
+    void correct(std::vector<double>& q, Cone cone);
+    double firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
+                           bool curved);
+    std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
+                              double s) const {
+        std::vector<double> out(n_);
+        for (std::size_t k = 0; k < n_; ++k)
+            out[k] = q[k] + s * v[k];
+        return out;
+    }
+    std::vector<double> wrapped(std::vector<double> q) const {
+        wrapConfiguration(dofs_, q);
+        return q;
+    }
+    double stretchLimit(const std::vector<double>& q, const std::vector<double>& v, double s) const;
+
+    const PreciseMap& map_;
+    const std::vector<Dof>& dofs_;
+    const DriveRequest& request_;
+    double tol_, curveTol_;
+    DriveOptions options_;
+    detail::ContactAnalyser analyser_;
+    kernel::IntervalEvaluator chordPruner_;
+    std::size_t n_ = 0;
+    std::vector<kernel::Dimension> dims_;
+    std::vector<std::size_t> free_;
+    std::vector<double> rate_; ///< driven DOFs' velocity per unit t (short way round)
+};
+
+std::optional<Motion> Driver::motion(const std::vector<Cone>& cones,
+                                     std::span<const double> q) const {
+    std::optional<Motion> best;
+    const Eigen::Index f = static_cast<Eigen::Index>(free_.size());
+    for (const Cone& cone : cones) {
+        // Rows: normal_F · x ≥ −normal_D · rate (the constraint does not close), and a free DOF
+        // at an end of its (non-periodic) range cannot go beyond it.
+        std::vector<Eigen::VectorXd> rows;
+        std::vector<double> rhs;
+        for (const ActiveConstraint& c : cone) {
+            Eigen::VectorXd r(f);
+            double b = 0;
+            for (Eigen::Index j = 0; j < f; ++j)
+                r(j) = c.normal[free_[j]];
+            for (std::size_t k = 0; k < n_; ++k)
+                b -= c.normal[k] * rate_[k];
+            rows.push_back(r);
+            rhs.push_back(b);
+        }
+        for (Eigen::Index j = 0; j < f; ++j) {
+            const Dof& d = dofs_[free_[j]];
+            if (wraps(d)) continue;
+            const double eps = 1e-12 * std::max(1.0, d.hi - d.lo);
+            for (int side : {-1, 1})
+                if ((side < 0 ? q[free_[j]] - d.lo : d.hi - q[free_[j]]) <= eps) {
+                    Eigen::VectorXd r = Eigen::VectorXd::Zero(f);
+                    r(j) = side < 0 ? 1 : -1;
+                    rows.push_back(r);
+                    rhs.push_back(0);
+                }
+        }
+        Eigen::MatrixXd A(rows.size(), f);
+        Eigen::VectorXd b(rows.size());
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            A.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
+            b(static_cast<Eigen::Index>(i)) = rhs[i];
+        }
+        const auto x = leastChange(A, b);
+        if (!x || (best && x->squaredNorm() >= best->change)) continue;
+        Motion m{rate_, cone, x->squaredNorm()};
+        for (Eigen::Index j = 0; j < f; ++j)
+            m.velocity[free_[j]] = (*x)(j);
+        best = std::move(m);
+    }
+    return best;
+}
+
+// Newton steps of the free DOFs, least norm, back onto the cone's terms that a chord across a
+// curved surface has left below their thresholds.
+void Driver::correct(std::vector<double>& q, Cone cone) {
+    if (free_.empty() || cone.empty()) return;
+    for (int iteration = 0; iteration < 6; ++iteration) {
+        analyser_.refresh(q, cone);
+        std::vector<const ActiveConstraint*> low;
+        for (const ActiveConstraint& c : cone)
+            if (c.value < -0.1 * tol_) low.push_back(&c);
+        if (low.empty()) return;
+        Eigen::MatrixXd J(low.size(), free_.size());
+        Eigen::VectorXd r(low.size());
+        for (std::size_t i = 0; i < low.size(); ++i) {
+            for (std::size_t j = 0; j < free_.size(); ++j)
+                J(i, j) = low[i]->normal[free_[j]];
+            r(i) = -low[i]->value;
+        }
+        const Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(r);
+        for (std::size_t j = 0; j < free_.size(); ++j) {
+            const Dof& d = dofs_[free_[j]];
+            q[free_[j]] += dq(j);
+            if (!wraps(d)) q[free_[j]] = std::clamp(q[free_[j]], d.lo, d.hi);
+        }
+    }
+}
+
+// The parameter on the chord q → q1 of its first point of potential ≤ −tolerance (1: none),
+// by the kernel's exact first hit (thesis §9.6.1) on the obstacle restricted to the chord: the
+// tape pruned to the chord's box and rewritten over the chord parameter u, each flat term
+// a + b·u with b = normal · (q1 − q) summed before interval arithmetic sees it. A term the chord
+// slides along is then a constant, so the bisection does not grind along a contact it keeps
+// (over the DOF box it would: every box there reaches the surface). Across a curved contact the
+// obstacle is lowered by curveTolerance, so that the chord's own dip is not a new contact.
+double Driver::firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
+                               bool curved) {
+    kernel::Box box;
+    for (std::size_t k = 0; k < n_; ++k)
+        box.set(dims_[k], kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k])));
+    auto [range, tape] = chordPruner_.evalAndPrune(map_.tape(), box, kernel::PruneMode::Exact);
+    const double raise = curved ? curveTol_ : 2 * tol_;
+    if (!range.isEmpty() && range.lo() + raise > tol_) return 1.0;
+    const kernel::Dimension u = kernel::Dimension::named("drive.chord");
+    std::vector<int> rowDof(tape.inputs().size(), -1);
+    for (std::size_t r = 0; r < rowDof.size(); ++r)
+        for (std::size_t k = 0; k < n_; ++k)
+            if (tape.inputs()[r] == dims_[k]) rowDof[r] = static_cast<int>(k);
+    auto line = [&](double a, double b) {
+        return b == 0 ? kernel::Set::constant(a)
+                      : kernel::Set::constant(a) + kernel::Set::constant(b) * kernel::Set::var(u);
+    };
+    const auto clauses = tape.clauses();
+    const auto terms = tape.terms();
+    std::vector<kernel::Set> sets(clauses.size());
+    for (std::size_t i = 0; i < clauses.size(); ++i) {
+        const auto& c = clauses[i];
+        switch (c.op) {
+        case kernel::Op::Constant:
+            sets[i] = kernel::Set::constant(c.imm);
+            break;
+        case kernel::Op::Var: {
+            const int k = rowDof[c.a];
+            sets[i] = k < 0 ? kernel::Set::constant(0) : line(q[k], q1[k] - q[k]);
+            break;
+        }
+        case kernel::Op::Flat: {
+            double a = c.imm, b = 0;
+            for (std::uint32_t j = c.a; j < c.a + c.b; ++j)
+                if (const int k = rowDof[terms[j].row]; k >= 0) {
+                    a += terms[j].coefficient * q[k];
+                    b += terms[j].coefficient * (q1[k] - q[k]);
+                }
+            sets[i] = line(a, b);
+            break;
+        }
+        case kernel::Op::Min:
+        case kernel::Op::Max: {
+            // The exact booleans: Set's own absorb constant operands by sign, not value.
+            const kernel::Set pair[] = {sets[c.a], sets[c.b]};
+            sets[i] = c.op == kernel::Op::Min ? exactUnion(pair) : exactIntersection(pair);
+            break;
+        }
+        default: {
+            const bool binary = c.op >= kernel::Op::Add;
+            sets[i] = kernel::applyOp(c.op, sets[c.a], binary ? sets[c.b] : kernel::Set(),
+                                      c.op == kernel::Op::Pow ? c.b : 0);
+        }
+        }
+    }
+    double length2 = 0;
+    for (std::size_t k = 0; k < n_; ++k)
+        length2 += (q1[k] - q[k]) * (q1[k] - q[k]);
+    kernel::FirstHitOptions o;
+    o.tolerance = length2 > 0 ? std::max(tol_ / std::sqrt(length2), 1e-15) : 1.0;
+    o.surfaceTolerance = tol_;
+    kernel::Point a, b;
+    a.set(u, 0);
+    b.set(u, 1);
+    const auto hit = kernel::firstHit(sets.back() + kernel::Set::constant(raise), a, b, o);
+    return hit ? std::min(1.0, hit->t) : 1.0;
+}
+
+// How far along v (in t) a stretch may go: to t = 1, no non-periodic free DOF out of its range,
+// no periodic DOF more than a quarter turn (the short way round stays the way it is driven).
+double Driver::stretchLimit(const std::vector<double>& q, const std::vector<double>& v,
+                            double s) const {
+    for (std::size_t k = 0; k < n_; ++k) {
+        if (v[k] == 0) continue;
+        const Dof& d = dofs_[k];
+        if (wraps(d))
+            s = std::min(s, 0.5 * std::numbers::pi / std::abs(v[k]));
+        else if (request_.roles[k] == DriveRole::Free)
+            s = std::min(s, std::max(0.0, (v[k] > 0 ? d.hi - q[k] : q[k] - d.lo) / std::abs(v[k])));
+    }
+    return s;
+}
+
+bool sameNormal(const std::vector<double>& a, const std::vector<double>& b) {
+    double na = 0, nb = 0, dot = 0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+        na += a[k] * a[k], nb += b[k] * b[k], dot += a[k] * b[k];
+    return dot > (1 - 1e-9) * std::sqrt(na * nb);
+}
+
+DriveResult Driver::run() {
+    DriveResult result;
+    std::vector<double> q = wrapped(request_.from);
+    double t = 0;
+    result.trajectory.push_back(q);
+    Cone previous; // the constraints active before the last stretch
+    bool eventPending = false;
+    std::vector<double> lastVelocity;
+    std::size_t stalls = 0;
+    while (t < 1) {
+        if (options_.cancel && options_.cancel->load()) throw kernel::Cancelled();
+        if (++result.steps > options_.maxSteps) break;
+        const std::vector<Cone> cones = analyser_.at(q);
+        const std::optional<Motion> m = cones.empty() ? std::nullopt : motion(cones, q);
+        if (eventPending) {
+            // The DOFs of the constraints that are new since the stretch that met them.
+            DriveEvent& e = result.events.back();
+            const Cone& now = m ? m->cone : (cones.empty() ? Cone{} : cones.front());
+            for (const ActiveConstraint& c : now) {
+                bool seen = false;
+                for (const ActiveConstraint& p : previous)
+                    seen = seen || sameNormal(c.normal, p.normal);
+                if (seen) continue;
+                for (std::size_t k = 0; k < n_; ++k)
+                    if (std::abs(c.normal[k]) > 1e-9 &&
+                        std::find(e.dofs.begin(), e.dofs.end(), k) == e.dofs.end())
+                        e.dofs.push_back(k);
+            }
+            std::sort(e.dofs.begin(), e.dofs.end());
+            eventPending = false;
+        }
+        if (!m) {
+            result.jammed = true;
+            break;
+        }
+        const std::vector<double>& v = m->velocity;
+        double s = stretchLimit(q, v, 1 - t);
+        // Along a curved active term the stretch is shortened until its linearisation error
+        // (the chord's dip) is within a quarter of the curve tolerance.
+        bool curved = false;
+        Cone probe = m->cone;
+        for (int halvings = 0; halvings < 60 && !probe.empty(); ++halvings) {
+            analyser_.refresh(along(q, v, s), probe);
+            double error = 0;
+            for (std::size_t i = 0; i < probe.size(); ++i) {
+                double predicted = m->cone[i].value;
+                for (std::size_t k = 0; k < n_; ++k)
+                    predicted += m->cone[i].normal[k] * s * v[k];
+                error = std::max(error, std::abs(probe[i].value - predicted));
+            }
+            if (error <= 0.1 * tol_) break;
+            curved = true;
+            if (error <= 0.25 * curveTol_) break;
+            s *= std::clamp(std::sqrt(0.25 * curveTol_ / error), 0.1, 0.5);
+        }
+        const std::vector<double> q1 = along(q, v, s); // unwrapped: the terms' sin/cos wrap
+        const double h = firstProhibited(q, q1, curved);
+        auto at = [&](double tau) {
+            std::vector<double> p = wrapped(along(q, v, tau * s));
+            if (curved) correct(p, m->cone);
+            return p;
+        };
+        double tau = h;
+        std::vector<double> next = at(tau);
+        if (!ok(next)) {
+            // Back to the last point within the contact band (q itself is one).
+            double lo = 0, hi = tau;
+            for (int i = 0; i < 50 && hi - lo > 1e-15; ++i) {
+                const double mid = 0.5 * (lo + hi);
+                (ok(at(mid)) ? lo : hi) = mid;
+            }
+            tau = lo;
+            next = at(tau);
+        }
+        bool released = false;
+        if (m->change > 0 && tau > 0) {
+            // A release: where the free DOFs stop having to move as fast (a contact slid off the
+            // end of a face, or gave way to an alternative needing less), the stretch ends, or
+            // they would keep moving on their own. The least change is found again at `next`;
+            // if it needs less, the point where it starts to is found by bisection.
+            auto needsLess = [&](const std::vector<double>& p) {
+                const auto cp = analyser_.at(p);
+                const auto mp = cp.empty() ? std::nullopt : motion(cp, p);
+                // Along a curved contact the need changes continuously; a release is a drop.
+                return mp && mp->change < m->change * (curved ? 0.5 : 1 - 1e-9);
+            };
+            if (needsLess(next)) {
+                double lo = 0, hi = tau;
+                for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
+                    const double mid = 0.5 * (lo + hi);
+                    (needsLess(at(mid)) ? hi : lo) = mid;
+                }
+                tau = hi;
+                released = true;
+                next = at(tau);
+                if (!ok(next)) tau = lo, next = at(tau);
+            }
+        }
+        const double advance = tau * s;
+        const bool whole = h >= 1 && tau == h;
+        t = whole ? std::min(1.0, t + s) : t + advance;
+        if (lastVelocity != v) result.trajectory.push_back(q);
+        lastVelocity = v;
+        q = next;
+        if (h < 1 && !released) {
+            if (advance <= 1e-14) {
+                // Met the same constraint again without moving: the cone missed a term within
+                // the band; after a few tries this is a jam.
+                if (++stalls > 8) {
+                    result.jammed = true;
+                    break;
+                }
+                continue;
+            }
+            stalls = 0;
+            result.events.push_back({t, q, {}});
+            previous = m->cone;
+            eventPending = true;
+        }
+    }
+    if (t >= 1) t = 1;
+    // A stretch ended exactly at t = 1 puts the driven DOFs at their targets, rounding aside.
+    if (!result.jammed)
+        for (std::size_t k = 0; k < n_; ++k)
+            if (request_.roles[k] == DriveRole::Driven)
+                q[k] = wrapValue(dofs_[k], request_.target[k]);
+    result.end = q;
+    result.t = result.jammed ? t : 1.0;
+    result.trajectory.push_back(q);
+    return result;
+}
+
+} // namespace
+
+DriveResult drive(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options) {
+    const auto& dofs = map.dofs();
+    if (request.from.size() != dofs.size() || request.roles.size() != dofs.size() ||
+        request.target.size() != dofs.size())
+        throw DriveInputError("drive: the request has not one value per DOF of the map (" +
+                              std::to_string(dofs.size()) + ")");
+    DriveRequest r = request;
+    for (std::size_t k = 0; k < dofs.size(); ++k) {
+        const Dof& d = dofs[k];
+        r.from[k] = wrapValue(d, r.from[k]);
+        if (!d.contains(r.from[k]))
+            throw DriveInputError("start: " + d.fullName + " is outside its range");
+        if (r.roles[k] != DriveRole::Driven) continue;
+        r.target[k] = wrapValue(d, r.target[k]);
+        if (!std::isfinite(r.target[k]) || !d.contains(r.target[k]))
+            throw DriveInputError("drive target " + d.fullName + " is outside its range");
+    }
+    if (map.classify(r.from) == Classification::Prohibited)
+        throw DriveInputError("the start configuration is prohibited");
+    return Driver(map, r, options).run();
+}
+
+} // namespace orienteer::mapmakers

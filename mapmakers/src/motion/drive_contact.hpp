@@ -1,0 +1,71 @@
+#pragma once
+// The active constraints of a precise map at a configuration (private to drive.cpp).
+//
+// The map's potential is a min/max skeleton (union = min, intersection = max, thesis §3.2.7) over
+// differentiable terms: the contact constraints of ch. 6. Near q the configurations that are not
+// prohibited are those where potential ≥ 0; pushed down the skeleton this becomes a formula over
+// the terms: min(a, b) ≥ θ ⇔ a ≥ θ ∧ b ≥ θ, max(a, b) ≥ θ ⇔ a ≥ θ ∨ b ≥ θ, −a ≥ θ ⇔ a ≤ −θ,
+// a + c ≥ θ ⇔ a ≥ θ − c. A term well above its threshold is true nearby, one well below false;
+// one at its threshold is active and, to first order, the half-space normal · dq ≥ −value.
+// The formula in disjunctive normal form lists the alternative tangent cones: a face contact is
+// one half-space, the concave corner of two pieces a conjunction, sliding off a convex edge of
+// one piece a disjunction.
+//
+// The tape is first pruned to a small box around q (thesis §3.2.10, PruneMode::Exact), which
+// drops every min/max branch that cannot win there; the terms' normals are their exact
+// gradients, by forward differentiation over the tape (the chain rule clause by clause, the same
+// derivative kernel::derivative builds symbolically).
+#include "orienteer/mapmakers/scene/scene.hpp"
+
+#include "orienteer/kernel/eval_interval.hpp"
+#include "orienteer/kernel/tape.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace orienteer::mapmakers::detail {
+
+/// sign · term(q) − threshold ≥ 0, linearised: value + normal · dq ≥ 0.
+struct ActiveConstraint {
+    std::uint32_t clause = 0;
+    double sign = 1, threshold = 0;
+    double value = 0;
+    std::vector<double> normal; ///< per DOF
+};
+
+using Cone = std::vector<ActiveConstraint>; ///< a conjunction
+
+class ContactAnalyser {
+  public:
+    /// `dofs` are the map's; a term from `below` under its threshold to `above` over it is
+    /// active. `below` is the depth a kept state may have (drive.cpp: a quarter tolerance): an
+    /// alternative deeper than that is false, or a motion chosen on it would start prohibited.
+    ContactAnalyser(const kernel::Tape& tape, std::span<const Dof> dofs, double above,
+                    double below);
+
+    /// The alternatives at q (empty: q is prohibited; one empty cone: nothing is active).
+    /// At most `maxCones` alternatives (the rest dropped, so the motion is the least of those).
+    std::vector<Cone> at(std::span<const double> q, std::size_t maxCones = 64);
+    /// The values and normals of the cone's terms at q (a term is the same expression anywhere;
+    /// the tape at() last pruned is evaluated).
+    void refresh(std::span<const double> q, Cone& cone);
+
+  private:
+    void forward(std::span<const double> q);
+    std::vector<Cone> formula(std::uint32_t clause, double sign, double threshold,
+                              std::size_t maxCones);
+    ActiveConstraint term(std::uint32_t clause, double sign, double threshold) const;
+
+    kernel::Tape full_, pruned_;
+    std::vector<kernel::Dimension> dims_; ///< per DOF
+    std::vector<double> halfWidth_;       ///< of the pruning box, per DOF
+    double above_, below_;
+    kernel::IntervalEvaluator interval_;
+    std::vector<int> rowDof_;          ///< pruned tape input row → DOF index (−1: not a DOF)
+    std::vector<double> value_;        ///< per clause
+    std::vector<double> gradient_;     ///< per clause × DOF
+    std::vector<std::uint8_t> smooth_; ///< per clause: no min/max below it
+};
+
+} // namespace orienteer::mapmakers::detail
