@@ -32,6 +32,12 @@ Usage:
       A safe path over a cell-tree map: prints "path: <n> waypoints, length <L>" and writes
       PATH.csv (without -o, the CSV follows on standard output); "no path: <why>" (exit 3)
       when the map proves that none exists; "undecided: <why>" (exit 4) otherwise.
+  cspace drive MAP --from CONFIG --drive "dof=value,..." [--free "dof,..."] [--scene SCENE]
+      Mechanism behaviour on an analytic map (quasi-static, frictionless): the driven DOFs move
+      linearly to their values, the --free ones only as contact pushes them, the rest stay.
+      Prints "t=<t> contact <body> <body>" per contact event, then "end: <CONFIG> reached" or
+      "end: <CONFIG> jammed at t=<t>". --scene (the map's scene) names the bodies by the FCL
+      route; without it a fixed obstacle reads "obstacle".
   cspace check SCENE --at CONFIG | --batch CONFIGS.csv
       Pose the bodies and test them for interference directly (the ground truth).
   cspace info SCENE|MAP
@@ -59,7 +65,7 @@ const std::map<std::string, Command>& commands() {
     static const std::map<std::string, Command> table = {
         {"map", runMap},           {"classify", runClassify}, {"trace", runTrace},
         {"validate", runValidate}, {"check", runCheck},       {"info", runInfo},
-        {"import", runImport},     {"plan", runPlan},
+        {"import", runImport},     {"plan", runPlan},         {"drive", runDrive},
     };
     return table;
 }

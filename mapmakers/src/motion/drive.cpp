@@ -447,10 +447,12 @@ DriveResult drive(const PreciseMap& map, const DriveRequest& request, const Driv
         if (r.roles[k] != DriveRole::Driven) continue;
         r.target[k] = wrapValue(d, r.target[k]);
         if (!std::isfinite(r.target[k]) || !d.contains(r.target[k]))
-            throw DriveInputError("drive target " + d.fullName + " is outside its range");
+            throw DriveInputError("--drive: " + d.fullName + "=" +
+                                  std::to_string(request.target[k]) + " is outside its range [" +
+                                  std::to_string(d.lo) + ", " + std::to_string(d.hi) + "]");
     }
     if (map.classify(r.from) == Classification::Prohibited)
-        throw DriveInputError("the start configuration is prohibited");
+        throw DriveInputError("--from: the start configuration is prohibited");
     return Driver(map, r, options).run();
 }
 

@@ -31,5 +31,6 @@ int runCheck(const Args& args, std::ostream& out, std::ostream& err);
 int runInfo(const Args& args, std::ostream& out, std::ostream& err);
 int runImport(const Args& args, std::ostream& out, std::ostream& err);
 int runPlan(const Args& args, std::ostream& out, std::ostream& err);
+int runDrive(const Args& args, std::ostream& out, std::ostream& err);
 
 } // namespace orienteer::cli

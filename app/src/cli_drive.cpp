@@ -1,0 +1,145 @@
+// `cspace drive MAP --from CONFIG --drive "dof=v,..." [--free "dof,..."] [--scene SCENE]`
+// (docs/cspace.md "cspace drive"): the mechanism-behaviour trace of thesis §9.6.1 over a precise
+// map: one line per contact event, then the end state, reached or jammed.
+#include "orienteer/cli/cli.hpp"
+#include "orienteer/cli/cli_commands.hpp"
+#include "orienteer/cli/cli_support.hpp"
+#include "orienteer/mapmakers/motion/drive.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
+
+#include "orienteer/kernel/cancelled.hpp"
+
+#include "cli_map_support.hpp"
+
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+namespace orienteer::cli {
+
+namespace {
+const char* kUsage =
+    "cspace drive MAP --from CONFIG --drive \"dof=value,...\" [--free \"dof,...\"] [--scene SCENE]";
+
+std::vector<std::string> splitList(const std::string& text) {
+    std::vector<std::string> items;
+    std::istringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+        const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+        items.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
+    }
+    return items;
+}
+
+std::size_t dofArg(const Scene& dofScene, const std::string& name, const std::string& option) {
+    try {
+        return dofScene.dofIndex(name);
+    } catch (const ConfigError& e) {
+        throw CliError(option + ": " + e.what());
+    }
+}
+
+/// The body a DOF belongs to: its full name up to the last '.' (docs/scene-format.md
+/// "Configuration names").
+std::string bodyOf(const Dof& d) {
+    const auto dot = d.fullName.rfind('.');
+    return dot == std::string::npos ? d.fullName : d.fullName.substr(0, dot);
+}
+} // namespace
+
+int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
+    const ParsedArgs p = parseArgs(args, {"--from", "--drive", "--free", "--scene"}, {}, kUsage);
+    if (p.positional.size() != 1)
+        throw CliError(std::string("expected one MAP (usage: ") + kUsage + ")");
+    if (!p.has("--from") || !p.has("--drive"))
+        throw CliError(std::string("--from and --drive are required (usage: ") + kUsage + ")");
+    const std::string& mapPath = p.positional.front();
+    const LoadedMap m = loadMapArg(mapPath);
+    const auto* map = dynamic_cast<const PreciseMap*>(m.map.get());
+    if (!map)
+        throw CliError(mapPath + ": drive follows the contact surface of analytic maps; a " +
+                       m.map->method() + " map has none (build one with --method analytic)");
+    const Scene& dofs = m.dofScene;
+    const Configuration from = parseConfigArg(dofs, *p.get("--from"), "--from");
+
+    DriveRequest request{from.values, std::vector<DriveRole>(dofs.dofs.size(), DriveRole::Fixed),
+                         from.values};
+    for (const std::string& item : splitList(*p.get("--drive"))) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos)
+            throw CliError("--drive: expected dof=value, got '" + item + "'");
+        const std::size_t k = dofArg(dofs, item.substr(0, eq), "--drive");
+        if (request.roles[k] == DriveRole::Driven)
+            throw CliError("--drive: " + dofs.dofs[k].fullName + " is given twice");
+        try {
+            request.target[k] =
+                parseNumber(item.substr(eq + 1), "--drive " + dofs.dofs[k].fullName);
+        } catch (const ConfigError& e) {
+            throw CliError(e.what());
+        }
+        request.roles[k] = DriveRole::Driven;
+    }
+    if (auto free = p.get("--free"))
+        for (const std::string& name : splitList(*free)) {
+            const std::size_t k = dofArg(dofs, name, "--free");
+            if (request.roles[k] == DriveRole::Driven)
+                throw CliError("--free: " + dofs.dofs[k].fullName +
+                               " is driven; a DOF is driven, free or fixed");
+            request.roles[k] = DriveRole::Free;
+        }
+
+    // Bodies in contact at an event: by the FCL route on the scene when given (exact), else the
+    // moving bodies whose DOFs the new constraint's normal involves.
+    std::optional<Scene> scene;
+    std::optional<InterferenceChecker> truth;
+    if (auto s = p.get("--scene")) {
+        scene = loadSceneArg(*s);
+        if (scene->contentHash != m.header.sceneHash)
+            throw CliError("--scene " + *s + ": not the scene " + mapPath + " was built from");
+        truth.emplace(*scene, 1e-6 * scene->size());
+    }
+
+    const CancelOnSignal cancel;
+    DriveOptions options;
+    options.cancel = cancel.flag();
+    DriveResult r;
+    try {
+        r = drive(*map, request, options);
+    } catch (const DriveInputError& e) {
+        throw CliError(std::string(e.what()));
+    } catch (const kernel::Cancelled&) {
+        err << "cspace drive: cancelled\n";
+        return kExitFailure;
+    }
+    std::set<std::pair<std::string, std::string>> touching;
+    for (const DriveEvent& e : r.events) {
+        std::vector<std::pair<std::string, std::string>> pairs;
+        if (truth) {
+            std::set<std::pair<std::string, std::string>> now;
+            for (const PairReport& pr : truth->check(Configuration{e.q}).colliding)
+                now.insert({pr.a, pr.b});
+            for (const auto& pr : now)
+                if (!touching.count(pr)) pairs.push_back(pr);
+            if (pairs.empty()) pairs.assign(now.begin(), now.end());
+            touching = now;
+        } else {
+            std::vector<std::string> bodies;
+            for (std::size_t k : e.dofs)
+                if (std::find(bodies.begin(), bodies.end(), bodyOf(dofs.dofs[k])) == bodies.end())
+                    bodies.push_back(bodyOf(dofs.dofs[k]));
+            if (bodies.size() == 1) bodies.push_back("obstacle");
+            if (bodies.size() >= 2) pairs.push_back({bodies[0], bodies[1]});
+        }
+        for (const auto& [a, b] : pairs)
+            out << "t=" << std::setprecision(12) << e.t << " contact " << a << " " << b << "\n";
+    }
+    out << "end: " << formatConfiguration(dofs, Configuration{r.end});
+    if (r.jammed)
+        out << " jammed at t=" << std::setprecision(12) << r.t << "\n";
+    else
+        out << " reached\n";
+    return kExitOk;
+}
+
+} // namespace orienteer::cli

@@ -1,0 +1,73 @@
+// `cspace drive` (docs/cspace.md "cspace drive") as a user runs it: a square pushed up a slope
+// into a wall, events and end state in the documented format, the end checked by `cspace check`
+// (the FCL route); bad input exits 2 with a one-line message naming the option.
+#include "util/run_process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+
+namespace {
+
+namespace fs = std::filesystem;
+using orienteer::test::runProgram;
+
+const fs::path kScene = fs::path(ORIENTEER_SOURCE_DIR) / "tests/data/drive/slope_corner_2d.json";
+
+class DriveCli : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        map_ = fs::temp_directory_path() / ("drive_cli_" + std::to_string(getpid()) + ".map");
+        const auto r = runProgram(
+            "cspace", {"map", kScene.string(), "-o", map_.string(), "--method", "analytic"});
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+    void TearDown() override { fs::remove(map_); }
+    fs::path map_;
+};
+
+TEST_F(DriveCli, SlidesUpTheSlopeAndJamsAtTheWallNamingTheBodies) {
+    const auto r = runProgram("cspace", {"drive", map_.string(), "--from", "x=0,y=-2", "--drive",
+                                         "x=8", "--free", "y", "--scene", kScene.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    // Contact with the slope at x = 1 (t = 1/8), with the wall at x = 5.5 (t = 5.5/8).
+    EXPECT_EQ(r.out, "t=0.125000000884 contact square slope\n"
+                     "t=0.687500000625 contact square wall\n"
+                     "end: square.x=5.500000004999996,square.y=2.4999999979289314 jammed at "
+                     "t=0.687500000625\n");
+    const auto check =
+        runProgram("cspace", {"check", kScene.string(), "--at",
+                              "square.x=5.500000004999996,square.y=2.4999999979289314",
+                              "--tolerance", "1e-6"});
+    EXPECT_EQ(check.out, "contact\n") << check.err;
+}
+
+TEST_F(DriveCli, WithoutTheSceneAFixedObstacleIsNamedObstacle) {
+    const auto r = runProgram(
+        "cspace", {"drive", map_.string(), "--from", "x=0,y=-2", "--drive", "x=3", "--free", "y"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "t=0.33333333569 contact square obstacle");
+    EXPECT_NE(r.out.find(" reached\n"), std::string::npos) << r.out;
+}
+
+TEST_F(DriveCli, BadInputExitsTwoNamingTheOption) {
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--from", "x=0,y=-2", "--drive", "z=3"}, "--drive: unknown DOF 'z'"},
+        {{"--from", "x=0,y=-2", "--drive", "x=3", "--free", "x"}, "--free: square.x is driven"},
+        {{"--from", "x=0,y=-2", "--drive", "x=30"}, "--drive: square.x=30"},
+        {{"--from", "x=6,y=0", "--drive", "x=3"}, "--from: the start configuration is prohibited"},
+        {{"--from", "x=0,y=-2"}, "--from and --drive are required"},
+    };
+    for (const auto& [extra, message] : cases) {
+        std::vector<std::string> args = {"drive", map_.string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = runProgram("cspace", args);
+        EXPECT_EQ(r.status, 2) << message;
+        EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err; // one line
+    }
+}
+
+} // namespace
