@@ -173,3 +173,24 @@ TEST(Drive, RefusesAProhibitedStartAndATargetOutOfRange) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Drive, IndexingStrokeTurnsTheWheelByTheDesignedAngle) {
+    // resources/scenes/indexing_2d.json (thesis §9.6.1, Fig. 9.2): the bar's corner (2, y)
+    // lifts the wheel's arm until the arm's end (3, −0.3) slides off it, at |(2, y)| = |(3, 0.3)|:
+    // one stroke turns the wheel by atan2(√5.09, 2) + atan2(0.3, 3).
+    const Scene s =
+        loadScene(std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/indexing_2d.json");
+    const Case c(s);
+    const DriveResult r = c.run({0, -1}, {F, D}, {0, 4});
+    EXPECT_FALSE(r.jammed);
+    // The first event is where contact begins; along this curved contact drive still reports
+    // repeated events for the same pair (a known defect of the new-constraint test).
+    ASSERT_GE(r.events.size(), 1u);
+    EXPECT_NEAR(r.events[0].t, 0.7 / 5, 1e-8); // the bar's top meets the arm at y = −0.3
+    EXPECT_NEAR(r.end[0], std::atan2(std::sqrt(5.09), 2) + std::atan2(0.3, 3), 1e-6);
+    EXPECT_EQ(r.end[1], 4);
+}
+
+} // namespace

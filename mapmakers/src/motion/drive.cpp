@@ -105,8 +105,11 @@ class Driver {
     std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
                               double s) const {
         std::vector<double> out(n_);
-        for (std::size_t k = 0; k < n_; ++k)
+        for (std::size_t k = 0; k < n_; ++k) {
             out[k] = q[k] + s * v[k];
+            // Rounding must not carry a driven DOF past the end of its range.
+            if (!wraps(dofs_[k])) out[k] = std::clamp(out[k], dofs_[k].lo, dofs_[k].hi);
+        }
         return out;
     }
     std::vector<double> wrapped(std::vector<double> q) const {
@@ -295,7 +298,8 @@ bool sameNormal(const std::vector<double>& a, const std::vector<double>& b) {
     double na = 0, nb = 0, dot = 0;
     for (std::size_t k = 0; k < a.size(); ++k)
         na += a[k] * a[k], nb += b[k] * b[k], dot += a[k] * b[k];
-    return dot > (1 - 1e-9) * std::sqrt(na * nb);
+    // Within about 8°: a curved contact's normal turns a little from one stretch to the next.
+    return dot > 0.99 * std::sqrt(na * nb);
 }
 
 DriveResult Driver::run() {
@@ -327,6 +331,8 @@ DriveResult Driver::run() {
                         e.dofs.push_back(k);
             }
             std::sort(e.dofs.begin(), e.dofs.end());
+            // A curved contact's own chord meeting it again is no new contact.
+            if (e.dofs.empty() && m) result.events.pop_back();
             eventPending = false;
         }
         if (!m) {
