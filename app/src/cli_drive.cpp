@@ -112,18 +112,22 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
         err << "cspace drive: cancelled\n";
         return kExitFailure;
     }
-    std::set<std::pair<std::string, std::string>> touching;
+    // An event line is a pair of bodies that begins to touch (docs/cspace.md "cspace drive"):
+    // with the scene, a pair touching at the event and not where its stretch began; without
+    // it, a new constraint on moving bodies other than those already in contact.
+    const auto touchingAt = [&](const std::vector<double>& q) {
+        std::set<std::pair<std::string, std::string>> now;
+        for (const PairReport& pr : truth->check(Configuration{q}).colliding)
+            now.insert({pr.a, pr.b});
+        return now;
+    };
     for (const DriveEvent& e : r.events) {
         std::vector<std::pair<std::string, std::string>> pairs;
         if (truth) {
-            std::set<std::pair<std::string, std::string>> now;
-            for (const PairReport& pr : truth->check(Configuration{e.q}).colliding)
-                now.insert({pr.a, pr.b});
-            for (const auto& pr : now)
-                if (!touching.count(pr)) pairs.push_back(pr);
-            if (pairs.empty()) pairs.assign(now.begin(), now.end());
-            touching = now;
-        } else {
+            const auto before = touchingAt(e.from);
+            for (const auto& pr : touchingAt(e.q))
+                if (!before.count(pr)) pairs.push_back(pr);
+        } else if (!e.continuing) {
             std::vector<std::string> bodies;
             for (std::size_t k : e.dofs)
                 if (std::find(bodies.begin(), bodies.end(), bodyOf(dofs.dofs[k])) == bodies.end())

@@ -71,3 +71,36 @@ TEST_F(DriveCli, BadInputExitsTwoNamingTheOption) {
 }
 
 } // namespace
+
+namespace {
+
+// The indexing stroke (resources/scenes/indexing_2d.json): the bar meets the wheel's arm once
+// and slides along it, a curved contact traced chord by chord; that is one contact line, with
+// the scene and without it.
+TEST(DriveCliIndexing, ACurvedContactIsOneEventLine) {
+    const fs::path scene = fs::path(ORIENTEER_SOURCE_DIR) / "resources/scenes/indexing_2d.json";
+    const fs::path map =
+        fs::temp_directory_path() / ("drive_index_" + std::to_string(getpid()) + ".map");
+    ASSERT_EQ(
+        runProgram("cspace", {"map", scene.string(), "-o", map.string(), "--method", "analytic"})
+            .status,
+        0);
+    for (const bool named : {true, false}) {
+        std::vector<std::string> args = {
+            "drive",   map.string(), "--from", "wheel.angle=0,bar.y=-1",
+            "--drive", "bar.y=4",    "--free", "wheel.angle"};
+        if (named) args.insert(args.end(), {"--scene", scene.string()});
+        const auto r = runProgram("cspace", args);
+        ASSERT_EQ(r.status, 0) << r.err;
+        std::size_t lines = 0;
+        for (std::size_t at = r.out.find(" contact "); at != std::string::npos;
+             at = r.out.find(" contact ", at + 1))
+            ++lines;
+        EXPECT_EQ(lines, 1u) << r.out.substr(0, 400);
+        EXPECT_EQ(r.out.rfind("t=0.14", 0), 0u) << r.out.substr(0, 200);
+        EXPECT_NE(r.out.find(" reached\n"), std::string::npos);
+    }
+    fs::remove(map);
+}
+
+} // namespace

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 
@@ -185,10 +187,14 @@ TEST(Drive, IndexingStrokeTurnsTheWheelByTheDesignedAngle) {
     const Case c(s);
     const DriveResult r = c.run({0, -1}, {F, D}, {0, 4});
     EXPECT_FALSE(r.jammed);
-    // The first event is where contact begins; along this curved contact drive still reports
-    // repeated events for the same pair (a known defect of the new-constraint test).
+    // One contact begins, the bar's top meeting the arm at y = −0.3; the chords that follow the
+    // curved contact meet it again and again, each marked as continuing it.
     ASSERT_GE(r.events.size(), 1u);
-    EXPECT_NEAR(r.events[0].t, 0.7 / 5, 1e-8); // the bar's top meets the arm at y = −0.3
+    EXPECT_NEAR(r.events[0].t, 0.7 / 5, 1e-8);
+    EXPECT_FALSE(r.events[0].continuing);
+    EXPECT_EQ(std::count_if(r.events.begin(), r.events.end(),
+                            [](const DriveEvent& e) { return !e.continuing; }),
+              1);
     EXPECT_NEAR(r.end[0], std::atan2(std::sqrt(5.09), 2) + std::atan2(0.3, 3), 1e-6);
     EXPECT_EQ(r.end[1], 4);
 }

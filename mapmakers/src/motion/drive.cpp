@@ -332,7 +332,22 @@ DriveResult Driver::run() {
             }
             std::sort(e.dofs.begin(), e.dofs.end());
             // A curved contact's own chord meeting it again is no new contact.
-            if (e.dofs.empty() && m) result.events.pop_back();
+            if (e.dofs.empty() && m) {
+                result.events.pop_back();
+            } else {
+                // The same bodies still touching: a constraint on exactly the DOFs of one that
+                // was active, or of the last event when the stretch began on the surface (within
+                // a chord's dip: it slid along a curved contact and met it again).
+                for (const ActiveConstraint& p : previous) {
+                    std::vector<std::size_t> involved;
+                    for (std::size_t k = 0; k < n_; ++k)
+                        if (std::abs(p.normal[k]) > 1e-9) involved.push_back(k);
+                    e.continuing = e.continuing || involved == e.dofs;
+                }
+                const std::size_t count = result.events.size();
+                if (!e.continuing && count >= 2 && result.events[count - 2].dofs == e.dofs)
+                    e.continuing = map_.potential(e.from) <= curveTol_;
+            }
             eventPending = false;
         }
         if (!m) {
@@ -407,6 +422,7 @@ DriveResult Driver::run() {
         t = whole ? std::min(1.0, t + s) : t + advance;
         if (lastVelocity != v) result.trajectory.push_back(q);
         lastVelocity = v;
+        std::vector<double> stretchStart = std::move(q);
         q = next;
         if (h < 1 && !released) {
             if (advance <= 1e-14) {
@@ -419,7 +435,7 @@ DriveResult Driver::run() {
                 continue;
             }
             stalls = 0;
-            result.events.push_back({t, q, {}});
+            result.events.push_back({t, q, {}, std::move(stretchStart)});
             previous = m->cone;
             eventPending = true;
         }

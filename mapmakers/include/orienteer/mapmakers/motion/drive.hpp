@@ -51,6 +51,13 @@ struct DriveEvent {
     /// DOFs the new constraint depends on (its normal's non-zero components): the moving bodies
     /// in contact, for naming them without the scene.
     std::vector<std::size_t> dofs;
+    /// Where the stretch that met the constraint began (for telling which bodies began to
+    /// touch: those touching at q and not at `from`).
+    std::vector<double> from;
+    /// The new constraint involves exactly the DOFs of one that was already active: the same
+    /// moving bodies, still touching (a stretch's chord meeting a curved contact again, or a
+    /// second face of what they already touch). Not a new contact of a pair of bodies.
+    bool continuing = false;
 };
 
 struct DriveResult {
