@@ -90,23 +90,8 @@ template <class F> Interval periodicRange(const Interval& a, double maxPhase, F 
 
 } // namespace
 
-Interval::Interval(double lo, double hi) : lo_(lo), hi_(hi) {
-    if (std::isnan(lo) || std::isnan(hi)) {
-        lo_ = hi_ = kNaN;
-        return;
-    }
-    if (lo > hi) throw std::invalid_argument("Interval: lower bound above upper bound");
-}
-
-Interval Interval::entire() {
-    return Interval(-kInf, kInf);
-}
-Interval Interval::empty() {
-    return Interval(kNaN, kNaN);
-}
-
-bool Interval::isEmpty() const {
-    return std::isnan(lo_);
+void Interval::throwInverted() {
+    throw std::invalid_argument("Interval: lower bound above upper bound");
 }
 
 double Interval::mid() const {

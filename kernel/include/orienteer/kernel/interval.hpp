@@ -7,6 +7,7 @@
 #include <boost/numeric/interval.hpp>
 
 #include <iosfwd>
+#include <limits>
 
 namespace orienteer::kernel {
 
@@ -14,16 +15,31 @@ class Interval {
 public:
     Interval() : lo_(0), hi_(0) {}
     Interval(double v) : lo_(v), hi_(v) {} // NOLINT: a point is a degenerate interval
-    Interval(double lo, double hi);        ///< requires lo <= hi (or both NaN → empty)
+    /// Requires lo <= hi (or either NaN → empty). Inline, as isEmpty: the interval evaluator
+    /// makes and tests one per clause, and as out-of-line calls they were a fifth of an
+    /// omnimodel projection's time.
+    Interval(double lo, double hi) : lo_(lo), hi_(hi) {
+        if (lo != lo || hi != hi) {
+            lo_ = hi_ = std::numeric_limits<double>::quiet_NaN();
+            return;
+        }
+        if (lo > hi) throwInverted();
+    }
 
-    static Interval entire(); ///< (-inf, +inf)
-    static Interval empty();
+    static Interval entire() { ///< (-inf, +inf)
+        return Interval(-std::numeric_limits<double>::infinity(),
+                        std::numeric_limits<double>::infinity());
+    }
+    static Interval empty() {
+        constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+        return Interval(nan, nan);
+    }
 
     double lo() const { return lo_; }
     double hi() const { return hi_; }
     double mid() const;
     double width() const { return hi_ - lo_; }
-    bool isEmpty() const;
+    bool isEmpty() const { return lo_ != lo_; }
     bool contains(double v) const { return lo_ <= v && v <= hi_; }
     bool containsZero() const { return lo_ <= 0 && 0 <= hi_; }
     bool operator==(const Interval&) const = default;
@@ -36,6 +52,7 @@ public:
     friend Interval operator-(const Interval& a);
 
 private:
+    [[noreturn]] static void throwInverted();
     double lo_, hi_;
 };
 
