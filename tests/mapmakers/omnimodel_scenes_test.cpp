@@ -184,6 +184,7 @@ const Expectation kExpected[] = {
     {"housing_catch_2d_polygonised_all_DOFs", 4, 0, 0.314, 0.157},
     {"housing_catch_3d_6dof_catch_translations", 3, 0, 0.585, 0.292},
     {"housing_catch_3d_polygonised_catch_translations", 3, 0, 0.556, 0.278},
+    {"indexing_2d_all_DOFs", 7, 0, 0.839, 0.419},
     {"medium_spheres_2d_all_DOFs", 7, 0, 0.964, 0.482},
     {"medium_spheres_3d_all_DOFs", 3, 0, 0.686, 0.343},
     {"mixed_nomads_3d_block_translations", 3, 0, 0.473, 0.236},
