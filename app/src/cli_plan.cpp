@@ -87,10 +87,8 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     try {
         if (planner != "cells")
             r = planWithOmpl(*m.map, m.header.dofs, from.values, to.values, planner, options);
-        else if (tree)
-            r = planOnCellTree(*tree, m.header.dofs, from.values, to.values, options);
         else
-            r = planOnPreciseMap(*precise, from.values, to.values, options);
+            r = planOnMap(*m.map, m.header.dofs, from.values, to.values, options);
     } catch (const PlanInputError& e) {
         const bool start = e.end == PlanInputError::End::Start;
         throw CliError(std::string(start ? "--from \"" : "--to \"") +

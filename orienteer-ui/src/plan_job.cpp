@@ -1,7 +1,6 @@
 #include "orienteer/ui/plan_job.hpp"
 
 #include "orienteer/kernel/cancelled.hpp"
-#include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "orienteer/ui/queued_call.hpp"
 
@@ -12,18 +11,6 @@
 namespace orienteer::ui {
 
 namespace mm = orienteer::mapmakers;
-
-mm::PlanResult planOnMap(const mm::CSpaceMap& map, const std::vector<mm::Dof>& dofs,
-                         const std::vector<double>& from, const std::vector<double>& to,
-                         const mm::PlanOptions& options) {
-    if (const auto* tree = dynamic_cast<const mm::CellTree*>(&map))
-        return mm::planOnCellTree(*tree, dofs, from, to, options);
-    if (const auto* precise = dynamic_cast<const mm::PreciseMap*>(&map))
-        return mm::planOnPreciseMap(*precise, from, to, options);
-    throw PlanUnavailable("planning on this map kind (" + map.method() +
-                          ") is not available yet; build a cell-tree map (collDetBSD, "
-                          "isotropicBSD, …) to plan");
-}
 
 PlanJob::PlanJob(QObject* parent) : QObject(parent) {
     qRegisterMetaType<mm::PlanResult>();
@@ -55,7 +42,7 @@ bool PlanJob::start(std::shared_ptr<const mm::CSpaceMap> map, std::vector<mm::Do
     worker_ = std::thread([this, map = std::move(map), dofs = std::move(dofs),
                            from = std::move(from), to = std::move(to), options, post] {
         try {
-            mm::PlanResult result = planOnMap(*map, dofs, from, to, options);
+            mm::PlanResult result = mm::planOnMap(*map, dofs, from, to, options);
             post([result = std::move(result)](PlanJob& j) {
                 j.running_ = false;
                 // Cancel pressed before the result reached the window wins, as for map builds.

@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     std::vector<Ratio> ratios;
     // Every row of Table 6.6, in its order. "B?" is the thesis's bounded hint; our mapmaker
     // always knows the bodies are bounded (docs/scene-format.md requires it), so a U row runs
-    // the same build as its B twin and says so in "ours".
+    // the same build as its B twin: only the thesis's figures differ.
     const std::vector<Case> cases = {
         {"Cuboids", "cuboids.json", {"x", "y", "z"}, 0.28, 0.6, "B", "1x6 / 1x6"},
         {"Cuboids", "cuboids.json", {"x", "y", "z"}, 0.42, 1.3, "U", "1x6 / 1x6"},

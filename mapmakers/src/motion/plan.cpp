@@ -1,5 +1,7 @@
 #include "orienteer/mapmakers/motion/plan.hpp"
 
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+
 #include "cell_planner.hpp"
 
 namespace orienteer::mapmakers {
@@ -12,6 +14,17 @@ PlanResult planOnCellTree(const CellTree& map, const std::vector<Dof>& dofs,
                                     " DOF values");
     detail::PlanBudget budget(options);
     return detail::CellPlanner(map, map, dofs, budget, options.seed).run(from, to);
+}
+
+PlanResult planOnMap(const CSpaceMap& map, const std::vector<Dof>& dofs,
+                     const std::vector<double>& from, const std::vector<double>& to,
+                     const PlanOptions& options) {
+    if (const auto* tree = dynamic_cast<const CellTree*>(&map))
+        return planOnCellTree(*tree, dofs, from, to, options);
+    if (const auto* precise = dynamic_cast<const PreciseMap*>(&map))
+        return planOnPreciseMap(*precise, from, to, options);
+    throw PlanUnavailable("plan works on cell-tree and analytic maps, not on " + map.method() +
+                          " maps");
 }
 
 } // namespace orienteer::mapmakers

@@ -16,20 +16,6 @@
 
 namespace orienteer::ui {
 
-/// No planner for this kind of map (the message names the kind).
-class PlanUnavailable : public std::invalid_argument {
-  public:
-    using std::invalid_argument::invalid_argument;
-};
-
-/// The planner for the map's kind: planOnCellTree for a cell tree (the omnimodel methods);
-/// PlanUnavailable for any other kind. Throws what the planner throws (PlanInputError,
-/// kernel::Cancelled, std::invalid_argument).
-mapmakers::PlanResult planOnMap(const mapmakers::CSpaceMap& map,
-                                const std::vector<mapmakers::Dof>& dofs,
-                                const std::vector<double>& from, const std::vector<double>& to,
-                                const mapmakers::PlanOptions& options);
-
 class PlanJob : public QObject {
     Q_OBJECT
   public:

@@ -102,6 +102,19 @@ PlanResult planOnCellTree(const CellTree& map, const std::vector<Dof>& dofs,
 PlanResult planOnPreciseMap(const PreciseMap& map, const std::vector<double>& from,
                             const std::vector<double>& to, const PlanOptions& options = {});
 
+/// No planner for this kind of map (the message names the kind).
+class PlanUnavailable : public std::invalid_argument {
+  public:
+    using std::invalid_argument::invalid_argument;
+};
+
+/// The map's own planner: planOnCellTree for a cell tree (the omnimodel methods),
+/// planOnPreciseMap for an analytic map; PlanUnavailable for any other kind. Throws what the
+/// planner throws.
+PlanResult planOnMap(const CSpaceMap& map, const std::vector<Dof>& dofs,
+                     const std::vector<double>& from, const std::vector<double>& to,
+                     const PlanOptions& options = {});
+
 /// The OMPL geometric planners planWithOmpl runs, by name (rrtconnect, kpiece, prm, …); empty
 /// when this build has no OMPL (CMake option ORIENTEER_OMPL, Debian libompl-dev).
 std::vector<std::string> omplPlannerNames();
