@@ -2,7 +2,7 @@
 # Issue #17: omnimodel maps across MPI ranks (docs/cluster.md). One command, one table:
 #   tests/bench/mpi_bench.sh [--reps N] [--bin DIR]
 # For thesis Table B.3 at depth 6 (3-D medium spheres, 3 DOFs) and a 4-DOF scene (the 3-D housing &
-# catch at depth 3: 364 leaves, half of C-space decided safe), collDetBSD:
+# catch at depth 3: 364 leaves, half of C-space decided safe; and at depth 4: 9644 leaves), collDetBSD:
 # the median wall time of 1 rank (the one-process build) and of 2 ranks (mpirun), each rank on
 # one thread; T2/T1 against the issue's target (<= 0.6) and the efficiency T1 / (2 T2). Then a
 # 16-rank run of B.3 (oversubscribed on a small machine) and its max/min rank share of the leaves,
@@ -41,7 +41,7 @@ same_cells() { # a quick check (tests/cli/mpi_cli_test.cpp compares cell for cel
 }
 
 printf '\n%-34s %7s | %9s %9s | %7s %7s | %s\n' "scene (collDetBSD, 1 thread/rank)" depth "1 rank s" "2 ranks s" "T2/T1" "effic." "target T2/T1 <= 0.6"
-for case in "medium_spheres_3d.json 6 B.3" "housing_catch_3d.json 3 4-DOF"; do
+for case in "medium_spheres_3d.json 6 B.3" "housing_catch_3d.json 3 4-DOF" "housing_catch_3d.json 4 4-DOF"; do
   set -- $case
   scene=resources/scenes/$1 depth=$2 label=$3
   one=() two=()

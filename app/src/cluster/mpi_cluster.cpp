@@ -33,8 +33,19 @@ struct Peer {
 };
 std::vector<Peer> gPeers;
 
-// Polling interval of every wait: short against a slot's build, long enough to cost nothing.
-constexpr auto kPoll = std::chrono::microseconds(200);
+// Polling of every wait: the first tests 200 µs apart, then each interval twice the last up to
+// 5 ms. A worker asks for its next slot before it builds the current one (mpi_map.cpp), so
+// rank 0's answer is never awaited and its wait can sleep long; on a 2-core machine the
+// 200 µs polling alone cost about 7 % of a core and preempted the building threads 5000 times a
+// second (tests/bench/mpi_bench.sh).
+constexpr auto kPollFirst = std::chrono::microseconds(200);
+constexpr auto kPollMax = std::chrono::microseconds(5000);
+
+/// Sleeps the current interval and lengthens the next.
+void pollSleep(std::chrono::microseconds& interval) {
+    std::this_thread::sleep_for(interval);
+    interval = std::min(kPollMax, interval * 2);
+}
 
 } // namespace
 
@@ -43,10 +54,11 @@ int rank() {
 }
 
 void wait(MPI_Request& request) {
+    auto interval = kPollFirst;
     for (int done = 0;;) {
         MPI_Test(&request, &done, MPI_STATUS_IGNORE);
         if (done) return;
-        std::this_thread::sleep_for(kPoll);
+        pollSleep(interval);
     }
 }
 
@@ -64,6 +76,7 @@ void broadcast(std::string& job) {
 bool receive(int& source, int& tag, std::string& bytes, double budgetSeconds) {
     const auto until = std::chrono::steady_clock::now() +
                        std::chrono::duration<double>(std::max(0.0, budgetSeconds));
+    auto interval = kPollFirst;
     for (;;) {
         int flag = 0;
         MPI_Status st;
@@ -79,7 +92,7 @@ bool receive(int& source, int& tag, std::string& bytes, double budgetSeconds) {
             return true;
         }
         if (budgetSeconds >= 0 && std::chrono::steady_clock::now() >= until) return false;
-        std::this_thread::sleep_for(kPoll);
+        pollSleep(interval);
     }
 }
 
@@ -150,6 +163,18 @@ void serve() {
     }
 }
 
+/// On one host, Open MPI's default choice of point-to-point layer probes UCX, which starts in
+/// 0.28 s where ob1 over shared memory starts in 0.07 s (measured on a 2-core box,
+/// tests/bench/mpi_bench.sh) and carries our few, small messages as well. So ob1 is chosen there
+/// unless the user chose a layer (mpirun --mca pml …, or OMPI_MCA_pml). Across hosts Open MPI's
+/// own choice stands.
+void preferOb1OnOneHost() {
+    const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+    const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    if (!size || !local || std::strcmp(size, local) != 0) return;
+    ::setenv("OMPI_MCA_pml", "ob1", /*overwrite=*/0);
+}
+
 bool underMpirun() {
     for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
         if (std::getenv(v)) return true;
@@ -173,6 +198,7 @@ int defaultSplitDepth(int ranks, int deepest) {
 int main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     using namespace detail;
     if (!underMpirun()) return runCspace(args, out, err);
+    preferOb1OnOneHost();
     int provided = 0;
     // Only the main thread of a rank calls MPI; oneTBB's threads build.
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);

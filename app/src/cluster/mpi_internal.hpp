@@ -18,7 +18,7 @@ enum class Job : std::uint8_t { Quit = 0, Map = 1, Classify = 2 };
 
 /// Point-to-point tags of the map's work queue.
 enum Tag : int {
-    kRequest = 1, ///< worker → 0: a finished slot (or none yet), and a request for the next
+    kRequest = 1, ///< worker → 0: a finished slot (or none), and whether it wants a next one
     kTask = 2,    ///< 0 → worker: the next slot's index, or -1 when the queue is empty
     kFailed = 3,  ///< worker → 0: what went wrong there
 };

@@ -1,8 +1,9 @@
 // `mpirun -np N cspace map SCENE -o MAP --method NAME`: an omnimodel map built across the ranks
 // (docs/cluster.md). Every rank builds the levels above the split depth; rank 0 hands out the
-// slots below from one queue, to the other ranks as they ask and to a thread of its own, spills
-// each finished subtree to an unlinked scratch file and, once all are in, streams the assembled
-// map to the target (io/cell_tree_stream.hpp). Rank 0 holds one subtree at a time, never the map.
+// slots below from one queue, to the other ranks as they ask (one slot ahead) and to a thread of
+// its own, spills each finished subtree to an unlinked scratch file and, once all are in,
+// streams the assembled map to the target (io/cell_tree_stream.hpp). Rank 0 holds one subtree
+// at a time, never the map.
 #include "cluster.hpp"
 #include "mpi_internal.hpp"
 
@@ -222,29 +223,33 @@ void serveMap(Unpacker in) {
         MapJob job = readMapJob(in);
         PartitionedProjection top(*job.om, job.options, job.split);
         job.om.reset();
-        std::int64_t done = -1;
-        std::uint64_t boxes = 0, leaves = 0;
-        std::string result;
-        for (;;) {
+        // Each request carries the slot just finished (or none) and whether a next one is
+        // wanted. The next is asked for before the current one is built, so it is here when the
+        // build ends: rank 0 may answer late (its waits sleep up to 5 ms) without idling us.
+        const auto request = [&](std::int64_t done, std::uint64_t boxes, const Subtree* t,
+                                 bool want) {
             Packer req;
             req.put<std::int64_t>(done);
+            req.put<std::uint8_t>(want);
             req.put<std::uint64_t>(boxes);
-            req.put<std::uint64_t>(leaves);
+            req.put<std::uint64_t>(t ? leavesOf(*t) : 0);
             req.put<std::uint64_t>(peakOf(peak));
-            req.bytes += result;
-            result.clear();
+            if (t) req.bytes += records(*t);
             send(0, kRequest, req.bytes);
-            std::int64_t next = -1;
-            MPI_Request r;
+        };
+        std::int64_t next = -1;
+        MPI_Request r;
+        request(-1, 0, nullptr, true);
+        MPI_Irecv(&next, 1, MPI_INT64_T, 0, kTask, MPI_COMM_WORLD, &r);
+        wait(r);
+        while (next >= 0) {
+            const std::int64_t slot = next;
+            request(-1, 0, nullptr, true);
             MPI_Irecv(&next, 1, MPI_INT64_T, 0, kTask, MPI_COMM_WORLD, &r);
-            wait(r);
-            if (next < 0) return;
             const std::uint64_t before = top.boxesExamined();
-            const Subtree t = top.buildSlot(static_cast<std::size_t>(next));
-            boxes = top.boxesExamined() - before;
-            leaves = leavesOf(t);
-            result = records(t);
-            done = next;
+            const Subtree t = top.buildSlot(static_cast<std::size_t>(slot));
+            request(slot, top.boxesExamined() - before, &t, false);
+            wait(r);
         }
     } catch (const std::exception& e) {
         send(0, kFailed, e.what());
@@ -383,6 +388,7 @@ int buildMap(const Scene& scene, const ProjectionOptions& options, int splitDept
                 throw std::runtime_error("rank " + std::to_string(source) + ": " + msg);
             Unpacker in{msg};
             const auto done = in.get<std::int64_t>();
+            const bool want = in.get<std::uint8_t>() != 0;
             const auto boxes = in.get<std::uint64_t>();
             const auto leaves = in.get<std::uint64_t>();
             const auto rankPeak = in.get<std::uint64_t>();
@@ -392,6 +398,7 @@ int buildMap(const Scene& scene, const ProjectionOptions& options, int splitDept
             }
             if (rankPeak != kNoPeak && (peakBytes == kNoPeak || rankPeak > peakBytes))
                 peakBytes = rankPeak;
+            if (!want) continue;
             const std::int64_t next = take();
             MPI_Send(&next, 1, MPI_INT64_T, source, kTask, MPI_COMM_WORLD);
             if (next < 0) ++finished;
