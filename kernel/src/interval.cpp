@@ -52,19 +52,6 @@ Interval make(double lo, double hi) {
     return Interval(lo, hi);
 }
 
-// Integer power of a non-negative value, rounded down (dir < 0) or up (dir > 0) at every step.
-double powRounded(double x, unsigned n, int dir) {
-    double result = 1;
-    double base = x;
-    while (n) {
-        if (n & 1u) result = dir < 0 ? down(result * base) : up(result * base);
-        n >>= 1u;
-        if (n) base = dir < 0 ? down(base * base) : up(base * base);
-    }
-    if (dir < 0) return std::max(result, 0.0);
-    return result;
-}
-
 // Range of a 2π-periodic function over [lo, hi] whose maxima sit at maxPhase + 2kπ and minima at
 // maxPhase + π + 2kπ; f evaluates it at a point.
 template <class F> Interval periodicRange(const Interval& a, double maxPhase, F f) {
@@ -104,21 +91,6 @@ double Interval::mid() const {
     return std::clamp(m, lo_, hi_);
 }
 
-Interval operator+(const Interval& a, const Interval& b) {
-    if (a.isEmpty() || b.isEmpty()) return Interval::empty();
-    return make(down(a.lo() + b.lo()), up(a.hi() + b.hi()));
-}
-
-Interval operator-(const Interval& a, const Interval& b) {
-    if (a.isEmpty() || b.isEmpty()) return Interval::empty();
-    return make(down(a.lo() - b.hi()), up(a.hi() - b.lo()));
-}
-
-Interval operator-(const Interval& a) {
-    if (a.isEmpty()) return a;
-    return make(-a.hi(), -a.lo());
-}
-
 Interval operator*(const Interval& a, const Interval& b) {
     if (a.isEmpty() || b.isEmpty()) return Interval::empty();
     double p[4] = {mulOr0(a.lo(), b.lo()), mulOr0(a.lo(), b.hi()), mulOr0(a.hi(), b.lo()),
@@ -145,32 +117,10 @@ Interval cos(const Interval& a) {
     return periodicRange(a, 0.0, [](double x) { return std::cos(x); });
 }
 
-Interval sqrt(const Interval& a) {
-    if (a.isEmpty() || a.hi() < 0) return Interval::empty();
-    double lo = std::max(a.lo(), 0.0);
-    double l = std::sqrt(lo);
-    return make(l == 0 ? 0 : std::max(0.0, down(l)), up(std::sqrt(a.hi())));
-}
-
 Interval ssqrt(const Interval& a) {
     if (a.isEmpty()) return a;
     double l = ssqrtValue(a.lo()), h = ssqrtValue(a.hi());
     return make(l == 0 ? 0 : down(l), h == 0 ? 0 : up(h));
-}
-
-Interval pow(const Interval& a, unsigned n) {
-    if (a.isEmpty()) return a;
-    if (n == 0) return Interval(1.0);
-    if (n == 1) return a;
-    if (n % 2 == 0) {
-        double mn = a.containsZero() ? 0 : std::min(std::abs(a.lo()), std::abs(a.hi()));
-        double mx = std::max(std::abs(a.lo()), std::abs(a.hi()));
-        return make(powRounded(mn, n, -1), powRounded(mx, n, +1));
-    }
-    // Odd: monotone increasing; x^n = -(|x|^n) for negative x.
-    auto lower = [&](double x) { return x < 0 ? -powRounded(-x, n, +1) : powRounded(x, n, -1); };
-    auto upper = [&](double x) { return x < 0 ? -powRounded(-x, n, -1) : powRounded(x, n, +1); };
-    return make(lower(a.lo()), upper(a.hi()));
 }
 
 Interval abs(const Interval& a) {
@@ -178,16 +128,6 @@ Interval abs(const Interval& a) {
     if (a.lo() >= 0) return a;
     if (a.hi() <= 0) return -a;
     return make(0, std::max(-a.lo(), a.hi()));
-}
-
-Interval min(const Interval& a, const Interval& b) {
-    if (a.isEmpty() || b.isEmpty()) return Interval::empty();
-    return make(std::min(a.lo(), b.lo()), std::min(a.hi(), b.hi()));
-}
-
-Interval max(const Interval& a, const Interval& b) {
-    if (a.isEmpty() || b.isEmpty()) return Interval::empty();
-    return make(std::max(a.lo(), b.lo()), std::max(a.hi(), b.hi()));
 }
 
 Interval hull(const Interval& a, const Interval& b) {
