@@ -158,6 +158,7 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
             grid->setHorizontalSpacing(4);
             grid->setColumnStretch(2, 1); // the slider takes the width
             outer->addWidget(group);
+            if (scene_.dofRefs[i].owner == mm::DofRef::Owner::Parameter) designGroup_ = group;
             groupName = owner;
             line = 0;
         }
@@ -225,6 +226,13 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
     outer->addStretch(1);
     setMode(Mode::Absolute);
     setConfiguration(q_);
+}
+
+void DofPanel::addToDesignGroup(QWidget* widget) {
+    if (!designGroup_) return;
+    auto* grid = static_cast<QGridLayout*>(designGroup_->layout());
+    widget->setParent(designGroup_);
+    grid->addWidget(widget, grid->rowCount(), 0, 1, -1); // a full-width line below the rows
 }
 
 double DofPanel::shown(std::size_t dof, double value) const {

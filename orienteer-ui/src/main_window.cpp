@@ -7,6 +7,7 @@
 #include "orienteer/ui/classification_indicator.hpp"
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
+#include "orienteer/ui/design_readout.hpp"
 #include "orienteer/ui/dof_panel.hpp"
 #include "orienteer/ui/plan_panel.hpp"
 #include "orienteer/ui/scene_source.hpp"
@@ -178,6 +179,11 @@ void MainWindow::setScene(const mm::Scene& scene) {
     sceneBaseDir_.clear();
 
     panel_ = new DofPanel(scene, this);
+    design_ = nullptr;
+    if (panel_->designGroup()) {
+        design_ = new DesignReadout(model_);
+        panel_->addToDesignGroup(design_);
+    }
     if (useSettings_) {
         QSettings settings;
         panel_->setMode(settings.value("dofMode").toInt() == 1 ? DofPanel::Mode::RelativeStep

@@ -189,6 +189,13 @@ void WorkspacePicture::pose(const mapmakers::Configuration& q) {
         moving_[i]->SetUserMatrix(vtkMatrixOf(poses[i]));
 }
 
+Eigen::AlignedBox3d WorkspacePicture::movingBounds(std::size_t i) const {
+    double b[6];
+    moving_.at(i)->GetBounds(b); // the mapper's bounds through the pose (user matrix)
+    return Eigen::AlignedBox3d(Eigen::Vector3d(b[0], b[2], b[4]),
+                               Eigen::Vector3d(b[1], b[3], b[5]));
+}
+
 void WorkspacePicture::setGhosts(const std::vector<mapmakers::Configuration>& poses) {
     for (const auto& ghost : ghosts_)
         renderer_->RemoveActor(ghost);

@@ -2,6 +2,7 @@
 
 #include "orienteer/ui/body_geometry.hpp"
 #include "orienteer/ui/collision_highlight.hpp"
+#include "orienteer/ui/design_geometry.hpp"
 #include "orienteer/ui/offscreen_renderer.hpp"
 #include "orienteer/ui/workspace_picture.hpp"
 
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 namespace orienteer::ui {
 
@@ -33,6 +35,9 @@ WorkspaceView::WorkspaceView(const mm::Scene& scene, const SceneGeometry& geomet
       renderer_(std::make_unique<OffscreenRenderer>(atLeastOne(size()))),
       picture_(std::make_unique<WorkspacePicture>(scene_, geometry, renderer_->renderer())),
       highlight_(std::make_unique<CollisionHighlight>(scene_, geometry, renderer_->renderer())) {
+    // `geometry` is the scene's own design: each parameter at its value.
+    for (const mm::Parameter& p : scene_.parameters)
+        design_.push_back(p.value);
     setMinimumSize(200, 150);
     setFocusPolicy(Qt::ClickFocus);
     setToolTip(scene_.dims == 2 ? "Drag to pan, wheel to zoom" : "Drag to orbit, wheel to zoom");
@@ -42,12 +47,37 @@ WorkspaceView::WorkspaceView(const mm::Scene& scene, const SceneGeometry& geomet
 WorkspaceView::~WorkspaceView() = default;
 
 void WorkspaceView::showConfiguration(const mm::Configuration& q, const mm::CheckReport* report) {
+    if (!scene_.parameters.empty() && q.size() == scene_.dimension()) {
+        const std::vector<double> values = designValues(scene_, q);
+        if (values != design_) drawDesign(values);
+    }
     picture_->pose(q);
     highlight_->show(q, report);
     renderNow();
 }
 
+void WorkspaceView::drawDesign(const std::vector<double>& values) {
+    SceneGeometry geometry;
+    try {
+        geometry = designGeometry(scene_, values);
+    } catch (const std::exception&) {
+        // designAt refused the values (outside the ranges): keep drawing the last design.
+        return;
+    }
+    // The picture and the highlight own every actor of the renderer: both are made afresh over
+    // the new shapes, posed (and outlined) by the caller; the camera is the renderer's and stays.
+    vtkRenderer* renderer = renderer_->renderer();
+    highlight_.reset();
+    picture_.reset();
+    renderer->RemoveAllViewProps();
+    picture_ = std::make_unique<WorkspacePicture>(scene_, geometry, renderer);
+    highlight_ = std::make_unique<CollisionHighlight>(scene_, geometry, renderer);
+    if (!ghosts_.empty()) picture_->setGhosts(ghosts_);
+    design_ = values;
+}
+
 void WorkspaceView::setGhosts(const std::vector<mm::Configuration>& poses) {
+    ghosts_ = poses;
     picture_->setGhosts(poses);
     renderNow();
 }

@@ -19,6 +19,7 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QPushButton;
 class QSlider;
@@ -48,6 +49,11 @@ class DofPanel : public QWidget {
 
     /// Steps DOF `dof` by `steps` step sizes (requests the move).
     void nudge(std::size_t dof, double steps);
+
+    /// The "Design" group of the parameters' rows (null without design parameters); the window
+    /// adds the safe-interval readout (DesignReadout) below its rows with addToDesignGroup.
+    QGroupBox* designGroup() const { return designGroup_; }
+    void addToDesignGroup(QWidget* widget);
 
     QSlider* slider(std::size_t dof) const { return rows_[dof].slider; }
     QDoubleSpinBox* spinBox(std::size_t dof) const { return rows_[dof].spin; }
@@ -83,6 +89,7 @@ class DofPanel : public QWidget {
     QComboBox* modeBox_ = nullptr;
     QDoubleSpinBox* translateStep_ = nullptr;
     QDoubleSpinBox* rotateStep_ = nullptr;
+    QGroupBox* designGroup_ = nullptr;
 };
 
 } // namespace orienteer::ui

@@ -33,6 +33,7 @@ namespace orienteer::ui {
 class ClassificationIndicator;
 class CSpaceSliceView;
 class ConfigurationModel;
+class DesignReadout;
 class DofPanel;
 class PlanPanel;
 class SpaceMouse;
@@ -102,6 +103,8 @@ class MainWindow : public QMainWindow {
     ConfigurationModel* model() const { return model_; }
     WorkspaceView* workspaceView() const { return view_; }
     DofPanel* dofPanel() const { return panel_; }
+    /// The Design group's safe-interval readout (null when the scene has no design parameters).
+    DesignReadout* designReadout() const { return design_; }
     CSpaceSliceView* sliceView() const { return slice_; }
     /// The Plan dock's panel (null until a scene is open).
     PlanPanel* planPanel() const { return plan_; }
@@ -137,6 +140,7 @@ class MainWindow : public QMainWindow {
     ConfigurationModel* model_ = nullptr;
     WorkspaceView* view_ = nullptr;
     DofPanel* panel_ = nullptr;
+    DesignReadout* design_ = nullptr;
     CSpaceSliceView* slice_ = nullptr;
     PlanPanel* plan_ = nullptr;
     ClassificationIndicator* indicator_ = nullptr;

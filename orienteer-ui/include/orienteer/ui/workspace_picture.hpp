@@ -9,6 +9,8 @@
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 
+#include <Eigen/Geometry>
+
 #include <QColor>
 #include <QSize>
 
@@ -42,6 +44,9 @@ class WorkspacePicture {
     std::size_t ghostCount() const { return ghostPoses_; }
     /// How opaque a ghost is (0 clear, 1 solid).
     static constexpr double kGhostOpacity = 0.35;
+
+    /// The world box of moving body `i` (Scene::movingBodies() order) as drawn and posed now.
+    Eigen::AlignedBox3d movingBounds(std::size_t i) const;
 
     /// Points the camera so the whole workspace box fits an image of `size`.
     void frame(QSize size);

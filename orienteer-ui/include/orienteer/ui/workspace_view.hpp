@@ -2,7 +2,9 @@
 // The workspace view of the Orienteer window: the scene at the current configuration, rendered
 // off-screen by VTK (docs/architecture.md "Rendering") at the widget's size and shown 1:1. 2-D
 // scenes are seen top-down (drag pans, wheel zooms); 3-D scenes through an orbiting camera (drag
-// orbits, wheel zooms). Bodies that collide are outlined (CollisionHighlight).
+// orbits, wheel zooms). Bodies that collide are outlined (CollisionHighlight). In a scene with
+// design parameters the bodies are drawn as the design of the configuration shown: when its
+// parameter values change, the shapes are rebuilt at them (design_geometry.hpp).
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
@@ -31,7 +33,7 @@ class WorkspaceView : public ImageView {
     ~WorkspaceView() override;
 
     /// Poses the bodies at q, outlines the colliding ones of `report` (may be null) and
-    /// renders.
+    /// renders. Bodies are redrawn first when q's design parameters differ from those drawn.
     void showConfiguration(const mapmakers::Configuration& q, const mapmakers::CheckReport* report);
     /// Translucent ghosts of the bodies at `poses` (WorkspacePicture::setGhosts; empty: none),
     /// shown from the next render on.
@@ -48,6 +50,10 @@ class WorkspaceView : public ImageView {
     void zoomBy(double factor);
 
     const CollisionHighlight& highlight() const { return *highlight_; }
+    const WorkspacePicture& picture() const { return *picture_; }
+    /// The design parameters' values the bodies are drawn at (docs/scene-format.md "Design
+    /// parameters"; empty without parameters).
+    const std::vector<double>& design() const { return design_; }
 
   protected:
     void resizeEvent(QResizeEvent* event) override;
@@ -56,10 +62,15 @@ class WorkspaceView : public ImageView {
     void wheelEvent(QWheelEvent* event) override;
 
   private:
+    /// Rebuilds the bodies' shapes at the design `values`; the camera and ghosts stay.
+    void drawDesign(const std::vector<double>& values);
+
     mapmakers::Scene scene_;
     std::unique_ptr<OffscreenRenderer> renderer_;
     std::unique_ptr<WorkspacePicture> picture_;
     std::unique_ptr<CollisionHighlight> highlight_;
+    std::vector<double> design_;                   ///< the parameter values drawn
+    std::vector<mapmakers::Configuration> ghosts_; ///< setGhosts' poses, kept for a redraw
     QPoint lastMouse_;
     bool userCamera_ = false; ///< panned / orbited / zoomed since the last resetView
 };
