@@ -103,10 +103,14 @@ TEST(DesignUi, MovingTheDesignSliderRedrawsTheBodyAtThatDesign) {
     const int row = before.height() / 2;
     const int pixelsBefore = countInRow(before, row, WorkspacePicture::bodyColour(0));
 
+    // A planned path's ghosts (as the Plan panel shows them) outlive the redraw.
+    view->setGhosts({mm::Configuration{{-7, 3, 1}}, mm::Configuration{{-7, -3, 1}}});
+
     // The Design slider to w = 3 (the tick nearest it): w = 0.5 + 3.5 t / ticks.
     const int tick = int(std::lround((3.0 - 0.5) / 3.5 * DofPanel::kSliderTicks));
     w.window.dofPanel()->slider(kW)->setValue(tick);
     QApplication::processEvents();
+    EXPECT_EQ(view->ghostCount(), 2u);
     const double len = 0.5 + 3.5 * tick / DofPanel::kSliderTicks;
     ASSERT_NEAR(w.window.model()->configuration()[kW], len, 1e-12);
     ASSERT_EQ(view->design(), std::vector<double>{len});
