@@ -263,3 +263,28 @@ TEST(DesignUi, SnapFitReadoutEndsAgreeWithFclOnTheConcreteDesigns) {
     }
     EXPECT_GT(ends, 0); // some pose is stopped by a deeper (or shallower) catch
 }
+
+// resources/scenes/README.md: at the channel mouth (x = -1, theta = 0) the catch enters for
+// |y| <= 2 - lip (the wedge's corners at y ± 1 against the lips' tips at ±(3 - lip)), so the
+// readout through (−1, y, 0, 0.4) is [0.4, 2 − y].
+TEST(DesignUi, LipReadoutIsTheMouthsClosedForm) {
+    const mm::Scene scene = mm::loadScene(std::string(ORIENTEER_SOURCE_DIR) +
+                                          "/resources/scenes/housing_catch_lip_2d.json");
+    ConfigurationModel model(scene);
+    model.setMap(std::make_shared<mm::PreciseMap>(mm::PreciseMap::build(scene)));
+    DesignReadout readout(&model);
+    for (double y : {0.8, 1.0, 1.3, -1.1}) {
+        model.requestMove(mm::Configuration{{-1, y, 0, 0.4}});
+        const SafeInterval& s = readout.interval(0);
+        ASSERT_EQ(s.here, mm::Classification::Safe) << y;
+        EXPECT_NEAR(s.lo, 0.4, 1e-9) << y;
+        EXPECT_TRUE(s.loIsRangeEnd) << y;
+        EXPECT_NEAR(s.hi, 2 - std::abs(y), 1e-6) << y;
+        EXPECT_FALSE(s.hiIsRangeEnd) << y;
+    }
+    // Near the axis every lip lets it in: up to the range's end 1.4.
+    model.requestMove(mm::Configuration{{-1, 0.3, 0, 0.4}});
+    EXPECT_NEAR(readout.interval(0).hi, 1.4, 1e-9);
+    EXPECT_TRUE(readout.interval(0).hiIsRangeEnd);
+    EXPECT_EQ(readout.label(0)->text(), "safe for lip in [0.4, 1.4]");
+}
