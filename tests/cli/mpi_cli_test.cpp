@@ -190,6 +190,34 @@ TEST_F(MpiCli, EveryMethodBuildsTheOneProcessMapCellForCell) {
     }
 }
 
+// docs/scene-format.md "Design parameters": a map over a parameter is a cell tree with one more
+// dimension, and the ranks build it cell for cell as one process does.
+TEST_F(MpiCli, MapsOverADesignParameterCellForCell) {
+    for (const char* method : {"collDetBSD", "L-collDetBSD"}) {
+        const std::string one = (dir / "one.map").string(), many = (dir / "many.map").string();
+        const std::vector<std::string> args{"map",       scenePath("snap_fit_2d.json"),
+                                            "-o",        one,
+                                            "--method",  method,
+                                            "--depth",   "3",
+                                            "--threads", "1"};
+        auto r = runProgram("cspace", args);
+        ASSERT_EQ(r.status, 0) << method << r.err;
+        const auto expected = cellTree(one);
+        ASSERT_TRUE(expected);
+        EXPECT_EQ(expected->dofs().back().name, "param.depth");
+        std::vector<std::string> ranked = args;
+        ranked[3] = many;
+        r = runExecutable(ORIENTEER_MPIEXEC, mpirun(2, ranked), kEnv);
+        ASSERT_EQ(r.status, 0) << method << "\n" << r.out << r.err;
+        const auto built = cellTree(many);
+        ASSERT_TRUE(built);
+        EXPECT_TRUE(built->sameCells(*expected))
+            << method << ": " << built->leafCount() << " leaves against " << expected->leafCount();
+        fs::remove(one);
+        fs::remove(many);
+    }
+}
+
 TEST_F(MpiCli, InfoPrintsTheRanksAndTheirShares) {
     const std::string map = (dir / "m.map").string();
     auto r = runExecutable(

@@ -153,12 +153,13 @@ std::string testName(const ::testing::TestParamInfo<Case>& info) {
 // the sanitizers: ±0.5 % at worst) never does.
 //
 // `window` > 0: over the full ranges of a 3-D arm's yaw and pitch joints, of the first two
-// joints of a six-link arm, or of all three joints of the three-link arm, interval bounds leave every cell contact at an affordable depth
-// (nested interval rotations over coarse angle cells; the distal links' bounds carry the lever
-// arm of the whole arm, so links two apart touch in every cell). Those cases map a window of
-// initial ± window radians instead, with the arm's other joints placed by search (pinned(): the
-// pose among 200 for which the window meets safe and prohibited most evenly) and a workspace two
-// levels finer than the C depth; that decides a real share at the same C depth.
+// joints of a six-link arm, or of all three joints of the three-link arm, interval bounds leave
+// every cell contact at an affordable depth (nested interval rotations over coarse angle cells; the
+// distal links' bounds carry the lever arm of the whole arm, so links two apart touch in every
+// cell). Those cases map a window of initial ± window radians instead, with the arm's other joints
+// placed by search (pinned(): the pose among 200 for which the window meets safe and prohibited
+// most evenly) and a workspace two levels finer than the C depth; that decides a real share at the
+// same C depth.
 struct Expectation {
     const char* name; ///< caseName
     int depth;
@@ -266,8 +267,8 @@ std::vector<Case> cases() {
     std::vector<Case> out;
     for (const auto& f : files) {
         const Scene s = loadScene(f.string());
-        // The omnimodel does not map design parameters (docs/scene-format.md "Design
-        // parameters"); their scenes are validated analytically (precise_validation_test.cpp).
+        // Scenes with design parameters are mapped over them in design_omnimodel_test.cpp
+        // (against the concrete designs as well as the FCL route).
         if (!s.parameters.empty()) continue;
         const bool arm = !s.manipulators.empty();
         const std::size_t nd = s.dofs.size();

@@ -1,5 +1,6 @@
 // Scene → omnimodel (thesis §5.3, ch. 8 frame chain) and the `cspace map` hook for the
 // omnimodel methods. Kept apart from omnimodel.cpp so hand-built omnimodels need no scene code.
+#include "design_sets.hpp"
 #include "orienteer/mapmakers/omnimodel/omnimodel.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/periodic.hpp"
@@ -237,12 +238,11 @@ bool closedFormIsTighter(const Manipulator& arm, std::size_t link) {
     return revolute >= 2;
 }
 
-} // namespace
-
-Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
+/// The body set `s` (over the world axes, and maybe the parameter dimensions) swept by the
+/// DOFs of `ref`.
+Set sweepBody(const Scene& scene, const MovingRef& ref, Set s) {
     const int dims = scene.dims;
     const auto xyz = worldAxes();
-    Set s = movingSet(scene, ref, FrameDims::world());
     if (ref.owner == MovingRef::Owner::Nomad) {
         const Nomad& n = scene.nomads[ref.body];
         // R = R_1 ... R_k: sweeping by R_k first, then R_(k-1), ..., gives B(R_kᵀ ... R_1ᵀ p).
@@ -281,14 +281,17 @@ Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
     return s;
 }
 
+} // namespace
+
+Set sweptMovingSet(const Scene& scene, const MovingRef& ref) {
+    return sweepBody(scene, ref, movingSet(scene, ref, FrameDims::world()));
+}
+
 Omnimodel Omnimodel::fromScene(const Scene& scene) {
-    // docs/scene-format.md "Design parameters": the omnimodel's body sets are built from
-    // concrete shapes, so a parameter would be a dimension the bodies ignore.
-    if (!scene.parameters.empty())
-        throw std::invalid_argument(
-            "the omnimodel methods do not map design parameters yet (param." +
-            scene.parameters.front().name +
-            "); fix them (cspace map --fix) or use the analytic method");
+    // docs/scene-format.md "Design parameters": each body's set is lifted over the parameter
+    // dimensions (design_sets.hpp) before it is swept, so a C-box's parameter intervals bound
+    // every design they hold; the parameters are divided like DOFs.
+    const DesignRange range = designRange(scene);
     const int dims = scene.dims;
     const auto xyz = worldAxes();
     std::vector<Dimension> ws(xyz.begin(), xyz.begin() + dims);
@@ -296,11 +299,22 @@ Omnimodel Omnimodel::fromScene(const Scene& scene) {
     const std::vector<MovingRef> moving = scene.movingBodies();
     std::vector<Set> swept;
     swept.reserve(moving.size());
-    for (const MovingRef& m : moving)
-        swept.push_back(sweptMovingSet(scene, m));
+    const bool design = !scene.parameters.empty();
+    for (const MovingRef& m : moving) {
+        const Set body = design
+                             ? liftOverParameters(
+                                   scene, range, [&](const Scene& d) { return d.movingShape(m); },
+                                   scene.movingName(m))
+                             : movingSet(scene, m, FrameDims::world());
+        swept.push_back(sweepBody(scene, m, body));
+    }
     std::vector<Set> obstacles;
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
-        obstacles.push_back(obstacleSet(scene, i, FrameDims::world()));
+        obstacles.push_back(design ? liftOverParameters(
+                                         scene, range,
+                                         [&](const Scene& d) { return clippedObstacle(d, i); },
+                                         "obstacle " + scene.obstacles[i].name)
+                                   : obstacleSet(scene, i, FrameDims::world()));
 
     Eigen::AlignedBox3d wsBox(scene.boxLo, scene.boxHi);
     std::vector<Set> pieces;
