@@ -130,7 +130,8 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
         } else if (!e.continuing) {
             std::vector<std::string> bodies;
             for (std::size_t k : e.dofs)
-                if (std::find(bodies.begin(), bodies.end(), bodyOf(dofs.dofs[k])) == bodies.end())
+                if (dofs.dofs[k].type != DofType::Parameter && // a design, not a body
+                    std::find(bodies.begin(), bodies.end(), bodyOf(dofs.dofs[k])) == bodies.end())
                     bodies.push_back(bodyOf(dofs.dofs[k]));
             if (bodies.size() == 1) bodies.push_back("obstacle");
             if (bodies.size() >= 2) pairs.push_back({bodies[0], bodies[1]});

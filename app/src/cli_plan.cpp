@@ -1,7 +1,7 @@
 // `cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner cells] [--time-limit S]
-// [--seed N] [--max-depth D]` (docs/cspace.md "cspace plan"): a path over a cell-tree or precise
-// map whose every segment the map traces safe, or a proof that none exists (exit 3), or
-// undecided (exit 4).
+// [--seed N] [--max-depth D] [--free PARAMS]` (docs/cspace.md "cspace plan"): a path over a
+// cell-tree or precise map whose every segment the map traces safe, or a proof that none exists
+// (exit 3), or undecided (exit 4). Design parameters keep FROM's value unless --free names them.
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"
@@ -25,16 +25,17 @@ namespace orienteer::cli {
 
 namespace {
 const char* kUsage = "cspace plan MAP --from CONFIG --to CONFIG [-o PATH.csv] [--planner NAME] "
-                     "[--time-limit S] [--seed N] [--max-depth D]";
+                     "[--time-limit S] [--seed N] [--max-depth D] [--free PARAMS]";
 } // namespace
 
 int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
     Args args = rawArgs;
     for (auto& a : args)
         if (a == "-o") a = "--output";
-    const ParsedArgs p = parseArgs(
-        args, {"--from", "--to", "--output", "--planner", "--time-limit", "--seed", "--max-depth"},
-        {}, kUsage);
+    const ParsedArgs p = parseArgs(args,
+                                   {"--from", "--to", "--output", "--planner", "--time-limit",
+                                    "--seed", "--max-depth", "--free"},
+                                   {}, kUsage);
     if (p.positional.size() != 1)
         throw CliError(std::string("expected one MAP (usage: ") + kUsage + ")");
     if (!p.has("--from") || !p.has("--to"))
@@ -75,6 +76,26 @@ int runPlan(const Args& rawArgs, std::ostream& out, std::ostream& err) {
         const long long depth = integerOption("--max-depth", *d, 1);
         if (depth > 30) throw CliError("--max-depth: expected 1 to 30, got " + *d);
         options.maxDepth = static_cast<int>(depth);
+    }
+    // docs/cspace.md "cspace plan": the design parameters the path may change.
+    if (auto f = p.get("--free")) {
+        std::istringstream in(*f);
+        for (std::string name; std::getline(in, name, ',');) {
+            const auto b = name.find_first_not_of(" \t"), e = name.find_last_not_of(" \t");
+            name = b == std::string::npos ? "" : name.substr(b, e - b + 1);
+            std::size_t k = 0;
+            try {
+                k = m.dofScene.dofIndex(name);
+            } catch (const ConfigError& e) {
+                throw CliError("--free: " + std::string(e.what()));
+            }
+            const Dof& d = m.dofScene.dofs[k];
+            if (d.type != DofType::Parameter)
+                throw CliError("--free: " + d.fullName +
+                               " is a DOF, not a design parameter (a plan moves every DOF; "
+                               "--free names the parameters it may change too)");
+            options.free.push_back(d.fullName);
+        }
     }
     const Configuration from = parseConfigArg(m.dofScene, *p.get("--from"), "--from");
     const Configuration to = parseConfigArg(m.dofScene, *p.get("--to"), "--to");

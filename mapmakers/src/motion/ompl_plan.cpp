@@ -9,6 +9,8 @@
 #include "orienteer/kernel/cancelled.hpp"
 #include "orienteer/mapmakers/periodic.hpp"
 
+#include "fixed_dofs.hpp"
+
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProjectionEvaluator.h>
@@ -181,6 +183,15 @@ PlanResult planWithOmpl(const CSpaceMap& map, const std::vector<Dof>& dofs,
     if (from.size() != dofs.size() || to.size() != dofs.size() || map.dofCount() != dofs.size())
         throw std::invalid_argument("plan: expected " + std::to_string(map.dofCount()) +
                                     " DOF values");
+    // Fixed design parameters: plan in the slice through the start (fixed_dofs.hpp).
+    if (const detail::FixedDofs fixed = detail::fixedParameters(dofs, from, to, options);
+        fixed.any()) {
+        const detail::FixedDofsMap slice(map, fixed);
+        PlanResult r = planWithOmpl(slice, fixed.searchedDofs(dofs), fixed.searched(from),
+                                    fixed.searched(to), planner, options);
+        fixed.expand(r);
+        return r;
+    }
     for (const auto end : {PlanInputError::End::Start, PlanInputError::End::Goal}) {
         const bool start = end == PlanInputError::End::Start;
         const Config& q = start ? from : to;

@@ -3,6 +3,7 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "cell_planner.hpp"
+#include "fixed_dofs.hpp"
 
 namespace orienteer::mapmakers {
 
@@ -12,8 +13,16 @@ PlanResult planOnCellTree(const CellTree& map, const std::vector<Dof>& dofs,
     if (from.size() != map.dofCount() || to.size() != map.dofCount())
         throw std::invalid_argument("plan: expected " + std::to_string(map.dofCount()) +
                                     " DOF values");
+    const detail::FixedDofs fixed = detail::fixedParameters(dofs, from, to, options);
     detail::PlanBudget budget(options);
-    return detail::CellPlanner(map, map, dofs, budget, options.seed).run(from, to);
+    if (!fixed.any())
+        return detail::CellPlanner(map, map, dofs, budget, options.seed).run(from, to);
+    // The slice through the start: its cells are the map's, so its trace is the map's.
+    const CellTree slice = detail::sliceCellTree(map, fixed);
+    PlanResult r = detail::CellPlanner(slice, slice, fixed.searchedDofs(dofs), budget, options.seed)
+                       .run(fixed.searched(from), fixed.searched(to));
+    fixed.expand(r);
+    return r;
 }
 
 PlanResult planOnMap(const CSpaceMap& map, const std::vector<Dof>& dofs,

@@ -20,17 +20,20 @@ kernel::DivisionSettings settingsOf(const PlanBudget& budget) {
 } // namespace
 
 PreciseDivision::PreciseDivision(const PreciseMap& map, int startDepth, int maxDepth,
-                                 PlanBudget& budget)
-    : map_(map), dofs_(map.dofs().size()), tolerance_(map.tolerance()), maxDepth_(maxDepth),
-      budget_(budget) {
+                                 PlanBudget& budget, const FixedDofs& fixed)
+    : map_(map), dofs_(map.dofs().size()), fixed_(fixed), tolerance_(map.tolerance()),
+      maxDepth_(maxDepth), budget_(budget) {
+    fixed_.at.resize(dofs_);
     std::vector<double> lo, hi;
-    for (const Dof& d : map.dofs()) {
+    std::vector<int> depth(dofs_, 0);
+    for (std::size_t k = 0; k < dofs_; ++k) {
+        const Dof& d = map.dofs()[k];
         dims_.push_back(kernel::Dimension::named(d.fullName));
-        lo.push_back(d.lo);
-        hi.push_back(d.hi);
+        lo.push_back(fixed_.at[k] ? *fixed_.at[k] : d.lo);
+        hi.push_back(fixed_.at[k] ? *fixed_.at[k] : d.hi);
+        if (fixed_.at[k]) depth[k] = maxDepth; // never halved (split() and refinable())
     }
-    const std::vector<int> zero(dofs_, 0);
-    add(lo, hi, zero);
+    add(lo, hi, depth);
     target_.assign(dofs_, std::clamp(startDepth, 0, maxDepth));
     Node root = 0;
     kernel::Division<PreciseDivision>(*this, settingsOf(budget)).descend(map.tape(), root);
@@ -163,8 +166,15 @@ CellTree PreciseDivision::cells() {
         }
     }
     std::vector<CellTree::DofRange> ranges;
-    for (const Dof& d : map_.dofs())
+    std::vector<std::uint32_t> index(dofs_, 0); // a DOF's index among those not fixed
+    for (std::size_t k = 0; k < dofs_; ++k) {
+        const Dof& d = map_.dofs()[k];
+        if (fixed_.at[k]) continue;
+        index[k] = static_cast<std::uint32_t>(ranges.size());
         ranges.push_back({d.fullName, d.lo, d.hi, wraps(d)});
+    }
+    for (CellTree::Node& n : out)
+        if (n.kind == CellTree::Kind::Split) n.dof = index[n.dof];
     return CellTree("analytic", true, std::move(ranges), std::move(out));
 }
 

@@ -7,6 +7,7 @@
 // (undecided) otherwise. Undecided cells are halved in every DOF in turn down to a start depth;
 // refine() halves one further on demand, from the tape pruned to it (kernel/division.hpp).
 #include "cell_planner.hpp"
+#include "fixed_dofs.hpp"
 
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
@@ -22,11 +23,13 @@ class PreciseDivision {
   public:
     using Node = std::uint32_t;
     /// Divides `map`'s box until every cell is decided or `startDepth` deep in every DOF
-    /// (depth d: the DOF's range over 2^d). No cell is divided below `maxDepth`.
-    PreciseDivision(const PreciseMap& map, int startDepth, int maxDepth, PlanBudget& budget);
+    /// (depth d: the DOF's range over 2^d). No cell is divided below `maxDepth`. A DOF that
+    /// `fixed` fixes is the one value in every cell and never divided.
+    PreciseDivision(const PreciseMap& map, int startDepth, int maxDepth, PlanBudget& budget,
+                    const FixedDofs& fixed = {});
 
-    /// The cells as a cell tree (method "analytic", conservative); leaf i of it (and of its
-    /// CellGraph) is leafNode(i).
+    /// The cells as a cell tree over the DOFs not fixed (method "analytic", conservative); leaf
+    /// i of it (and of its CellGraph) is leafNode(i).
     CellTree cells();
     Node leafNode(std::size_t leaf) const { return leaves_[leaf]; }
     /// Leaves whose closed boxes hold q.
@@ -68,6 +71,7 @@ class PreciseDivision {
     const PreciseMap& map_;
     std::size_t dofs_;
     std::vector<kernel::Dimension> dims_;
+    FixedDofs fixed_;
     double tolerance_;
     int maxDepth_;
     PlanBudget& budget_;

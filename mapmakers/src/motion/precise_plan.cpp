@@ -69,13 +69,22 @@ PlanResult planOnPreciseMap(const PreciseMap& map, const std::vector<double>& fr
         throw std::invalid_argument("plan: expected start depth ≤ max depth, 1 ≤ max depth ≤ 30");
     checkEndpoint(map, from, PlanInputError::End::Start);
     checkEndpoint(map, to, PlanInputError::End::Goal);
+    // Fixed design parameters: the division and the search keep to the slice through the start
+    // (fixed_dofs.hpp); the map traces its segments with the fixed values put back.
+    const detail::FixedDofs fixed = detail::fixedParameters(dofs, from, to, options);
+    const detail::FixedDofsMap slice(map, fixed);
+    const std::vector<Dof> searchedDofs = fixed.searchedDofs(dofs);
+    const std::vector<double> searchedFrom = fixed.searched(from), searchedTo = fixed.searched(to);
     detail::PlanBudget budget(options);
     // Auto: 6 in up to 3 DOFs, shallower above so that a start depth divides into at most
     // about 2^18 cells.
-    const int startDepth = options.startDepth >= 0
-                               ? options.startDepth
-                               : std::clamp(18 / static_cast<int>(dofs.size()), 2, 6);
-    PreciseDivision division(map, std::min(startDepth, options.maxDepth), options.maxDepth, budget);
+    const int startDepth =
+        options.startDepth >= 0
+            ? options.startDepth
+            : std::clamp(18 / static_cast<int>(std::max<std::size_t>(1, searchedDofs.size())), 2,
+                         6);
+    PreciseDivision division(map, std::min(startDepth, options.maxDepth), options.maxDepth, budget,
+                             fixed);
     std::size_t searched = 0, searches = 0;
     auto undecided = [&](const std::string& why) {
         PlanResult r;
@@ -102,8 +111,9 @@ PlanResult planOnPreciseMap(const PreciseMap& map, const std::vector<double>& fr
     if (division.timedOut() || budget.expired()) return timeLimit();
     for (;;) {
         const CellTree cells = division.cells();
-        detail::CellPlanner planner(cells, map, dofs, budget, options.seed);
-        PlanResult r = planner.run(from, to);
+        detail::CellPlanner planner(cells, slice, searchedDofs, budget, options.seed);
+        PlanResult r = planner.run(searchedFrom, searchedTo);
+        fixed.expand(r);
         searched = r.cellsSearched += searched;
         r.searches = ++searches;
         if (r.status != PlanStatus::Undecided || planner.contactRoute().empty()) return r;

@@ -47,6 +47,10 @@ struct PlanOptions {
     int startDepth = -1;
     /// ... and refines them along the routes down to at most this depth.
     int maxDepth = 12;
+    /// Design parameters (full names, `param.<name>`) the path may change. Every other
+    /// parameter of the map keeps the start's value: the search runs in that slice of C-space,
+    /// and a goal with another value is a PlanInputError (docs/cspace.md "cspace plan").
+    std::vector<std::string> free;
 };
 
 enum class PlanStatus { Found, NoPath, Undecided };
@@ -88,8 +92,9 @@ class PlanInputError : public std::invalid_argument {
 /// Plans from `from` to `to` over `map`. `dofs` is the map's DOFs (a map file's header, or the
 /// scene's); those that wraps() turn the short way round.
 /// Throws PlanInputError when start or goal is outside the box or not safe by the map's trace
-/// (prohibited, or in or on the boundary of a contact leaf), std::invalid_argument on wrong
-/// sizes, kernel::Cancelled when cancelled.
+/// (prohibited, or in or on the boundary of a contact leaf) or differs from the other in a
+/// design parameter not in options.free, std::invalid_argument on wrong sizes or a `free` name
+/// that is no parameter, kernel::Cancelled when cancelled.
 PlanResult planOnCellTree(const CellTree& map, const std::vector<Dof>& dofs,
                           const std::vector<double>& from, const std::vector<double>& to,
                           const PlanOptions& options = {});
