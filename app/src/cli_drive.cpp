@@ -5,6 +5,7 @@
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"
 #include "orienteer/mapmakers/motion/drive.hpp"
+#include "orienteer/mapmakers/motion/drive_contacts.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 
@@ -13,7 +14,6 @@
 #include "cli_map_support.hpp"
 
 #include <iomanip>
-#include <set>
 #include <sstream>
 
 namespace orienteer::cli {
@@ -40,12 +40,6 @@ std::size_t dofArg(const Scene& dofScene, const std::string& name, const std::st
     }
 }
 
-/// The body a DOF belongs to: its full name up to the last '.' (docs/scene-format.md
-/// "Configuration names").
-std::string bodyOf(const Dof& d) {
-    const auto dot = d.fullName.rfind('.');
-    return dot == std::string::npos ? d.fullName : d.fullName.substr(0, dot);
-}
 } // namespace
 
 int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
@@ -112,32 +106,9 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
         err << "cspace drive: cancelled\n";
         return kExitFailure;
     }
-    // An event line is a pair of bodies that begins to touch (docs/cspace.md "cspace drive"):
-    // with the scene, a pair touching at the event and not where its stretch began; without
-    // it, a new constraint on moving bodies other than those already in contact.
-    const auto touchingAt = [&](const std::vector<double>& q) {
-        std::set<std::pair<std::string, std::string>> now;
-        for (const PairReport& pr : truth->check(Configuration{q}).colliding)
-            now.insert({pr.a, pr.b});
-        return now;
-    };
-    for (const DriveEvent& e : r.events) {
-        std::vector<std::pair<std::string, std::string>> pairs;
-        if (truth) {
-            const auto before = touchingAt(e.from);
-            for (const auto& pr : touchingAt(e.q))
-                if (!before.count(pr)) pairs.push_back(pr);
-        } else if (!e.continuing) {
-            std::vector<std::string> bodies;
-            for (std::size_t k : e.dofs)
-                if (std::find(bodies.begin(), bodies.end(), bodyOf(dofs.dofs[k])) == bodies.end())
-                    bodies.push_back(bodyOf(dofs.dofs[k]));
-            if (bodies.size() == 1) bodies.push_back("obstacle");
-            if (bodies.size() >= 2) pairs.push_back({bodies[0], bodies[1]});
-        }
-        for (const auto& [a, b] : pairs)
-            out << "t=" << std::setprecision(12) << e.t << " contact " << a << " " << b << "\n";
-    }
+    // An event line is a pair of bodies that begins to touch (docs/cspace.md "cspace drive").
+    for (const DriveContact& c : driveContacts(r.events, dofs, truth ? &*truth : nullptr))
+        out << "t=" << std::setprecision(12) << c.t << " contact " << c.a << " " << c.b << "\n";
     out << "end: " << formatConfiguration(dofs, Configuration{r.end});
     if (r.jammed)
         out << " jammed at t=" << std::setprecision(12) << r.t << "\n";
