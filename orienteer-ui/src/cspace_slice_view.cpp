@@ -61,6 +61,15 @@ void CSpaceSliceView::setPath(std::vector<std::vector<double>> path) {
     refreshSlice();
 }
 
+QColor CSpaceSliceView::trajectoryColour() {
+    return QColor(230, 110, 0);
+}
+
+void CSpaceSliceView::setTrajectory(std::vector<std::vector<double>> states) {
+    trajectory_ = std::move(states);
+    refreshSlice();
+}
+
 void CSpaceSliceView::setWall(std::vector<mm::CellBox> wall) {
     wall_ = std::move(wall);
     refreshSlice();
@@ -155,7 +164,6 @@ QPointF CSpaceSliceView::pointOf(double u, double v) const {
 
 void CSpaceSliceView::drawOverlays(QPainter& painter) const {
     const mm::Configuration& q = model_->configuration();
-    const std::vector<mm::Dof>& dofs = model_->scene().dofs;
     // The wall's cells that meet the slice plane: every DOF but u and v inside the cell.
     painter.setPen(Qt::NoPen);
     painter.setBrush(wallColour());
@@ -169,15 +177,24 @@ void CSpaceSliceView::drawOverlays(QPainter& painter) const {
                 QRectF(pointOf(box.lo[u_], box.hi[v_]), pointOf(box.hi[u_], box.lo[v_])));
     }
     painter.setBrush(Qt::NoBrush);
-    if (path_.size() < 2) return;
+    drawPolyline(painter, trajectory_, trajectoryColour(), false);
+    drawPolyline(painter, path_, pathColour(), true);
+}
+
+void CSpaceSliceView::drawPolyline(QPainter& painter,
+                                   const std::vector<std::vector<double>>& points,
+                                   const QColor& colour, bool markPoints) const {
+    if (points.size() < 2) return;
+    const std::vector<mm::Dof>& dofs = model_->scene().dofs;
     painter.setRenderHint(QPainter::Antialiasing, false);
-    painter.setPen(QPen(pathColour(), 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    for (std::size_t i = 0; i + 1 < path_.size(); ++i)
-        for (const mm::SegmentPiece& piece : mm::splitAtSeams(dofs, path_[i], path_[i + 1]))
+    painter.setPen(QPen(colour, 3, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+        for (const mm::SegmentPiece& piece : mm::splitAtSeams(dofs, points[i], points[i + 1]))
             painter.drawLine(pointOf(piece.from[u_], piece.from[v_]),
                              pointOf(piece.to[u_], piece.to[v_]));
-    painter.setBrush(pathColour());
-    for (const auto& w : path_)
+    if (!markPoints) return;
+    painter.setBrush(colour);
+    for (const auto& w : points)
         painter.drawEllipse(pointOf(w[u_], w[v_]), 3, 3);
     painter.setBrush(Qt::NoBrush);
 }

@@ -104,6 +104,23 @@ class WrappingSlider : public QSlider {
     double dragX_ = 0, dragTicks_ = 0;
 };
 
+/// The role selector's items, in order (thesis §9.6.1: an input drives, contact moves the rest).
+constexpr mm::DriveRole kRoles[] = {mm::DriveRole::Fixed, mm::DriveRole::Driven,
+                                    mm::DriveRole::Free};
+
+QComboBox* makeRoleBox(const mm::Dof& dof, QWidget* parent) {
+    auto* box = new QComboBox(parent);
+    box->addItem("fixed");
+    box->addItem("driven");
+    box->addItem("free");
+    box->setObjectName(QString::fromStdString(dof.fullName) + ".role");
+    box->setToolTip(QString::fromStdString(dof.fullName) +
+                    " in Drive mode: driven (its slider drives the mechanism), free (moves only "
+                    "as contact pushes it) or fixed");
+    box->setVisible(false);
+    return box;
+}
+
 } // namespace
 
 DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
@@ -143,6 +160,7 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
             [this] { refreshRows(); });
 
     rows_.resize(scene_.dimension());
+    roles_.assign(scene_.dimension(), mm::DriveRole::Fixed);
     QGroupBox* group = nullptr;
     QGridLayout* grid = nullptr;
     QString groupName;
@@ -203,7 +221,11 @@ DofPanel::DofPanel(const mm::Scene& scene, QWidget* parent)
         grid->addWidget(row.slider, line, 2);
         grid->addWidget(row.plus, line, 3);
         grid->addWidget(row.spin, line, 4);
+        row.role = makeRoleBox(dof, group);
+        grid->addWidget(row.role, line, 5);
         ++line;
+        connect(row.role, qOverload<int>(&QComboBox::currentIndexChanged), this,
+                [this, i](int r) { setRole(i, kRoles[r]); });
         connect(row.slider, &QSlider::valueChanged, this, [this, i](int t) {
             const mm::Dof& d = scene_.dofs[i];
             request(i, d.lo + (d.hi - d.lo) * t / kSliderTicks);
@@ -257,6 +279,23 @@ void DofPanel::setConfiguration(const mm::Configuration& q) {
         rows_[i].slider->setValue(tick(i, q[i]));
         rows_[i].spin->setValue(shown(i, q[i]));
     }
+}
+
+void DofPanel::setRolesVisible(bool on) {
+    rolesVisible_ = on;
+    for (Row& row : rows_)
+        row.role->setVisible(on);
+}
+
+void DofPanel::setRole(std::size_t dof, mm::DriveRole role) {
+    if (dof >= rows_.size() || roles_[dof] == role) return;
+    roles_[dof] = role;
+    {
+        const QSignalBlocker block(rows_[dof].role);
+        rows_[dof].role->setCurrentIndex(static_cast<int>(
+            std::find(std::begin(kRoles), std::end(kRoles), role) - std::begin(kRoles)));
+    }
+    emit rolesChanged();
 }
 
 void DofPanel::setMode(Mode mode) {

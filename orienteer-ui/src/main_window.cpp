@@ -8,6 +8,7 @@
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 #include "orienteer/ui/dof_panel.hpp"
+#include "orienteer/ui/drive_panel.hpp"
 #include "orienteer/ui/plan_panel.hpp"
 #include "orienteer/ui/scene_source.hpp"
 #include "orienteer/ui/space_mouse.hpp"
@@ -129,6 +130,10 @@ void MainWindow::buildMenus() {
     connect(actSolid_, &QAction::toggled, this, [this](bool on) {
         if (model_) model_->setActSolid(on);
     });
+    drive_ = bar->addAction("Drive");
+    drive_->setObjectName("drive");
+    drive_->setCheckable(true);
+    connect(drive_, &QAction::toggled, this, &MainWindow::setDriveMode);
     bar->addSeparator();
     indicator_ = new ClassificationIndicator(this);
     indicator_->setObjectName("classification");
@@ -168,6 +173,8 @@ void MainWindow::setScene(const mm::Scene& scene) {
     // The old plan panel and slice view watch the old model (and view): they go first.
     if (auto* old = findChild<QDockWidget*>("planDock")) delete old->widget();
     plan_ = nullptr;
+    if (auto* old = findChild<QDockWidget*>("driveDock")) delete old->widget();
+    drivePanel_ = nullptr;
     if (auto* old = findChild<QDockWidget*>("sliceDock")) delete old->widget();
     slice_ = nullptr;
     delete model_;
@@ -264,6 +271,26 @@ void MainWindow::setScene(const mm::Scene& scene) {
     plan_ = new PlanPanel(model_, view_, slice_, planDock);
     connect(plan_, &PlanPanel::errorOccurred, this, &MainWindow::reportError);
     planDock->setWidget(plan_);
+    auto* driveDock = findChild<QDockWidget*>("driveDock");
+    if (!driveDock) {
+        driveDock = new QDockWidget("Drive", this);
+        driveDock->setObjectName("driveDock");
+        addDockWidget(Qt::RightDockWidgetArea, driveDock);
+        viewMenu_->addAction(driveDock->toggleViewAction());
+    }
+    drivePanel_ = new DrivePanel(model_, slice_, driveDock);
+    driveDock->setWidget(drivePanel_);
+    connect(drivePanel_, &DrivePanel::driveEnded, this, [this](const DriveOutcome& o) {
+        if (o.kind == DriveOutcome::Kind::Jammed)
+            status_->setText(QString("drive: jammed at t=%1").arg(o.result.t, 0, 'g', 6));
+        else if (o.kind == DriveOutcome::Kind::Reached)
+            status_->setText("drive: reached");
+        else
+            status_->setText("drive: " + o.message);
+        // A jam stops the driven slider where the mechanism jammed.
+        if (panel_) panel_->setConfiguration(model_->configuration());
+    });
+    driveDock->setVisible(false); // shown with Drive mode
     const bool restored =
         newDocks && useSettings_ && restoreState(QSettings().value("windowState").toByteArray());
     if (scene.dimension() < 2)
@@ -290,6 +317,18 @@ void MainWindow::setScene(const mm::Scene& scene) {
 
 void MainWindow::requestMove(const mm::Configuration& to) {
     if (!model_) return;
+    if (drive_->isChecked() && drivePanel_ && panel_) {
+        // Drive mode: a move of a driven DOF is the mechanism's drive; other moves are ordinary
+        // steps (act solid respected), to set up the fixed and free DOFs.
+        const DriveOutcome driven = drivePanel_->driveTo(to, panel_->roles());
+        if (driven.kind == DriveOutcome::Kind::Refused) {
+            status_->setText("drive: " + driven.message);
+            panel_->setConfiguration(model_->configuration());
+        }
+        // Started: the bodies move when the drive ends (driveEnded); till then the slider stays
+        // where the user put it.
+        if (driven.kind != DriveOutcome::Kind::NotDriven) return;
+    }
     const MoveOutcome outcome = model_->requestMove(to);
     if (outcome.kind == MoveOutcome::Kind::Stopped)
         status_->setText(QString("act solid: stopped at the first contact, %1 % of the step")
@@ -533,8 +572,33 @@ void MainWindow::buildMapDialog() {
     startBuild(dialog.request());
 }
 
+void MainWindow::setDriveMode(bool on) {
+    if (on && !(model_ && model_->map())) on = false;
+    {
+        const QSignalBlocker block(drive_);
+        drive_->setChecked(on);
+    }
+    if (panel_) {
+        panel_->setRolesVisible(on);
+        // The role selectors widen the rows: the DOF dock grows to fit them, never scrolls
+        // sideways.
+        auto* dofDock = findChild<QDockWidget*>("dofDock");
+        if (auto* scroll = dofDock ? qobject_cast<QScrollArea*>(dofDock->widget()) : nullptr)
+            scroll->setMinimumWidth(panel_->minimumSizeHint().width() +
+                                    scroll->verticalScrollBar()->sizeHint().width() +
+                                    2 * scroll->frameWidth());
+    }
+    if (auto* dock = findChild<QDockWidget*>("driveDock")) dock->setVisible(on);
+    if (on) status_->setText("Drive mode: mark DOFs driven or free, then drag a driven slider");
+}
+
 void MainWindow::refreshActSolid() {
     const bool available = model_ && model_->actSolidAvailable();
+    drive_->setEnabled(available);
+    drive_->setToolTip(available ? "Drive mode: a driven DOF's slider drives the mechanism, the "
+                                   "free DOFs move only as contact pushes them (analytic maps)"
+                                 : "Drive mode needs a map (open or build an analytic one)");
+    if (!available && drive_->isChecked()) setDriveMode(false);
     actSolid_->setEnabled(available);
     {
         const QSignalBlocker block(actSolid_);

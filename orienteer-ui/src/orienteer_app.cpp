@@ -3,6 +3,7 @@
 #include "orienteer/mapmakers/classification.hpp"
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/ui/drive_start.hpp"
 #include "orienteer/ui/main_window.hpp"
 #include "orienteer/ui/orienteer_args.hpp"
 #include "orienteer/ui/window_screenshot.hpp"
@@ -14,6 +15,7 @@
 #include <QString>
 
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -62,8 +64,10 @@ int runScreenshot(const OrienteerArgs& args, int argc, char** argv) {
     QApplication app(argc, argv);
     WindowScreenshot shot;
     try {
+        std::function<void(MainWindow&)> prepare;
+        if (args.drive) prepare = [&args](MainWindow& w) { startDrive(w, *args.drive, args.free); };
         shot = screenshotMainWindow(*args.scene, args.map, *args.at,
-                                    args.size.value_or(kDefaultWindowSize));
+                                    args.size.value_or(kDefaultWindowSize), prepare);
     } catch (const ScreenshotInputError& e) {
         throw Failure{2, e.what()};
     }
@@ -94,12 +98,11 @@ int runWindow(const OrienteerArgs& args, int argc, char** argv) {
                 throw Failure{2, std::string("--map: ") + e.what()};
             }
         }
-        if (args.at) {
-            try {
-                moveWindowTo(window, *args.at);
-            } catch (const ScreenshotInputError& e) {
-                throw Failure{2, e.what()};
-            }
+        try {
+            if (args.at) moveWindowTo(window, *args.at);
+            if (args.drive) startDrive(window, *args.drive, args.free);
+        } catch (const ScreenshotInputError& e) {
+            throw Failure{2, e.what()};
         }
     }
     if (args.size) window.resize(*args.size);
@@ -127,6 +130,8 @@ SCENE is a scene file (.json) or an OMPL.app problem (.cfg), converted as "cspac
 (File > Save scene as... writes it as a scene file).
 CONFIG is a comma-separated list of DOF=value, e.g. "slider.x=1.5,slider.y=0,slider.theta=0.3".
 --size WxH sets the window (or screenshot) size in pixels; default 1280x800.
+--drive "dof=value,..." [--free "dof,..."] (with --map, an analytic map): start in Drive mode
+with those DOFs driven (to the values) and free, the rest fixed, as "cspace drive" drives.
 Without a display (no DISPLAY / WAYLAND_DISPLAY), use --screenshot or xvfb-run.
 Exit status: 0 success, 2 bad input (the message names the file, key or line), 1 other failure.
 )";

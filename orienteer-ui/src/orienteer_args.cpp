@@ -72,6 +72,10 @@ OrienteerArgs parseOrienteerArgs(const std::vector<std::string>& args) {
             slot = &result.screenshot;
         else if (name == "--size")
             slot = &sizeText;
+        else if (name == "--drive")
+            slot = &result.drive;
+        else if (name == "--free")
+            slot = &result.free;
         else
             throw UsageError("unknown option '" + name + "' (see orienteer --help)");
         if (slot->has_value()) throw UsageError(name + " given twice");
@@ -88,9 +92,14 @@ OrienteerArgs parseOrienteerArgs(const std::vector<std::string>& args) {
     if (!result.scene) {
         for (const auto& [given, name] :
              {std::pair{&result.map, "--map"}, std::pair{&result.at, "--at"},
-              std::pair{&result.screenshot, "--screenshot"}})
+              std::pair{&result.screenshot, "--screenshot"}, std::pair{&result.drive, "--drive"},
+              std::pair{&result.free, "--free"}})
             if (given->has_value()) throw UsageError(std::string(name) + " needs a SCENE file");
     }
+    if (result.free && !result.drive)
+        throw UsageError("--free needs --drive (the DOFs that drive the mechanism)");
+    if (result.drive && !result.map)
+        throw UsageError("--drive needs --map MAP (an analytic map of the scene)");
     if (result.screenshot) {
         if (!result.at)
             throw UsageError("--screenshot needs --at CONFIG (the configuration to show)");

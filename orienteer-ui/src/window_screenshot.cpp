@@ -28,7 +28,8 @@ void moveWindowTo(MainWindow& window, const std::string& config) {
 
 WindowScreenshot screenshotMainWindow(const std::string& scenePath,
                                       const std::optional<std::string>& mapPath,
-                                      const std::string& config, QSize size) {
+                                      const std::string& config, QSize size,
+                                      const std::function<void(MainWindow&)>& prepare) {
     MainWindow window(false);
     try {
         window.openScene(QString::fromStdString(scenePath));
@@ -45,6 +46,7 @@ WindowScreenshot screenshotMainWindow(const std::string& scenePath,
         }
     }
     moveWindowTo(window, config);
+    if (prepare) prepare(window);
     window.resize(size);
     window.show();
     QApplication::processEvents();

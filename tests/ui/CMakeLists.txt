@@ -6,7 +6,7 @@ file(GLOB ui_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 orienteer_add_gtest(ui_tests LABEL ui OSMESA_FIRST
   SOURCES ${ui_tests} ${CMAKE_CURRENT_SOURCE_DIR}/ui_test_main.cpp
   LIBS Qt6::Test orienteer_test_process)
-add_dependencies(ui_tests orienteer)
+add_dependencies(ui_tests orienteer cspace) # drive_mode_test runs `cspace drive` for its ground truth
 
 # The same tiny renderer linked both ways round (docs/architecture.md: link order matters), for
 # link_order_probe_test: glvnd first must give an explained RenderError, never a black picture.

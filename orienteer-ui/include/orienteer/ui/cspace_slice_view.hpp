@@ -18,7 +18,8 @@
 // Over the 2-D slice the Plan panel draws a planned path — each short-way segment projected onto
 // (u, v), cut where it crosses a periodic seam (periodic.hpp splitAtSeams) so a path round
 // through ±π leaves at one edge and comes back at the other — and, after a proof that no path
-// exists, the wall of the proof: its prohibited cells that meet the slice plane.
+// exists, the wall of the proof: its prohibited cells that meet the slice plane. Drive mode
+// (docs/ui.md "Drive mode") draws the drive's trajectory the same way in its own colour.
 #include "orienteer/mapmakers/classification.hpp"
 #include "orienteer/mapmakers/motion/plan.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
@@ -73,6 +74,11 @@ class CSpaceSliceView : public ImageView {
     const std::vector<mapmakers::CellBox>& wall() const { return wall_; }
     static QColor pathColour();
     static QColor wallColour();
+    /// The Drive mode trajectory overlay: the states a drive passed through, in order (fewer
+    /// than two: none).
+    void setTrajectory(std::vector<std::vector<double>> states);
+    const std::vector<std::vector<double>>& trajectory() const { return trajectory_; }
+    static QColor trajectoryColour();
 
     /// Shows the 3-D surface over u, v and w (w distinct from both, < dimension;
     /// std::invalid_argument otherwise), or the 2-D slice again for nullopt. setAxes keeps the
@@ -99,6 +105,10 @@ class CSpaceSliceView : public ImageView {
     void resample();
     void draw();
     void drawOverlays(QPainter& painter) const;
+    /// A polyline through C-space states, each short-way segment projected onto (u, v) and cut
+    /// at periodic seams; `markPoints`: a dot at each state (a plan's waypoints).
+    void drawPolyline(QPainter& painter, const std::vector<std::vector<double>>& points,
+                      const QColor& colour, bool markPoints) const;
     /// Pixel position (not rounded) of (u, v) in the current image.
     QPointF pointOf(double u, double v) const;
     void refreshSurface();
@@ -121,6 +131,7 @@ class CSpaceSliceView : public ImageView {
     QPoint lastMouse_;
     std::vector<std::vector<double>> path_;
     std::vector<mapmakers::CellBox> wall_;
+    std::vector<std::vector<double>> trajectory_;
 };
 
 } // namespace orienteer::ui

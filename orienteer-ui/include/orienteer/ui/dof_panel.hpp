@@ -9,7 +9,11 @@
 // Modes: absolute (slider / spin box set the value) and relative step (−/+ buttons move by the
 // step size). In both, the keyboard nudges: Up/Down pick the DOF row, Left/Right step it by the
 // step size (PageUp/PageDown by ten steps). The panel only *requests* moves (moveRequested); the
-// owner decides (act solid) and shows the outcome with setConfiguration().
+// owner decides (act solid, Drive mode) and shows the outcome with setConfiguration().
+//
+// Drive mode (thesis §9.6.1; docs/ui.md "Drive mode"): each row also gets a role selector —
+// driven, free or fixed — which the owner reads to drive the mechanism (mapmakers drive()).
+#include "orienteer/mapmakers/motion/drive.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 
@@ -53,9 +57,18 @@ class DofPanel : public QWidget {
     QDoubleSpinBox* spinBox(std::size_t dof) const { return rows_[dof].spin; }
     static constexpr int kSliderTicks = 1000;
 
+    /// Drive mode: shows (or hides) the per-row role selectors.
+    void setRolesVisible(bool on);
+    bool rolesVisible() const { return rolesVisible_; }
+    /// One role per DOF (all fixed at first).
+    const std::vector<mapmakers::DriveRole>& roles() const { return roles_; }
+    void setRole(std::size_t dof, mapmakers::DriveRole role);
+    QComboBox* roleBox(std::size_t dof) const { return rows_[dof].role; }
+
   signals:
     void moveRequested(const mapmakers::Configuration& q);
     void resetRequested();
+    void rolesChanged();
 
   protected:
     void keyPressEvent(QKeyEvent* event) override;
@@ -67,6 +80,7 @@ class DofPanel : public QWidget {
         QPushButton* minus = nullptr;
         QPushButton* plus = nullptr;
         QLabel* name = nullptr;
+        QComboBox* role = nullptr;
     };
     /// Value shown for a DOF value (degrees for rotations) and back.
     double shown(std::size_t dof, double value) const;
@@ -83,6 +97,8 @@ class DofPanel : public QWidget {
     QComboBox* modeBox_ = nullptr;
     QDoubleSpinBox* translateStep_ = nullptr;
     QDoubleSpinBox* rotateStep_ = nullptr;
+    std::vector<mapmakers::DriveRole> roles_;
+    bool rolesVisible_ = false;
 };
 
 } // namespace orienteer::ui

@@ -1,9 +1,9 @@
 #pragma once
 // The Orienteer main window (thesis ch. 4, §9.6.1): workspace view in the centre, the DOF
 // controller panel docked at the side, the C-space slice view docked below it, the membership-test
-// indicator and the act-solid toggle in the tool bar; scene and map files from the File menu
-// (dialog, recent files, command line); map building on a worker thread with a progress bar and
-// Cancel in the status bar.
+// indicator, the act-solid and Drive-mode toggles in the tool bar (Drive mode: docs/ui.md); scene
+// and map files from the File menu (dialog, recent files, command line); map building on a worker
+// thread with a progress bar and Cancel in the status bar.
 //
 // Bad files never crash the window: the error is shown in a message box (and kept in
 // lastError(); on Qt's offscreen platform there is no box to click, so only lastError()).
@@ -34,6 +34,7 @@ class ClassificationIndicator;
 class CSpaceSliceView;
 class ConfigurationModel;
 class DofPanel;
+class DrivePanel;
 class PlanPanel;
 class SpaceMouse;
 class WorkspaceView;
@@ -107,6 +108,10 @@ class MainWindow : public QMainWindow {
     PlanPanel* planPanel() const { return plan_; }
     ClassificationIndicator* indicator() const { return indicator_; }
     QAction* actSolidAction() const { return actSolid_; }
+    /// Drive mode (thesis §9.6.1): a driven slider's move runs the mechanism's drive.
+    QAction* driveAction() const { return drive_; }
+    /// The Drive dock's panel (null until a scene is open).
+    DrivePanel* drivePanel() const { return drivePanel_; }
     MapBuildJob* buildJob() const { return job_; }
     QProgressBar* buildProgress() const { return progress_; }
     QLabel* sourceLabel() const { return source_; }
@@ -129,6 +134,7 @@ class MainWindow : public QMainWindow {
     void buildMenus();
     void refresh();
     void refreshActSolid();
+    void setDriveMode(bool on);
     void resetConfiguration();
     void rememberScene(const QString& path);
     void rebuildRecentMenu();
@@ -146,6 +152,8 @@ class MainWindow : public QMainWindow {
     SpaceMouse* spaceMouse_ = nullptr;
     SpaceMouseMapping mouseMapping_;
     QAction* actSolid_ = nullptr;
+    QAction* drive_ = nullptr;
+    DrivePanel* drivePanel_ = nullptr;
     QAction* saveMap_ = nullptr;
     QAction* saveScene_ = nullptr;
     QAction* buildMap_ = nullptr;

@@ -8,6 +8,7 @@
 #include <QRect>
 #include <QSize>
 
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -41,8 +42,11 @@ struct WindowScreenshot {
 /// window judges like any other. Throws ScreenshotInputError ("--at: ...") for a bad one.
 void moveWindowTo(MainWindow& window, const std::string& config);
 
+/// `prepare` (when given) runs on the window after the move to `config`, before the grab (e.g.
+/// startDrive for `--drive`); its ScreenshotInputError passes through.
 WindowScreenshot screenshotMainWindow(const std::string& scenePath,
                                       const std::optional<std::string>& mapPath,
-                                      const std::string& config, QSize size);
+                                      const std::string& config, QSize size,
+                                      const std::function<void(MainWindow&)>& prepare = {});
 
 } // namespace orienteer::ui
