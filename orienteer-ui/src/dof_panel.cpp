@@ -10,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLayout>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -285,6 +286,11 @@ void DofPanel::setRolesVisible(bool on) {
     rolesVisible_ = on;
     for (Row& row : rows_)
         row.role->setVisible(on);
+    // Before the panel is first shown, showing a child does not invalidate the layouts: the
+    // rows' minimum width (which the owner sizes the panel's dock by) must count the selectors.
+    for (QLayout* l : findChildren<QLayout*>())
+        l->invalidate();
+    updateGeometry();
 }
 
 void DofPanel::setRole(std::size_t dof, mm::DriveRole role) {

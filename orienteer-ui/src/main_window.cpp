@@ -29,6 +29,7 @@
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLayout>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -583,10 +584,12 @@ void MainWindow::setDriveMode(bool on) {
         // The role selectors widen the rows: the DOF dock grows to fit them, never scrolls
         // sideways.
         auto* dofDock = findChild<QDockWidget*>("dofDock");
-        if (auto* scroll = dofDock ? qobject_cast<QScrollArea*>(dofDock->widget()) : nullptr)
+        if (auto* scroll = dofDock ? qobject_cast<QScrollArea*>(dofDock->widget()) : nullptr) {
             scroll->setMinimumWidth(panel_->minimumSizeHint().width() +
                                     scroll->verticalScrollBar()->sizeHint().width() +
                                     2 * scroll->frameWidth());
+            resizeDocks({dofDock}, {scroll->minimumWidth()}, Qt::Horizontal);
+        }
     }
     if (auto* dock = findChild<QDockWidget*>("driveDock")) dock->setVisible(on);
     if (on) status_->setText("Drive mode: mark DOFs driven or free, then drag a driven slider");

@@ -100,7 +100,6 @@ int runWindow(const OrienteerArgs& args, int argc, char** argv) {
         }
         try {
             if (args.at) moveWindowTo(window, *args.at);
-            if (args.drive) startDrive(window, *args.drive, args.free);
         } catch (const ScreenshotInputError& e) {
             throw Failure{2, e.what()};
         }
@@ -108,6 +107,13 @@ int runWindow(const OrienteerArgs& args, int argc, char** argv) {
     if (args.size) window.resize(*args.size);
     window.enableSpaceMouse();
     window.show();
+    if (args.drive) {
+        try {
+            startDrive(window, *args.drive, args.free); // shown: its docks laid out as toggled
+        } catch (const ScreenshotInputError& e) {
+            throw Failure{2, e.what()};
+        }
+    }
     return app.exec();
 }
 

@@ -46,10 +46,15 @@ WindowScreenshot screenshotMainWindow(const std::string& scenePath,
         }
     }
     moveWindowTo(window, config);
-    if (prepare) prepare(window);
     window.resize(size);
     window.show();
     QApplication::processEvents();
+    if (prepare) {
+        // On the shown window, so that what it shows (docks, selectors) is laid out as a user
+        // would see it.
+        prepare(window);
+        QApplication::processEvents();
+    }
     WindowScreenshot shot;
     shot.classification = window.model()->classification();
     shot.classified = window.model()->classified();

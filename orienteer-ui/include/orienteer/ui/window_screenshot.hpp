@@ -42,8 +42,8 @@ struct WindowScreenshot {
 /// window judges like any other. Throws ScreenshotInputError ("--at: ...") for a bad one.
 void moveWindowTo(MainWindow& window, const std::string& config);
 
-/// `prepare` (when given) runs on the window after the move to `config`, before the grab (e.g.
-/// startDrive for `--drive`); its ScreenshotInputError passes through.
+/// `prepare` (when given) runs on the shown window after the move to `config`, before the grab
+/// (e.g. startDrive for `--drive`); its ScreenshotInputError passes through.
 WindowScreenshot screenshotMainWindow(const std::string& scenePath,
                                       const std::optional<std::string>& mapPath,
                                       const std::string& config, QSize size,
