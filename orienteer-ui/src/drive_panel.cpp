@@ -24,14 +24,6 @@ namespace mm = orienteer::mapmakers;
 
 DrivePanel::DrivePanel(ConfigurationModel* model, CSpaceSliceView* slice, QWidget* parent)
     : QWidget(parent), model_(model), slice_(slice), job_(new DriveJob(this)) {
-    // The bodies at an event by the FCL route, at the tolerance `cspace drive --scene` uses
-    // (docs/cspace.md "cspace drive"); a scene the checker cannot take is named from its DOFs.
-    try {
-        truth_ = std::make_unique<mm::InterferenceChecker>(model_->scene(),
-                                                           1e-6 * model_->scene().size());
-    } catch (const std::exception&) {
-        truth_.reset();
-    }
     auto* layout = new QVBoxLayout(this);
     state_ = new QLabel(this);
     state_->setObjectName("driveState");
@@ -174,6 +166,18 @@ void DrivePanel::finish(const mm::DriveResult& r, const mm::DriveRequest& reques
 }
 
 void DrivePanel::logDrive(const mm::DriveResult& r, bool logJam) {
+    if (!truthTried_) {
+        // The bodies at an event by the FCL route, at the tolerance `cspace drive --scene` uses
+        // (docs/cspace.md "cspace drive"); a scene the checker cannot take is named from its
+        // DOFs. Built at the first drive, not with every scene.
+        truthTried_ = true;
+        try {
+            truth_ = std::make_unique<mm::InterferenceChecker>(model_->scene(),
+                                                               1e-6 * model_->scene().size());
+        } catch (const std::exception&) {
+            truth_.reset();
+        }
+    }
     for (const mm::DriveContact& c : mm::driveContacts(r.events, model_->scene(), truth_.get())) {
         auto* item =
             new QListWidgetItem(QString("#%1  t=%2  contact %3 %4")

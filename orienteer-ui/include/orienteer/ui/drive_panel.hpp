@@ -108,6 +108,7 @@ class DrivePanel : public QWidget {
     std::optional<mapmakers::DriveRequest> next_; ///< the latest request that waits (from: unset)
     DriveOutcome last_;
     std::unique_ptr<mapmakers::InterferenceChecker> truth_; ///< null: names from the DOFs
+    bool truthTried_ = false;
     std::vector<std::vector<double>> trajectory_;
     bool jammed_ = false;
     int drives_ = 0; ///< drives since the last clear, numbering the log's rows
