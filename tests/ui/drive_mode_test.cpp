@@ -6,6 +6,7 @@
 // truth: the `cspace drive` program (its FCL naming of the bodies) and, for the trajectory,
 // mapmakers drive() called directly.
 #include "orienteer/mapmakers/motion/drive.hpp"
+#include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/configuration_model.hpp"
@@ -239,6 +240,33 @@ TEST(DriveMode, ADragInManyStepsFollowsTheContactAndLogsItOnce) {
     ASSERT_EQ(w.drive()->log()->count(), 1);
     EXPECT_EQ(w.drive()->log()->item(0)->data(DrivePanel::kBodiesRole).toString().toStdString(),
               cli.contacts.at(0).second);
+}
+
+// Today the drive follows analytic maps only (docs/cspace.md "cspace drive"): on a cell-tree
+// map the window says so and the bodies stay, the slider back where they are.
+TEST(DriveMode, OnACellTreeMapTheDriveIsRefusedWithTheReason) {
+    MainWindow window(false);
+    window.openScene(QString::fromStdString(kScene));
+    mm::ProjectionOptions o;
+    o.depth = 5;
+    window.setMap(mm::buildOmnimodelMap(window.model()->scene(), "collDetBSD", o), "test");
+    window.resize(1100, 750);
+    window.show();
+    QApplication::processEvents();
+    ASSERT_TRUE(window.driveAction()->isEnabled());
+    window.driveAction()->trigger();
+    window.dofPanel()->setRole(kBar, mm::DriveRole::Driven);
+    window.dofPanel()->setRole(kWheel, mm::DriveRole::Free);
+    window.dofPanel()->slider(kBar)->setValue(DofPanel::kSliderTicks);
+    window.drivePanel()->waitForDrives();
+    QApplication::processEvents();
+    const QString state = window.drivePanel()->stateLabel()->text();
+    EXPECT_TRUE(state.startsWith("no drive:")) << state.toStdString();
+    EXPECT_TRUE(state.contains("analytic")) << state.toStdString();
+    EXPECT_TRUE(window.statusLabel()->text().startsWith("drive:"));
+    EXPECT_DOUBLE_EQ(window.model()->configuration()[kBar], -1);
+    EXPECT_EQ(window.dofPanel()->slider(kBar)->value(), 0);
+    EXPECT_EQ(window.drivePanel()->log()->count(), 0);
 }
 
 TEST(DriveMode, StartsFromTheCommandLineAndRefusesBadInputNamingTheOption) {
