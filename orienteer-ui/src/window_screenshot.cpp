@@ -28,7 +28,8 @@ void moveWindowTo(MainWindow& window, const std::string& config) {
 
 WindowScreenshot screenshotMainWindow(const std::string& scenePath,
                                       const std::optional<std::string>& mapPath,
-                                      const std::string& config, QSize size) {
+                                      const std::string& config, QSize size,
+                                      const std::function<void(MainWindow&)>& prepare) {
     MainWindow window(false);
     try {
         window.openScene(QString::fromStdString(scenePath));
@@ -48,6 +49,12 @@ WindowScreenshot screenshotMainWindow(const std::string& scenePath,
     window.resize(size);
     window.show();
     QApplication::processEvents();
+    if (prepare) {
+        // On the shown window, so that what it shows (docks, selectors) is laid out as a user
+        // would see it.
+        prepare(window);
+        QApplication::processEvents();
+    }
     WindowScreenshot shot;
     shot.classification = window.model()->classification();
     shot.classified = window.model()->classified();
