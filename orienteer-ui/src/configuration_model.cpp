@@ -49,6 +49,20 @@ void ConfigurationModel::setMap(std::shared_ptr<const mm::CSpaceMap> map) {
     moveTo(q_);
 }
 
+void ConfigurationModel::setScene(mm::Scene scene, std::shared_ptr<const mm::CSpaceMap> map) {
+    if (scene.dimension() != scene_.dimension())
+        throw std::invalid_argument("an edited scene must keep the DOFs of the scene it edits");
+    scene_ = std::move(scene);
+    checker_.reset();
+    checkerError_.clear();
+    try {
+        checker_ = std::make_unique<mm::InterferenceChecker>(scene_);
+    } catch (const mm::CheckerError& e) {
+        checkerError_ = e.what();
+    }
+    setMap(std::move(map)); // emits mapChanged and, through moveTo, configurationChanged
+}
+
 void ConfigurationModel::setActSolid(bool on) {
     on = on && actSolidAvailable();
     if (on == actSolid_) return;

@@ -8,7 +8,9 @@
 #include "orienteer/ui/configuration_model.hpp"
 #include "orienteer/ui/cspace_slice_view.hpp"
 #include "orienteer/ui/dof_panel.hpp"
+#include "orienteer/ui/placement_dialog.hpp"
 #include "orienteer/ui/plan_panel.hpp"
+#include "orienteer/ui/scene_editor.hpp"
 #include "orienteer/ui/scene_source.hpp"
 #include "orienteer/ui/space_mouse.hpp"
 #include "orienteer/ui/workspace_view.hpp"
@@ -39,6 +41,7 @@
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <cstdio>
@@ -99,7 +102,9 @@ MainWindow::MainWindow(bool useSettings, QWidget* parent)
     refresh();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    delete editor_; // before the model and view it edits
+}
 
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu("&File");
@@ -113,6 +118,24 @@ void MainWindow::buildMenus() {
                                  &MainWindow::saveSceneDialog);
     file->addSeparator();
     file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu("&Edit");
+    undo_ = edit->addAction("&Undo", QKeySequence("Ctrl+Z"), this, [this] {
+        if (editor_) editor_->undoStack()->undo();
+    });
+    redo_ = edit->addAction("&Redo", QKeySequence("Ctrl+Shift+Z"), this, [this] {
+        if (editor_) editor_->undoStack()->redo();
+    });
+    edit->addSeparator();
+    editMode_ = edit->addAction("&Edit obstacles");
+    editMode_->setShortcut(QKeySequence("Ctrl+E"));
+    editMode_->setCheckable(true);
+    editMode_->setToolTip("Drag an obstacle, or a corner of a hull or polygon, in the 2-D "
+                          "workspace view; the map is rebuilt as you go");
+    connect(editMode_, &QAction::toggled, this, [this](bool on) {
+        if (editor_) editor_->setEditMode(on);
+    });
+    placement_ = edit->addAction("Obstacle &placement…", this, &MainWindow::placementDialog);
 
     QMenu* viewMenu = viewMenu_ = menuBar()->addMenu("&View");
     viewMenu->addAction("&Reset view", QKeySequence("Ctrl+R"), this, [this] {
@@ -165,6 +188,8 @@ void MainWindow::setScene(const mm::Scene& scene) {
         throw;
     }
     job_->cancel();
+    delete editor_; // it edits the old model and view
+    editor_ = nullptr;
     // The old plan panel and slice view watch the old model (and view): they go first.
     if (auto* old = findChild<QDockWidget*>("planDock")) delete old->widget();
     plan_ = nullptr;
@@ -398,12 +423,59 @@ void MainWindow::openScene(const QString& path) {
     setScene(source.scene);
     sceneJson_ = std::move(source.json);
     sceneBaseDir_ = std::move(source.baseDir);
+    makeEditor(sceneJson_, path);
     refresh();
     rememberScene(path);
     sceneDir_ = QFileInfo(path).absolutePath();
     if (source.kind != "scene file")
         status_->setText(q(source.kind) + " " + QFileInfo(path).fileName() +
                          " opened (File ▸ Save scene as… writes it as a scene file)");
+}
+
+void MainWindow::makeEditor(const std::string& json, const QString& path) {
+    editor_ = new SceneEditor(model_, view_, json, path.toStdString(), this);
+    editor_->setEditMode(editMode_->isChecked());
+    connect(editor_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::refreshEdit);
+    connect(editor_, &SceneEditor::edited, this, [this] {
+        sceneJson_ = editor_->json(); // what Save scene as… writes
+        job_->cancel();               // a build of the scene before the edit maps nothing shown
+        status_->setText(editor_->rebuild() ? q("scene edited: rebuilding the " +
+                                                editor_->rebuild()->method + " map…")
+                                            : QString("scene edited"));
+        refreshEdit();
+    });
+    connect(editor_, &SceneEditor::rebuilt, this, [this] {
+        status_->setText(QString("map rebuilt for the edit (%1 ms after it)")
+                             .arg(editor_->lastEditToMapMs(), 0, 'f', 0));
+        refresh();
+    });
+    connect(editor_, &SceneEditor::problem, this, [this](const QString& message) {
+        lastError_ = message;
+        status_->setText(message); // no box: a drag goes on
+    });
+    refreshEdit();
+}
+
+void MainWindow::refreshEdit() {
+    const QUndoStack* stack = editor_ ? editor_->undoStack() : nullptr;
+    undo_->setEnabled(stack && stack->canUndo());
+    redo_->setEnabled(stack && stack->canRedo());
+    undo_->setText(stack && stack->canUndo() ? "&Undo " + stack->undoText() : "&Undo");
+    redo_->setText(stack && stack->canRedo() ? "&Redo " + stack->redoText() : "&Redo");
+    editMode_->setEnabled(editor_ != nullptr);
+    placement_->setEnabled(editor_ && !model_->scene().obstacles.empty());
+}
+
+void MainWindow::placementDialog() {
+    if (!editor_ || model_->scene().obstacles.empty()) return;
+    const int dims = model_->scene().dims;
+    PlacementDialog dialog(
+        model_->scene(),
+        [this, dims](std::size_t i) { return mm::obstaclePlacement(editor_->json(), dims, i); },
+        editor_->selected().value_or(0), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    if (const auto placement = dialog.placement())
+        editor_->placeObstacle(dialog.obstacle(), *placement);
 }
 
 void MainWindow::saveScene(const QString& path) const {
@@ -424,6 +496,16 @@ void MainWindow::openMap(const QString& path) {
 void MainWindow::setMap(std::shared_ptr<const mm::CSpaceMap> map, const QString& origin) {
     if (!model_) throw std::logic_error("open a scene before its map");
     model_->setMap(std::move(map));
+    if (editor_) {
+        // An edit rebuilds what is shown: this map's method, with the options it was built with.
+        std::optional<MapBuildRequest> rebuild;
+        if (const auto& m = model_->map()) {
+            rebuild = lastRequest_ && lastRequest_->method == m->method() ? *lastRequest_
+                                                                          : MapBuildRequest{};
+            rebuild->method = m->method();
+        }
+        editor_->setRebuild(rebuild);
+    }
     status_->setText(model_->map() ? "map: " + origin : "no map");
     refresh();
 }
@@ -446,6 +528,7 @@ void MainWindow::saveMap(const QString& path) const {
 bool MainWindow::startBuild(const MapBuildRequest& request) {
     if (!model_ || job_->running()) return false;
     if (!job_->start(model_->scene(), request)) return false;
+    lastRequest_ = request;
     progress_->setValue(0);
     progress_->setVisible(true);
     cancel_->setVisible(true);
@@ -553,6 +636,7 @@ void MainWindow::refresh() {
     buildMap_->setEnabled(scene && !job_->running());
     saveMap_->setEnabled(scene && model_->map() != nullptr);
     saveScene_->setEnabled(scene && !sceneJson_.empty());
+    refreshEdit();
     if (!scene) {
         source_->setText("no scene");
         return;

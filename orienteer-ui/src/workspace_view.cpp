@@ -6,6 +6,7 @@
 #include "orienteer/ui/workspace_picture.hpp"
 
 #include <QMouseEvent>
+#include <QPainter>
 #include <QResizeEvent>
 #include <QWheelEvent>
 
@@ -66,7 +67,46 @@ void WorkspaceView::renderNow() {
     const QSize s = atLeastOne(size());
     if (renderer_->size() != s) renderer_->resize(s);
     if (scene_.dims == 3) renderer_->renderer()->ResetCameraClippingRange();
-    setImage(renderer_->render());
+    QImage image = renderer_->render();
+    if (editHandler_) {
+        QPainter painter(&image);
+        editHandler_->paintOverlay(painter);
+    }
+    setImage(image);
+}
+
+void WorkspaceView::setScene(const mm::Scene& scene) {
+    const SceneGeometry geometry = SceneGeometry::of(scene); // first: throws leave the view
+    scene_ = scene;
+    // The camera belongs to the renderer: removing the actors keeps it (and the user's view).
+    vtkRenderer* renderer = renderer_->renderer();
+    renderer->RemoveAllViewProps();
+    picture_ = std::make_unique<WorkspacePicture>(scene_, geometry, renderer);
+    highlight_ = std::make_unique<CollisionHighlight>(scene_, geometry, renderer);
+}
+
+void WorkspaceView::setEditHandler(WorkspaceEditHandler* handler) {
+    editHandler_ = handler;
+    editing_ = false;
+}
+
+double WorkspaceView::worldPerPixel() const {
+    // Parallel scale is half the visible height in world units.
+    return 2 * renderer_->renderer()->GetActiveCamera()->GetParallelScale() / std::max(1, height());
+}
+
+Eigen::Vector3d WorkspaceView::worldAt(QPointF pixel) const {
+    double f[3];
+    renderer_->renderer()->GetActiveCamera()->GetFocalPoint(f);
+    const double k = worldPerPixel();
+    return {f[0] + (pixel.x() - width() / 2.0) * k, f[1] - (pixel.y() - height() / 2.0) * k, 0};
+}
+
+QPointF WorkspaceView::pixelAt(const Eigen::Vector3d& world) const {
+    double f[3];
+    renderer_->renderer()->GetActiveCamera()->GetFocalPoint(f);
+    const double k = worldPerPixel();
+    return {width() / 2.0 + (world.x() - f[0]) / k, height() / 2.0 - (world.y() - f[1]) / k};
 }
 
 void WorkspaceView::dragBy(QPoint pixels) {
@@ -111,11 +151,26 @@ void WorkspaceView::resizeEvent(QResizeEvent* event) {
 
 void WorkspaceView::mousePressEvent(QMouseEvent* event) {
     lastMouse_ = event->position().toPoint();
+    editing_ = editHandler_ && event->button() == Qt::LeftButton &&
+               editHandler_->editPress(event->position());
+    event->accept();
+}
+
+void WorkspaceView::mouseReleaseEvent(QMouseEvent* event) {
+    if (editing_ && event->button() == Qt::LeftButton) {
+        editing_ = false;
+        editHandler_->editRelease(event->position());
+    }
     event->accept();
 }
 
 void WorkspaceView::mouseMoveEvent(QMouseEvent* event) {
     if (!(event->buttons() & Qt::LeftButton)) return;
+    if (editing_) {
+        editHandler_->editMove(event->position());
+        event->accept();
+        return;
+    }
     const QPoint now = event->position().toPoint();
     dragBy(now - lastMouse_);
     lastMouse_ = now;

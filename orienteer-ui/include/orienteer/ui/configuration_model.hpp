@@ -89,6 +89,12 @@ class ConfigurationModel : public QObject {
     /// where it is rather than reached by a straight step from wherever the bodies were.
     void placeAt(const mapmakers::Configuration& q);
 
+    /// An edited scene (SceneEditor): the same DOFs, other obstacles. The bodies stay where
+    /// they are; the checker is rebuilt for it and `map` (one of the new scene, or nullptr)
+    /// replaces the old map, which mapped the old scene. Emits mapChanged and
+    /// configurationChanged. std::invalid_argument when the DOF count differs.
+    void setScene(mapmakers::Scene scene, std::shared_ptr<const mapmakers::CSpaceMap> map);
+
     /// Classifies q with the current source (map, else checker). Throws std::runtime_error when
     /// there is neither.
     mapmakers::Classification classify(const mapmakers::Configuration& q) const;

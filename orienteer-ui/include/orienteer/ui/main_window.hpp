@@ -20,6 +20,7 @@
 #include <QStringList>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 class QAction;
@@ -35,6 +36,7 @@ class CSpaceSliceView;
 class ConfigurationModel;
 class DofPanel;
 class PlanPanel;
+class SceneEditor;
 class SpaceMouse;
 class WorkspaceView;
 
@@ -77,6 +79,16 @@ class MainWindow : public QMainWindow {
     void buildMapDialog();
     void saveMapDialog();
     void saveSceneDialog();
+    /// Edit ▸ Obstacle placement…: types an obstacle's placement (SceneEditor).
+    void placementDialog();
+    /// The live editor of the open scene (scene_editor.hpp); null when the scene came from no
+    /// file (setScene alone).
+    SceneEditor* editor() const { return editor_; }
+    /// Edit ▸ Edit obstacles (drags in the 2-D view move obstacles and corners), Undo, Redo.
+    QAction* editModeAction() const { return editMode_; }
+    QAction* undoAction() const { return undo_; }
+    QAction* redoAction() const { return redo_; }
+
     /// Requests a move of the bodies as the DOF panel does (act solid respected); the panel,
     /// the view and the status bar show the outcome.
     void requestMove(const mapmakers::Configuration& to);
@@ -132,6 +144,8 @@ class MainWindow : public QMainWindow {
     void resetConfiguration();
     void rememberScene(const QString& path);
     void rebuildRecentMenu();
+    void makeEditor(const std::string& json, const QString& path);
+    void refreshEdit();
 
     bool useSettings_;
     ConfigurationModel* model_ = nullptr;
@@ -162,6 +176,12 @@ class MainWindow : public QMainWindow {
     /// JSON: the scene came from setScene alone).
     std::string sceneJson_;
     std::string sceneBaseDir_;
+    SceneEditor* editor_ = nullptr;
+    QAction* editMode_ = nullptr;
+    QAction* undo_ = nullptr;
+    QAction* redo_ = nullptr;
+    QAction* placement_ = nullptr;
+    std::optional<MapBuildRequest> lastRequest_; ///< the last build started (its options)
 };
 
 } // namespace orienteer::ui

@@ -9,9 +9,14 @@
 #include "orienteer/ui/image_view.hpp"
 
 #include <QPoint>
+#include <QPointF>
+
+#include <Eigen/Core>
 
 #include <memory>
 #include <vector>
+
+class QPainter;
 
 namespace orienteer::ui {
 
@@ -19,6 +24,19 @@ class CollisionHighlight;
 struct SceneGeometry;
 class OffscreenRenderer;
 class WorkspacePicture;
+
+/// Takes the workspace view's mouse for editing the scene (SceneEditor): a press it takes starts
+/// an edit instead of a camera move.
+class WorkspaceEditHandler {
+  public:
+    virtual ~WorkspaceEditHandler() = default;
+    /// True when the press at `pixel` starts an edit (then the drag and release come here too).
+    virtual bool editPress(QPointF pixel) = 0;
+    virtual void editMove(QPointF pixel) = 0;
+    virtual void editRelease(QPointF pixel) = 0;
+    /// Draws over every rendered image (handles, the selection).
+    virtual void paintOverlay(QPainter& painter) = 0;
+};
 
 class WorkspaceView : public ImageView {
     Q_OBJECT
@@ -49,10 +67,22 @@ class WorkspaceView : public ImageView {
 
     const CollisionHighlight& highlight() const { return *highlight_; }
 
+    /// Draws an edited scene (the same moving bodies, other obstacles) in place of the old one;
+    /// the camera stays. Renders at the next showConfiguration.
+    void setScene(const mapmakers::Scene& scene);
+    /// The edit handler (null: none) takes the left button first; it must outlive the view or
+    /// be reset to null.
+    void setEditHandler(WorkspaceEditHandler* handler);
+    /// 2-D: the world point (z = 0) under a pixel of the image, and back; world units a pixel.
+    Eigen::Vector3d worldAt(QPointF pixel) const;
+    QPointF pixelAt(const Eigen::Vector3d& world) const;
+    double worldPerPixel() const;
+
   protected:
     void resizeEvent(QResizeEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
   private:
@@ -62,6 +92,8 @@ class WorkspaceView : public ImageView {
     std::unique_ptr<CollisionHighlight> highlight_;
     QPoint lastMouse_;
     bool userCamera_ = false; ///< panned / orbited / zoomed since the last resetView
+    WorkspaceEditHandler* editHandler_ = nullptr;
+    bool editing_ = false; ///< the left button's drag belongs to the edit handler
 };
 
 } // namespace orienteer::ui
