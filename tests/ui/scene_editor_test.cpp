@@ -135,7 +135,9 @@ TEST(SceneEditor, DragMovesTheObstacleTheMapFollowsAndUndoPutsItBack) {
         mm::Configuration p = q;
         p[0] = x;
         const Kind t = truth(window, p);
-        if (t != Kind::Contact) EXPECT_EQ(window.model()->map()->classify(p.values), t) << x;
+        if (t != Kind::Contact) {
+            EXPECT_EQ(window.model()->map()->classify(p.values), t) << x;
+        }
     }
 
     // Ctrl+Z: the block goes back, the map follows, the indicator is safe again.

@@ -9,7 +9,7 @@
 // After an edit the bodies stay where they are; the old map (of the old scene) goes at once, so
 // the indicator falls back to the direct interference test (or "unknown") rather than answer
 // from a map of another scene. When a map was shown, the same method is rebuilt on a worker
-// thread, debounced (kDebounceMs after the last edit) and cancelled when a newer edit supersedes
+// thread, debounced (kDebounceMs, 30 ms, after the last edit) and cancelled when a newer edit supersedes
 // it; the map of the latest edit alone is ever shown. Each drag, typed placement, undo and redo
 // is one step of the undo stack.
 #include "orienteer/mapmakers/io/scene_edit.hpp"
@@ -57,7 +57,7 @@ class SceneEditor : public QObject, public WorkspaceEditHandler {
     MapBuildJob* rebuildJob() const { return job_; }
     /// Milliseconds from the latest edit to its map being shown (−1 before the first).
     double lastEditToMapMs() const { return lastEditToMapMs_; }
-    static constexpr int kDebounceMs = 40;
+    static constexpr int kDebounceMs = 30;
 
     /// The edits, each one undo step; false (and lastError()) when the edited scene is invalid.
     bool translateObstacle(std::size_t obstacle, const Eigen::Vector3d& delta);
