@@ -205,6 +205,12 @@ TEST(SceneEditor, ACornerDragSavesAndLoadsBackToTheSameScene) {
     // The corner is where the pointer took it (the press grabbed it within a few pixels).
     const Eigen::Vector3d expected = start + moved;
     EXPECT_LT((after.front().world - expected).norm(), 1e-9);
+    // The pressed obstacle's corners are drawn as white handles in edit mode, and only then.
+    const QPoint handle = view.pixelAt(after.back().world).toPoint();
+    EXPECT_EQ(view.image().pixelColor(handle), QColor(255, 255, 255));
+    window.editModeAction()->setChecked(false);
+    EXPECT_NE(view.image().pixelColor(handle), QColor(255, 255, 255));
+    window.editModeAction()->setChecked(true);
     // The other corners stay.
     const auto old = mm::obstacleVertices(before, corner->first);
     for (std::size_t k = 1; k < old.size(); ++k)
