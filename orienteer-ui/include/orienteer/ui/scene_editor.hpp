@@ -9,9 +9,9 @@
 // After an edit the bodies stay where they are; the old map (of the old scene) goes at once, so
 // the indicator falls back to the direct interference test (or "unknown") rather than answer
 // from a map of another scene. When a map was shown, the same method is rebuilt on a worker
-// thread, debounced (kDebounceMs, 30 ms, after the last edit) and cancelled when a newer edit supersedes
-// it; the map of the latest edit alone is ever shown. Each drag, typed placement, undo and redo
-// is one step of the undo stack.
+// thread, debounced (kDebounceMs, 30 ms, after the last edit) and cancelled when a newer edit
+// supersedes it; the map of the latest edit alone is ever shown. Each drag and each typed
+// placement is one step of the undo stack; undo and redo rebuild as an edit does.
 #include "orienteer/mapmakers/io/scene_edit.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 #include "orienteer/ui/map_build_job.hpp"
