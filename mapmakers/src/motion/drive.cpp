@@ -99,7 +99,7 @@ class Driver {
   private:
     bool ok(std::span<const double> q) const { return map_.potential(q) >= -0.25 * tol_; }
     std::optional<Motion> motion(const std::vector<Cone>& cones, std::span<const double> q) const;
-    void correct(std::vector<double>& q, Cone cone);
+    void correct(std::vector<double>& q, Cone cone, double limit);
     double firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                            bool curved);
     std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
@@ -179,8 +179,11 @@ std::optional<Motion> Driver::motion(const std::vector<Cone>& cones,
 }
 
 // Newton steps of the free DOFs, least norm, back onto the cone's terms that a chord across a
-// curved surface has left below their thresholds.
-void Driver::correct(std::vector<double>& q, Cone cone) {
+// curved surface has left below their thresholds. A chord's dip is second order in its length,
+// so a step longer than `limit` (the stretch's own length) is no correction: it is a term past
+// the end of its face (a release), whose linearisation sends the free DOFs far round (a wheel
+// swung back through the bar that pushed it); such a step is not taken.
+void Driver::correct(std::vector<double>& q, Cone cone, double limit) {
     if (free_.empty() || cone.empty()) return;
     for (int iteration = 0; iteration < 6; ++iteration) {
         analyser_.refresh(q, cone);
@@ -196,6 +199,7 @@ void Driver::correct(std::vector<double>& q, Cone cone) {
             r(i) = -low[i]->value;
         }
         const Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(r);
+        if (!(dq.norm() <= limit)) return;
         for (std::size_t j = 0; j < free_.size(); ++j) {
             const Dof& d = dofs_[free_[j]];
             q[free_[j]] += dq(j);
@@ -376,9 +380,13 @@ DriveResult Driver::run() {
         }
         const std::vector<double> q1 = along(q, v, s); // unwrapped: the terms' sin/cos wrap
         const double h = firstProhibited(q, q1, curved);
+        double length = 0;
+        for (std::size_t k = 0; k < n_; ++k)
+            length += v[k] * v[k];
+        length = s * std::sqrt(length);
         auto at = [&](double tau) {
             std::vector<double> p = wrapped(along(q, v, tau * s));
-            if (curved) correct(p, m->cone);
+            if (curved) correct(p, m->cone, length);
             return p;
         };
         double tau = h;
