@@ -38,9 +38,11 @@ Usage:
       "path: <n> waypoints, length <L>" and writes PATH.csv (without -o, the CSV follows on
       standard output); "no path: <why>" (exit 3) when the map proves that none exists;
       "undecided: <why>" (exit 4) otherwise.
-  cspace drive MAP --from CONFIG --drive "dof=value,..." [--free "dof,..."] [--scene SCENE]
+  cspace drive MAP --from CONFIG --drive "dof=value,...[;dof=value,...]" [--free "dof,..."]
+      [--scene SCENE]
       Mechanism behaviour on an analytic map (quasi-static, frictionless): the driven DOFs move
       linearly to their values, the --free ones only as contact pushes them, the rest stay.
+      Legs separated by ';' run one after another (leg k covers t from k-1 to k).
       Prints "t=<t> contact <body> <body>" per contact event, then "end: <CONFIG> reached" or
       "end: <CONFIG> jammed at t=<t>". --scene (the map's scene) names the bodies by the FCL
       route; without it a fixed obstacle reads "obstacle".

@@ -19,8 +19,8 @@
 namespace orienteer::cli {
 
 namespace {
-const char* kUsage =
-    "cspace drive MAP --from CONFIG --drive \"dof=value,...\" [--free \"dof,...\"] [--scene SCENE]";
+const char* kUsage = "cspace drive MAP --from CONFIG --drive \"dof=value,...[;dof=value,...]\" "
+                     "[--free \"dof,...\"] [--scene SCENE]";
 
 std::vector<std::string> splitList(const std::string& text) {
     std::vector<std::string> items;
@@ -63,31 +63,48 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
     const Scene& dofs = m.dofScene;
     const Configuration from = parseConfigArg(dofs, *p.get("--from"), "--from");
 
-    DriveRequest request{from.values, std::vector<DriveRole>(dofs.dofs.size(), DriveRole::Fixed),
-                         from.values};
-    for (const std::string& item : splitList(*p.get("--drive"))) {
-        const auto eq = item.find('=');
-        if (eq == std::string::npos)
-            throw CliError("--drive: expected dof=value, got '" + item + "'");
-        const std::size_t k = dofArg(dofs, item.substr(0, eq), "--drive");
-        if (request.roles[k] == DriveRole::Driven)
-            throw CliError("--drive: " + dofs.dofs[k].fullName + " is given twice");
-        try {
-            request.target[k] =
-                parseNumber(item.substr(eq + 1), "--drive " + dofs.dofs[k].fullName);
-        } catch (const ConfigError& e) {
-            throw CliError(e.what());
-        }
-        request.roles[k] = DriveRole::Driven;
+    // Legs: `;` separates them (docs/cspace.md "cspace drive"); each starts where the last ended.
+    std::vector<std::string> legs;
+    {
+        std::istringstream in(*p.get("--drive"));
+        for (std::string leg; std::getline(in, leg, ';');)
+            legs.push_back(leg);
+        if (legs.empty()) legs.emplace_back();
     }
+    std::vector<std::size_t> freeDofs;
     if (auto free = p.get("--free"))
-        for (const std::string& name : splitList(*free)) {
-            const std::size_t k = dofArg(dofs, name, "--free");
+        for (const std::string& name : splitList(*free))
+            freeDofs.push_back(dofArg(dofs, name, "--free"));
+    std::vector<DriveRequest> requests;
+    for (std::size_t l = 0; l < legs.size(); ++l) {
+        const std::string option =
+            legs.size() > 1 ? "--drive leg " + std::to_string(l + 1) : "--drive";
+        DriveRequest request{{},
+                             std::vector<DriveRole>(dofs.dofs.size(), DriveRole::Fixed),
+                             std::vector<double>(dofs.dofs.size(), 0.0)};
+        for (const std::string& item : splitList(legs[l])) {
+            const auto eq = item.find('=');
+            if (eq == std::string::npos)
+                throw CliError(option + ": expected dof=value, got '" + item + "'");
+            const std::size_t k = dofArg(dofs, item.substr(0, eq), "--drive");
+            if (request.roles[k] == DriveRole::Driven)
+                throw CliError(option + ": " + dofs.dofs[k].fullName + " is given twice");
+            try {
+                request.target[k] =
+                    parseNumber(item.substr(eq + 1), "--drive " + dofs.dofs[k].fullName);
+            } catch (const ConfigError& e) {
+                throw CliError(e.what());
+            }
+            request.roles[k] = DriveRole::Driven;
+        }
+        for (const std::size_t k : freeDofs) {
             if (request.roles[k] == DriveRole::Driven)
                 throw CliError("--free: " + dofs.dofs[k].fullName +
                                " is driven; a DOF is driven, free or fixed");
             request.roles[k] = DriveRole::Free;
         }
+        requests.push_back(std::move(request));
+    }
 
     // Bodies in contact at an event: by the FCL route on the scene when given (exact), else the
     // moving bodies whose DOFs the new constraint's normal involves.
@@ -103,11 +120,20 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
     const CancelOnSignal cancel;
     DriveOptions options;
     options.cancel = cancel.flag();
-    DriveResult r;
+    // Leg l's events and end are at t = l + its own parameter.
+    std::vector<DriveResult> results;
+    std::vector<double> at = from.values;
     try {
-        r = drive(*map, request, options);
+        for (DriveRequest& request : requests) {
+            request.from = at;
+            results.push_back(drive(*map, request, options));
+            at = results.back().end;
+            if (results.back().jammed) break;
+        }
     } catch (const DriveInputError& e) {
-        throw CliError(std::string(e.what()));
+        const std::string leg =
+            requests.size() > 1 ? " (leg " + std::to_string(results.size() + 1) + ")" : "";
+        throw CliError(std::string(e.what()) + leg);
     } catch (const kernel::Cancelled&) {
         err << "cspace drive: cancelled\n";
         return kExitFailure;
@@ -121,26 +147,31 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
             now.insert({pr.a, pr.b});
         return now;
     };
-    for (const DriveEvent& e : r.events) {
-        std::vector<std::pair<std::string, std::string>> pairs;
-        if (truth) {
-            const auto before = touchingAt(e.from);
-            for (const auto& pr : touchingAt(e.q))
-                if (!before.count(pr)) pairs.push_back(pr);
-        } else if (!e.continuing) {
-            std::vector<std::string> bodies;
-            for (std::size_t k : e.dofs)
-                if (std::find(bodies.begin(), bodies.end(), bodyOf(dofs.dofs[k])) == bodies.end())
-                    bodies.push_back(bodyOf(dofs.dofs[k]));
-            if (bodies.size() == 1) bodies.push_back("obstacle");
-            if (bodies.size() >= 2) pairs.push_back({bodies[0], bodies[1]});
+    for (std::size_t leg = 0; leg < results.size(); ++leg)
+        for (const DriveEvent& e : results[leg].events) {
+            std::vector<std::pair<std::string, std::string>> pairs;
+            if (truth) {
+                const auto before = touchingAt(e.from);
+                for (const auto& pr : touchingAt(e.q))
+                    if (!before.count(pr)) pairs.push_back(pr);
+            } else if (!e.continuing) {
+                std::vector<std::string> bodies;
+                for (std::size_t k : e.dofs)
+                    if (std::find(bodies.begin(), bodies.end(), bodyOf(dofs.dofs[k])) ==
+                        bodies.end())
+                        bodies.push_back(bodyOf(dofs.dofs[k]));
+                if (bodies.size() == 1) bodies.push_back("obstacle");
+                if (bodies.size() >= 2) pairs.push_back({bodies[0], bodies[1]});
+            }
+            for (const auto& [a, b] : pairs)
+                out << "t=" << std::setprecision(12) << static_cast<double>(leg) + e.t
+                    << " contact " << a << " " << b << "\n";
         }
-        for (const auto& [a, b] : pairs)
-            out << "t=" << std::setprecision(12) << e.t << " contact " << a << " " << b << "\n";
-    }
+    const DriveResult& r = results.back();
     out << "end: " << formatConfiguration(dofs, Configuration{r.end});
     if (r.jammed)
-        out << " jammed at t=" << std::setprecision(12) << r.t << "\n";
+        out << " jammed at t=" << std::setprecision(12)
+            << static_cast<double>(results.size() - 1) + r.t << "\n";
     else
         out << " reached\n";
     return kExitOk;

@@ -7,7 +7,10 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -100,6 +103,56 @@ TEST(DriveCliIndexing, ACurvedContactIsOneEventLine) {
         EXPECT_EQ(r.out.rfind("t=0.14", 0), 0u) << r.out.substr(0, 200);
         EXPECT_NE(r.out.find(" reached\n"), std::string::npos);
     }
+    fs::remove(map);
+}
+
+} // namespace
+
+namespace {
+
+// Legs separated by ';' (docs/cspace.md "cspace drive"): three cycles of the indexing bar (in,
+// up, out, down) as one command. Leg k covers t from k − 1 to k; the stroke up of each cycle
+// meets the wheel at 1/7 of its leg (the arm's lowest point is 1 above the bar's start), and
+// each cycle turns the wheel π/2 (resources/scenes/README.md).
+TEST(DriveCliLegs, ThreeCyclesOfTheIndexingBarTurnTheWheelThreeQuarterTurns) {
+    const fs::path scene =
+        fs::path(ORIENTEER_SOURCE_DIR) / "resources/scenes/indexing_cycles_2d.json";
+    const fs::path map =
+        fs::temp_directory_path() / ("drive_legs_" + std::to_string(getpid()) + ".map");
+    ASSERT_EQ(
+        runProgram("cspace", {"map", scene.string(), "-o", map.string(), "--method", "analytic"})
+            .status,
+        0);
+    const std::string cycle = "bar.y=4;bar.x=1.5;bar.y=-3;bar.x=0";
+    const double release = std::atan2(std::sqrt(5.09), 2) + std::atan2(0.3, 3);
+    const auto r = runProgram(
+        "cspace",
+        {"drive", map.string(), "--from",
+         "wheel.angle=" + std::to_string(release - M_PI / 2) + ",bar.x=0,bar.y=-3", "--drive",
+         cycle + ";" + cycle + ";" + cycle, "--free", "wheel.angle", "--scene", scene.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::vector<double> times;
+    for (std::size_t at = r.out.find("t="); at != std::string::npos; at = r.out.find("\nt=", at)) {
+        at += r.out[at] == '\n' ? 1 : 0;
+        times.push_back(std::stod(r.out.substr(at + 2)));
+        EXPECT_EQ(r.out.substr(r.out.find(' ', at), 19), " contact wheel bar\n");
+        ++at;
+    }
+    ASSERT_EQ(times.size(), 3u) << r.out;
+    for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_NEAR(times[k], 4.0 * k + 1.0 / 7, 1e-7);
+    const auto end = r.out.find("end: wheel.angle=");
+    ASSERT_NE(end, std::string::npos) << r.out;
+    const double angle = std::stod(r.out.substr(end + 17));
+    EXPECT_NEAR(angle, release + M_PI - 2 * M_PI, 1e-6); // release + 3π/2 − π/2, wrapped
+    EXPECT_NE(r.out.find(",bar.x=0,bar.y=-3 reached\n"), std::string::npos) << r.out;
+
+    const auto bad =
+        runProgram("cspace", {"drive", map.string(), "--from", "wheel.angle=0,bar.x=0,bar.y=-3",
+                              "--drive", "bar.y=4;bar.x", "--free", "wheel.angle"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--drive leg 2: expected dof=value, got 'bar.x'"), std::string::npos)
+        << bad.err;
     fs::remove(map);
 }
 
