@@ -19,8 +19,8 @@
 namespace orienteer::cli {
 
 namespace {
-const char* kUsage =
-    "cspace drive MAP --from CONFIG --drive \"dof=value,...\" [--free \"dof,...\"] [--scene SCENE]";
+const char* kUsage = "cspace drive MAP --from CONFIG --drive \"dof=value,...[;dof=value,...]\" "
+                     "[--free \"dof,...\"] [--scene SCENE]";
 
 std::vector<std::string> splitList(const std::string& text) {
     std::vector<std::string> items;
@@ -57,31 +57,48 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
     const Scene& dofs = m.dofScene;
     const Configuration from = parseConfigArg(dofs, *p.get("--from"), "--from");
 
-    DriveRequest request{from.values, std::vector<DriveRole>(dofs.dofs.size(), DriveRole::Fixed),
-                         from.values};
-    for (const std::string& item : splitList(*p.get("--drive"))) {
-        const auto eq = item.find('=');
-        if (eq == std::string::npos)
-            throw CliError("--drive: expected dof=value, got '" + item + "'");
-        const std::size_t k = dofArg(dofs, item.substr(0, eq), "--drive");
-        if (request.roles[k] == DriveRole::Driven)
-            throw CliError("--drive: " + dofs.dofs[k].fullName + " is given twice");
-        try {
-            request.target[k] =
-                parseNumber(item.substr(eq + 1), "--drive " + dofs.dofs[k].fullName);
-        } catch (const ConfigError& e) {
-            throw CliError(e.what());
-        }
-        request.roles[k] = DriveRole::Driven;
+    // Legs: `;` separates them (docs/cspace.md "cspace drive"); each starts where the last ended.
+    std::vector<std::string> legs;
+    {
+        std::istringstream in(*p.get("--drive"));
+        for (std::string leg; std::getline(in, leg, ';');)
+            legs.push_back(leg);
+        if (legs.empty()) legs.emplace_back();
     }
+    std::vector<std::size_t> freeDofs;
     if (auto free = p.get("--free"))
-        for (const std::string& name : splitList(*free)) {
-            const std::size_t k = dofArg(dofs, name, "--free");
+        for (const std::string& name : splitList(*free))
+            freeDofs.push_back(dofArg(dofs, name, "--free"));
+    std::vector<DriveRequest> requests;
+    for (std::size_t l = 0; l < legs.size(); ++l) {
+        const std::string option =
+            legs.size() > 1 ? "--drive leg " + std::to_string(l + 1) : "--drive";
+        DriveRequest request{{},
+                             std::vector<DriveRole>(dofs.dofs.size(), DriveRole::Fixed),
+                             std::vector<double>(dofs.dofs.size(), 0.0)};
+        for (const std::string& item : splitList(legs[l])) {
+            const auto eq = item.find('=');
+            if (eq == std::string::npos)
+                throw CliError(option + ": expected dof=value, got '" + item + "'");
+            const std::size_t k = dofArg(dofs, item.substr(0, eq), "--drive");
+            if (request.roles[k] == DriveRole::Driven)
+                throw CliError(option + ": " + dofs.dofs[k].fullName + " is given twice");
+            try {
+                request.target[k] =
+                    parseNumber(item.substr(eq + 1), "--drive " + dofs.dofs[k].fullName);
+            } catch (const ConfigError& e) {
+                throw CliError(e.what());
+            }
+            request.roles[k] = DriveRole::Driven;
+        }
+        for (const std::size_t k : freeDofs) {
             if (request.roles[k] == DriveRole::Driven)
                 throw CliError("--free: " + dofs.dofs[k].fullName +
                                " is driven; a DOF is driven, free or fixed");
             request.roles[k] = DriveRole::Free;
         }
+        requests.push_back(std::move(request));
+    }
 
     // Bodies in contact at an event: by the FCL route on the scene when given (exact), else the
     // moving bodies whose DOFs the new constraint's normal involves.
@@ -97,21 +114,38 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
     const CancelOnSignal cancel;
     DriveOptions options;
     options.cancel = cancel.flag();
-    DriveResult r;
+    // Leg l's events and end are at t = l + its own parameter.
+    std::vector<DriveResult> results;
+    std::vector<double> at = from.values;
     try {
-        r = drive(*map, request, options);
+        for (DriveRequest& request : requests) {
+            request.from = at;
+            results.push_back(drive(*map, request, options));
+            at = results.back().end;
+            if (results.back().jammed) break;
+        }
     } catch (const DriveInputError& e) {
-        throw CliError(std::string(e.what()));
+        const std::string leg =
+            requests.size() > 1 ? " (leg " + std::to_string(results.size() + 1) + ")" : "";
+        throw CliError(std::string(e.what()) + leg);
     } catch (const kernel::Cancelled&) {
         err << "cspace drive: cancelled\n";
         return kExitFailure;
     }
-    // An event line is a pair of bodies that begins to touch (docs/cspace.md "cspace drive").
-    for (const DriveContact& c : driveContacts(r.events, dofs, truth ? &*truth : nullptr))
-        out << "t=" << std::setprecision(12) << c.t << " contact " << c.a << " " << c.b << "\n";
+    // An event line is a pair of bodies that begins to touch (docs/cspace.md "cspace drive");
+    // leg k's events are at k + t.
+    for (std::size_t leg = 0; leg < results.size(); ++leg)
+        for (const DriveContact& c :
+             driveContacts(results[leg].events, dofs, truth ? &*truth : nullptr))
+            out << "t=" << std::setprecision(12) << static_cast<double>(leg) + c.t << " contact "
+                << c.a << " " << c.b
+                << "
+                   ";
+                const DriveResult& r = results.back();
     out << "end: " << formatConfiguration(dofs, Configuration{r.end});
     if (r.jammed)
-        out << " jammed at t=" << std::setprecision(12) << r.t << "\n";
+        out << " jammed at t=" << std::setprecision(12)
+            << static_cast<double>(results.size() - 1) + r.t << "\n";
     else
         out << " reached\n";
     return kExitOk;
