@@ -138,10 +138,8 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
         for (const DriveContact& c :
              driveContacts(results[leg].events, dofs, truth ? &*truth : nullptr))
             out << "t=" << std::setprecision(12) << static_cast<double>(leg) + c.t << " contact "
-                << c.a << " " << c.b
-                << "
-                   ";
-                const DriveResult& r = results.back();
+                << c.a << " " << c.b << "\n";
+    const DriveResult& r = results.back();
     out << "end: " << formatConfiguration(dofs, Configuration{r.end});
     if (r.jammed)
         out << " jammed at t=" << std::setprecision(12)
