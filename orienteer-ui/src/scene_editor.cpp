@@ -50,6 +50,7 @@ SceneEditor::SceneEditor(ConfigurationModel* model, WorkspaceView* view, std::st
     debounce_.setSingleShot(true);
     debounce_.setInterval(kDebounceMs);
     connect(&debounce_, &QTimer::timeout, this, [this] {
+        if (building_ == generation_) return; // the build under way (or done) is the latest edit's
         if (job_->running())
             job_->cancel(); // its end starts the build of this edit
         else
@@ -110,24 +111,35 @@ bool SceneEditor::show(const std::string& json) {
     json_ = json;
     ++generation_;
     if (request_) wantActSolid_ = wantActSolid_ || model_->actSolid();
+    sinceEdit_.start();
+    // Scheduled first, so that a build starting at once runs while the model redraws below (the
+    // job's result is queued to this thread, so it always lands after setScene).
+    scheduleRebuild(scene);
     // The old map mapped the old scene: it goes now, not when the new one is ready.
     model_->setScene(std::move(scene), nullptr);
-    sinceEdit_.start();
-    scheduleRebuild();
     emit edited();
     return true;
 }
 
-void SceneEditor::scheduleRebuild() {
+void SceneEditor::scheduleRebuild(const mm::Scene& scene) {
     if (!request_) return;
+    if (!job_->running() && !debounce_.isActive()) {
+        // The first edit after a quiet spell builds at once, on the job's thread while this one
+        // redraws with direct checks (on two cores the two overlap); edits that follow within
+        // kDebounceMs wait for the next quiet spell, the older build cancelled. Measured with
+        // tests/bench/ui_edit_bench: a lone edit shows 30 ms sooner.
+        startRebuild(&scene);
+        debounce_.start();
+        return;
+    }
     if (job_->running()) job_->cancel(); // superseded
     debounce_.start();
 }
 
-void SceneEditor::startRebuild() {
+void SceneEditor::startRebuild(const mm::Scene* scene) {
     if (!request_ || job_->running()) return;
     building_ = generation_;
-    job_->start(model_->scene(), *request_);
+    job_->start(scene ? *scene : model_->scene(), *request_);
 }
 
 bool SceneEditor::push(const std::string& after, const QString& text) {

@@ -4,9 +4,11 @@
 // (the ball scenes have none). An edit moves the first obstacle by ±0.05 of the scene's size
 // through SceneEditor::translateObstacle, as a drag step does; it is done when the rebuilt map is
 // shown (SceneEditor::rebuilt: the indicator and the slice view have been redrawn from it).
-//   total_ms      edit → slice redrawn from the new map, the debounce (kDebounceMs) included;
-//   no_debounce   total_ms less the debounce: the work itself (re-parse, redraw of the workspace
-//                 and of the direct-test slice at once, the map build, the slice from the map).
+//   total_ms      edit → slice redrawn from the new map: re-parse, redraw of the workspace and
+//                 of the direct-test slice, the map build (at once for an edit after a quiet
+//                 spell, on its own thread, overlapping those redraws), the slice from the map.
+// Each edit follows a quiet spell longer than the debounce (kDebounceMs), as a click-drag-release
+// does; within a continuing drag the map follows kDebounceMs after the drag pauses.
 // Medians over the iterations; the table at the end repeats them.
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
 #include "orienteer/ui/configuration_model.hpp"
@@ -34,10 +36,7 @@ namespace {
 namespace mm = orienteer::mapmakers;
 using namespace orienteer::ui;
 
-struct Row {
-    double total = 0, build = 0;
-};
-std::map<std::string, Row> rows;
+std::map<std::string, double> rows; ///< scene → median ms
 
 /// Runs the event loop until the editor shows the rebuilt map (or 60 s pass); false on timeout.
 bool waitForMap(SceneEditor& editor) {
@@ -85,12 +84,15 @@ void edit(benchmark::State& state, const std::string& path, const std::string& n
         const double t = orienteer::bench::now() - t0;
         state.SetIterationTime(t);
         totals.push_back(1e3 * t);
+        // A quiet spell, untimed, so the next edit is a lone one.
+        QEventLoop idle;
+        QTimer::singleShot(SceneEditor::kDebounceMs + 10, &idle, &QEventLoop::quit);
+        idle.exec();
     }
     if (totals.empty()) return;
     const double median = orienteer::bench::median(totals);
     state.counters["total_ms"] = median;
-    state.counters["no_debounce"] = median - SceneEditor::kDebounceMs;
-    rows[name] = Row{median, median - SceneEditor::kDebounceMs};
+    rows[name] = median;
 }
 
 } // namespace
@@ -128,11 +130,9 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
-    std::printf("\n%-34s %10s %14s\n", "scene (edit -> slice redrawn)", "total ms",
-                "less debounce");
-    for (const auto& [name, row] : rows)
-        std::printf("%-34s %10.1f %14.1f\n", name.c_str(), row.total, row.build);
-    std::printf("(medians of 15 edits; debounce %d ms; target < 100 ms)\n",
-                SceneEditor::kDebounceMs);
+    std::printf("\n%-34s %10s\n", "scene (edit -> slice redrawn)", "total ms");
+    for (const auto& [name, total] : rows)
+        std::printf("%-34s %10.1f\n", name.c_str(), total);
+    std::printf("(medians of 15 lone edits; target < 100 ms)\n");
     return 0;
 }

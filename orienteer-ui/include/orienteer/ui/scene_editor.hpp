@@ -9,9 +9,10 @@
 // After an edit the bodies stay where they are; the old map (of the old scene) goes at once, so
 // the indicator falls back to the direct interference test (or "unknown") rather than answer
 // from a map of another scene. When a map was shown, the same method is rebuilt on a worker
-// thread, debounced (kDebounceMs, 30 ms, after the last edit) and cancelled when a newer edit
-// supersedes it; the map of the latest edit alone is ever shown. Each drag and each typed
-// placement is one step of the undo stack; undo and redo rebuild as an edit does.
+// thread: at once for an edit after a quiet spell, else debounced (kDebounceMs, 30 ms, after
+// the last edit), and cancelled when a newer edit supersedes it; the map of the latest edit alone
+// is ever shown. Each drag and each typed placement is one step of the undo stack; undo and redo
+// rebuild as an edit does.
 #include "orienteer/mapmakers/io/scene_edit.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
 #include "orienteer/ui/map_build_job.hpp"
@@ -53,7 +54,11 @@ class SceneEditor : public QObject, public WorkspaceEditHandler {
     void setRebuild(std::optional<MapBuildRequest> request) { request_ = std::move(request); }
     const std::optional<MapBuildRequest>& rebuild() const { return request_; }
     /// A rebuild is waiting for its debounce or running.
-    bool rebuildPending() const { return debounce_.isActive() || job_->running(); }
+    /// A build of the latest edit is due or running (the debounce of an edit whose build already
+    /// ran is not pending).
+    bool rebuildPending() const {
+        return (debounce_.isActive() && building_ != generation_) || job_->running();
+    }
     MapBuildJob* rebuildJob() const { return job_; }
     /// Milliseconds from the latest edit to its map being shown (−1 before the first).
     double lastEditToMapMs() const { return lastEditToMapMs_; }
@@ -87,8 +92,9 @@ class SceneEditor : public QObject, public WorkspaceEditHandler {
 
   private:
     bool push(const std::string& after, const QString& text);
-    void scheduleRebuild();
-    void startRebuild();
+    void scheduleRebuild(const mapmakers::Scene& scene);
+    /// Builds the map of `scene`, or of the model's scene when null.
+    void startRebuild(const mapmakers::Scene* scene = nullptr);
 
     ConfigurationModel* model_;
     QPointer<WorkspaceView> view_;
