@@ -1,11 +1,14 @@
 // `cspace drive MAP --from CONFIG --drive "dof=v,..." [--free "dof,..."] [--scene SCENE]`
 // (docs/cspace.md "cspace drive"): the mechanism-behaviour trace of thesis §9.6.1 over a precise
-// map: one line per contact event, then the end state, reached or jammed.
+// map, or approximately over a cell-tree map (motion/drive_cells.hpp; a `note:` line says so
+// first): one line per contact event, then the end state, reached or jammed.
 #include "orienteer/cli/cli.hpp"
 #include "orienteer/cli/cli_commands.hpp"
 #include "orienteer/cli/cli_support.hpp"
 #include "orienteer/mapmakers/motion/drive.hpp"
+#include "orienteer/mapmakers/motion/drive_cells.hpp"
 #include "orienteer/mapmakers/motion/drive_contacts.hpp"
+#include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 
@@ -51,9 +54,10 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
     const std::string& mapPath = p.positional.front();
     const LoadedMap m = loadMapArg(mapPath);
     const auto* map = dynamic_cast<const PreciseMap*>(m.map.get());
-    if (!map)
-        throw CliError(mapPath + ": drive follows the contact surface of analytic maps; a " +
-                       m.map->method() + " map has none (build one with --method analytic)");
+    const auto* cells = dynamic_cast<const CellTree*>(m.map.get());
+    if (!map && !cells)
+        throw CliError(mapPath + ": drive needs an analytic or a cell-tree map; a " +
+                       m.map->method() + " map is neither");
     const Scene& dofs = m.dofScene;
     const Configuration from = parseConfigArg(dofs, *p.get("--from"), "--from");
 
@@ -108,7 +112,9 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
         scene = loadSceneArg(*s);
         if (scene->contentHash != m.header.sceneHash)
             throw CliError("--scene " + *s + ": not the scene " + mapPath + " was built from");
-        truth.emplace(*scene, 1e-6 * scene->size());
+        // Over cells an event's state is short of the contact (within a cell): the bodies are
+        // named from the DOFs, not by the interference test, which would find none touching.
+        if (!cells) truth.emplace(*scene, 1e-6 * scene->size());
     }
 
     const CancelOnSignal cancel;
@@ -120,7 +126,8 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
     try {
         for (DriveRequest& request : requests) {
             request.from = at;
-            results.push_back(drive(*map, request, options));
+            results.push_back(map ? drive(*map, request, options)
+                                  : drive(*cells, request, options));
             at = results.back().end;
             if (results.back().jammed) break;
         }
@@ -132,6 +139,7 @@ int runDrive(const Args& args, std::ostream& out, std::ostream& err) {
         err << "cspace drive: cancelled\n";
         return kExitFailure;
     }
+    if (cells) out << "note: " << cellDriveNote(*cells) << "\n";
     // An event line is a pair of bodies that begins to touch (docs/cspace.md "cspace drive");
     // leg k's events are at k + t.
     for (std::size_t leg = 0; leg < results.size(); ++leg)

@@ -1,6 +1,8 @@
 #include "orienteer/ui/drive_panel.hpp"
 
+#include "orienteer/mapmakers/motion/drive_cells.hpp"
 #include "orienteer/mapmakers/motion/drive_contacts.hpp"
+#include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/truth/interference_checker.hpp"
 #include "orienteer/ui/configuration_model.hpp"
@@ -29,6 +31,13 @@ DrivePanel::DrivePanel(ConfigurationModel* model, CSpaceSliceView* slice, QWidge
     state_->setObjectName("driveState");
     state_->setWordWrap(true);
     layout->addWidget(state_);
+    note_ = new QLabel(this);
+    note_->setObjectName("driveNote");
+    note_->setWordWrap(true);
+    note_->setToolTip(
+        "A drive over a cell-tree map is approximate (docs/cspace.md \"cspace drive\")");
+    note_->hide();
+    layout->addWidget(note_);
     log_ = new QListWidget(this);
     log_->setObjectName("driveLog");
     log_->setToolTip("Contact events: a pair of bodies begins to touch at drive parameter t "
@@ -100,10 +109,14 @@ DriveOutcome DrivePanel::driveTo(const mm::Configuration& to,
         drives = drives || (roles[k] == mm::DriveRole::Driven && to[k] != from[k]);
     if (!drives) return {};
     if (!model_->map()) return refuse("Drive needs a map (open or build an analytic one)");
-    if (!dynamic_cast<const mm::PreciseMap*>(model_->map().get()))
-        return refuse(QString::fromStdString(
-            "Drive follows the contact surface of analytic maps; a " + model_->map()->method() +
-            " map has none (build one with method analytic)"));
+    const auto* cells = dynamic_cast<const mm::CellTree*>(model_->map().get());
+    if (!cells && !dynamic_cast<const mm::PreciseMap*>(model_->map().get()))
+        return refuse(QString::fromStdString("Drive needs an analytic or a cell-tree map; a " +
+                                             model_->map()->method() + " map is neither"));
+    // Over cells the drive is approximate: the dock says what it can claim.
+    note_->setText(cells ? QString::fromStdString("note: " + mm::cellDriveNote(*cells))
+                         : QString());
+    note_->setVisible(cells != nullptr);
     next_ = mm::DriveRequest{{}, roles, to.values};
     if (!job_->running()) startNext();
     DriveOutcome outcome;
@@ -178,7 +191,10 @@ void DrivePanel::logDrive(const mm::DriveResult& r, bool logJam) {
             truth_.reset();
         }
     }
-    for (const mm::DriveContact& c : mm::driveContacts(r.events, model_->scene(), truth_.get())) {
+    // Over cells an event's state is short of the contact (within a cell): named from the DOFs.
+    const bool cells = dynamic_cast<const mm::CellTree*>(model_->map().get()) != nullptr;
+    for (const mm::DriveContact& c :
+         mm::driveContacts(r.events, model_->scene(), cells ? nullptr : truth_.get())) {
         auto* item =
             new QListWidgetItem(QString("#%1  t=%2  contact %3 %4")
                                     .arg(drives_)

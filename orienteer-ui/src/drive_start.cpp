@@ -66,7 +66,8 @@ void startDrive(MainWindow& window, const std::string& drive,
             roles[k] = mm::DriveRole::Free;
         }
     if (!window.driveAction()->isEnabled())
-        throw ScreenshotInputError("--drive needs --map MAP (an analytic map of the scene)");
+        throw ScreenshotInputError("--drive needs --map MAP (an analytic map of the scene, or a "
+                                   "cell-tree one for an approximate drive)");
     for (std::size_t k = 0; k < roles.size(); ++k)
         window.dofPanel()->setRole(k, roles[k]);
     window.driveAction()->setChecked(true);

@@ -136,7 +136,7 @@ SCENE is a scene file (.json) or an OMPL.app problem (.cfg), converted as "cspac
 (File > Save scene as... writes it as a scene file).
 CONFIG is a comma-separated list of DOF=value, e.g. "slider.x=1.5,slider.y=0,slider.theta=0.3".
 --size WxH sets the window (or screenshot) size in pixels; default 1280x800.
---drive "dof=value,..." [--free "dof,..."] (with --map, an analytic map): start in Drive mode
+--drive "dof=value,..." [--free "dof,..."] (with --map, an analytic or cell-tree map): start in Drive mode
 with those DOFs driven (to the values) and free, the rest fixed, as "cspace drive" drives.
 Without a display (no DISPLAY / WAYLAND_DISPLAY), use --screenshot or xvfb-run.
 Exit status: 0 success, 2 bad input (the message names the file, key or line), 1 other failure.

@@ -99,7 +99,8 @@ OrienteerArgs parseOrienteerArgs(const std::vector<std::string>& args) {
     if (result.free && !result.drive)
         throw UsageError("--free needs --drive (the DOFs that drive the mechanism)");
     if (result.drive && !result.map)
-        throw UsageError("--drive needs --map MAP (an analytic map of the scene)");
+        throw UsageError("--drive needs --map MAP (an analytic map of the scene, or a cell-tree "
+                         "one for an approximate drive)");
     if (result.screenshot) {
         if (!result.at)
             throw UsageError("--screenshot needs --at CONFIG (the configuration to show)");

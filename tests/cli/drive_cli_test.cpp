@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,39 @@ TEST_F(DriveCli, WithoutTheSceneAFixedObstacleIsNamedObstacle) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "t=0.33333333569 contact square obstacle");
     EXPECT_NE(r.out.find(" reached\n"), std::string::npos) << r.out;
+}
+
+// On a cell-tree map of the same scene (docs/cspace.md "cspace drive", approximate): the note
+// first, then the same motion within the cells' resolution, its end not penetrating by
+// `cspace check` (the FCL route).
+TEST(DriveCliCells, OnACellTreeMapSaysItIsApproximateAndJamsNearTheAnalyticEnd) {
+    const fs::path map =
+        fs::temp_directory_path() / ("drive_cli_cells_" + std::to_string(getpid()) + ".map");
+    const auto built = runProgram("cspace", {"map", kScene.string(), "-o", map.string(), "--method",
+                                             "collDetBSD", "--depth", "7"});
+    ASSERT_EQ(built.status, 0) << built.err;
+    const auto r = runProgram("cspace", {"drive", map.string(), "--from", "x=0,y=-2", "--drive",
+                                         "x=8", "--free", "y", "--scene", kScene.string()});
+    fs::remove(map);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string first = r.out.substr(0, r.out.find('\n'));
+    EXPECT_EQ(first.rfind("note: cell-tree map (collDetBSD, depth 7): approximate, within one "
+                          "cell of the contact",
+                          0),
+              0u)
+        << r.out;
+    EXPECT_NE(r.out.find("\nt="), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" contact square obstacle\n"), std::string::npos) << r.out;
+    // The analytic end is x = 5.5, y = 2.5 (DriveCli above); cells are 1/8 wide.
+    const std::regex end("end: (square.x=([-0-9.e]+),square.y=([-0-9.e]+)) jammed at t=");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, end)) << r.out;
+    EXPECT_NEAR(std::stod(m[2]), 5.5 - 0.125, 0.13);
+    EXPECT_NEAR(std::stod(m[3]), 2.5, 0.5);
+    const auto check =
+        runProgram("cspace", {"check", kScene.string(), "--at", m[1].str(), "--tolerance", "1e-6"});
+    EXPECT_NE(check.out, "prohibited\n") << check.err;
+    EXPECT_EQ(check.status, 0) << check.err;
 }
 
 TEST_F(DriveCli, BadInputExitsTwoNamingTheOption) {

@@ -6,6 +6,7 @@
 // truth: the `cspace drive` program (its FCL naming of the bodies) and, for the trajectory,
 // mapmakers drive() called directly.
 #include "orienteer/mapmakers/motion/drive.hpp"
+#include "orienteer/mapmakers/omnimodel/cell_tree.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
@@ -242,14 +243,18 @@ TEST(DriveMode, ADragInManyStepsFollowsTheContactAndLogsItOnce) {
               cli.contacts.at(0).second);
 }
 
-// Today the drive follows analytic maps only (docs/cspace.md "cspace drive"): on a cell-tree
-// map the window says so and the bodies stay, the slider back where they are.
-TEST(DriveMode, OnACellTreeMapTheDriveIsRefusedWithTheReason) {
+// On a cell-tree map the drive runs over the cells (docs/cspace.md "cspace drive", approximate):
+// the bar moves, the dock shows the approximate note, and every state the drive passed through
+// is in a safe cell of the map.
+TEST(DriveMode, OnACellTreeMapTheDriveRunsAndSaysItIsApproximate) {
     MainWindow window(false);
     window.openScene(QString::fromStdString(kScene));
     mm::ProjectionOptions o;
-    o.depth = 5;
-    window.setMap(mm::buildOmnimodelMap(window.model()->scene(), "collDetBSD", o), "test");
+    o.depth = 7;
+    o.threads = 1;
+    std::shared_ptr<const mm::CellTree> cells =
+        mm::buildOmnimodelMap(window.model()->scene(), "collDetBSD", o);
+    window.setMap(cells, "test");
     window.resize(1100, 750);
     window.show();
     QApplication::processEvents();
@@ -261,12 +266,17 @@ TEST(DriveMode, OnACellTreeMapTheDriveIsRefusedWithTheReason) {
     window.drivePanel()->waitForDrives();
     QApplication::processEvents();
     const QString state = window.drivePanel()->stateLabel()->text();
-    EXPECT_TRUE(state.startsWith("no drive:")) << state.toStdString();
-    EXPECT_TRUE(state.contains("analytic")) << state.toStdString();
-    EXPECT_TRUE(window.statusLabel()->text().startsWith("drive:"));
-    EXPECT_DOUBLE_EQ(window.model()->configuration()[kBar], -1);
-    EXPECT_EQ(window.dofPanel()->slider(kBar)->value(), 0);
-    EXPECT_EQ(window.drivePanel()->log()->count(), 0);
+    EXPECT_FALSE(state.startsWith("no drive:")) << state.toStdString();
+    const QLabel* note = window.drivePanel()->noteLabel();
+    EXPECT_TRUE(note->isVisible());
+    EXPECT_TRUE(note->text().startsWith("note: cell-tree map (collDetBSD, depth 7): approximate"))
+        << note->text().toStdString();
+    // The bar was pushed up from y = −1.
+    EXPECT_GT(window.model()->configuration()[kBar], 0);
+    ASSERT_FALSE(window.drivePanel()->trajectory().empty());
+    for (const auto& q : window.drivePanel()->trajectory())
+        EXPECT_EQ(cells->classify(q), mm::Classification::Safe);
+    EXPECT_EQ(cells->classify(window.model()->configuration().values), mm::Classification::Safe);
 }
 
 TEST(DriveMode, StartsFromTheCommandLineAndRefusesBadInputNamingTheOption) {

@@ -19,6 +19,7 @@
 #include "orienteer/kernel/tape.hpp"
 
 #include "drive_contact.hpp"
+#include "least_change.hpp"
 
 #include <Eigen/Dense>
 
@@ -33,38 +34,7 @@ namespace {
 
 using detail::ActiveConstraint;
 using detail::Cone;
-
-/// The least-norm x with A x ≥ b (rows of A: constraints), or nothing when none exists. The
-/// optimum is the least-norm solution of the equalities of its active rows, so the least-norm
-/// feasible one among every subset's is it (exact; the cones met here have a handful of rows).
-std::optional<Eigen::VectorXd> leastChange(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
-    const Eigen::Index m = A.rows(), f = A.cols();
-    const double slack = 1e-12 * (1 + (m > 0 ? b.cwiseAbs().maxCoeff() : 0.0));
-    auto feasible = [&](const Eigen::VectorXd& x) {
-        return m == 0 || ((A * x - b).array() >= -slack).all();
-    };
-    if (f == 0)
-        return feasible(Eigen::VectorXd()) ? std::optional(Eigen::VectorXd()) : std::nullopt;
-    std::optional<Eigen::VectorXd> best;
-    if (feasible(Eigen::VectorXd::Zero(f))) return Eigen::VectorXd::Zero(f);
-    const Eigen::Index rows = std::min<Eigen::Index>(m, 14);
-    for (std::uint32_t mask = 1; mask < (1u << rows); ++mask) {
-        std::vector<Eigen::Index> idx;
-        for (Eigen::Index i = 0; i < rows; ++i)
-            if (mask & (1u << i)) idx.push_back(i);
-        if (static_cast<Eigen::Index>(idx.size()) > f) continue;
-        Eigen::MatrixXd As(idx.size(), f);
-        Eigen::VectorXd bs(idx.size());
-        for (std::size_t k = 0; k < idx.size(); ++k) {
-            As.row(k) = A.row(idx[k]);
-            bs(k) = b(idx[k]);
-        }
-        const Eigen::VectorXd x = As.completeOrthogonalDecomposition().solve(bs);
-        if (!((As * x - bs).cwiseAbs().array() <= slack + 1e-9 * x.norm()).all()) continue;
-        if (feasible(x) && (!best || x.squaredNorm() < best->squaredNorm())) best = x;
-    }
-    return best;
-}
+using detail::leastChange;
 
 struct Motion {
     std::vector<double> velocity; ///< per DOF, per unit of t

@@ -14,8 +14,8 @@
 // A drive on an analytic map is exact; most take milliseconds, but a long one along a curved
 // contact (traced chord by chord) can take most of a second, so drives run on a worker thread
 // (DriveJob). Slider events that arrive while one runs are coalesced: when it ends, the latest
-// of them is driven from where it ended. Maps without a contact surface to slide along (cell
-// trees) are refused with the reason.
+// of them is driven from where it ended. Over a cell-tree map the drive is approximate
+// (motion/drive_cells.hpp) and a note under the outcome says so.
 #include "orienteer/mapmakers/motion/drive.hpp"
 #include "orienteer/mapmakers/scene/configuration.hpp"
 
@@ -82,6 +82,8 @@ class DrivePanel : public QWidget {
     void clear();
 
     QLabel* stateLabel() const { return state_; }
+    /// What a drive over the map can claim (shown for cell-tree maps only).
+    QLabel* noteLabel() const { return note_; }
     QListWidget* log() const { return log_; }
     QPushButton* clearButton() const { return clear_; }
     /// Every state the drives since the last clear passed through, in order.
@@ -113,6 +115,7 @@ class DrivePanel : public QWidget {
     bool jammed_ = false;
     int drives_ = 0; ///< drives since the last clear, numbering the log's rows
     QLabel* state_ = nullptr;
+    QLabel* note_ = nullptr;
     QListWidget* log_ = nullptr;
     QPushButton* clear_ = nullptr;
 };
