@@ -56,6 +56,7 @@ DrivePanel::DrivePanel(ConfigurationModel* model, CSpaceSliceView* slice, QWidge
         next_.reset();
         job_->cancel();
         clear();
+        note_->hide(); // shown again by the next drive over cells
     });
     connect(job_, &DriveJob::finished, this, [this](const mm::DriveResult& r) {
         finish(r, running_);
