@@ -202,11 +202,15 @@ TEST(DesignParameters, GroundTruthPosesTheConcreteDesign) {
 
 // For several fixed designs the parameterised map answers what the map of the concrete design
 // (designAt, a scene without parameters) answers, on 10^5 random configurations each; both
-// agree with the FCL route. On the two resource scenes with a design parameter.
+// agree with the FCL route. On the two resource scenes with a design parameter, and a 3-D test
+// scene whose turning peg meets the slot edge to edge (Type C terms over the parameter).
 class DesignAgreement : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DesignAgreement, ParameterisedMapEqualsConcreteDesignsAndGroundTruth) {
-    const Scene family = loadScene((kScenes / GetParam()).string());
+    const std::filesystem::path file =
+        GetParam().starts_with("tests/") ? std::filesystem::path(ORIENTEER_SOURCE_DIR) / GetParam()
+                                         : kScenes / GetParam();
+    const Scene family = loadScene(file.string());
     ASSERT_EQ(family.parameters.size(), 1u);
     const PreciseMap familyMap = PreciseMap::build(family);
     const Parameter& par = family.parameters.front();
@@ -252,8 +256,10 @@ TEST_P(DesignAgreement, ParameterisedMapEqualsConcreteDesignsAndGroundTruth) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Resources, DesignAgreement,
-                         ::testing::Values("snap_fit_2d.json", "housing_catch_lip_2d.json"),
+                         ::testing::Values("snap_fit_2d.json", "housing_catch_lip_2d.json",
+                                           "tests/data/design/turning_peg_slot_3d.json"),
                          [](const auto& info) {
                              std::string s = info.param;
+                             s = s.substr(s.rfind('/') + 1);
                              return s.substr(0, s.find('.'));
                          });

@@ -49,8 +49,7 @@ bool polytopesOnly(const Scene& s) {
 // Opens, maps and drops one scene; returns a count of the map so the build is used.
 std::size_t openAndMap(const std::string& path) {
     const Scene scene = loadScene(path);
-    // (3-D analytic maps do not take design parameters: docs/scene-format.md.)
-    const bool analytic = polytopesOnly(scene) && (scene.dims == 2 || scene.parameters.empty());
+    const bool analytic = polytopesOnly(scene);
     if (analytic) return PreciseMap::build(scene).obstacle().nodeCount();
     ProjectionOptions o;
     o.depth = 2;

@@ -36,7 +36,7 @@ double NomadMotion::maxTranslation() const {
 }
 
 RelativeMotion NomadMotion::relative() const {
-    return RelativeMotion{dims_, PoseChain::nomad(dofs_), {}, {}};
+    return RelativeMotion{dims_, PoseChain::nomad(dofs_), {}, {}, {}};
 }
 
 ContactCounts& ContactCounts::operator+=(const ContactCounts& o) {

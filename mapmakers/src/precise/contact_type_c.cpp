@@ -14,10 +14,16 @@ using kernel::Set;
 namespace trig {
 namespace {
 
-double maxNorm(const std::vector<Eigen::Vector3d>& points) {
+/// The largest |v| over the piece's vertices and every design (a vertex moves by at most
+/// Σ |rate_k| reach_k, docs/scene-format.md "Design parameters").
+double maxNorm(const ConvexPiece& piece, const Algebra& a) {
     double m = 0;
-    for (const auto& p : points)
-        m = std::max(m, p.norm());
+    for (std::size_t i = 0; i < piece.vertices.size(); ++i) {
+        double n = piece.vertices[i].norm();
+        for (std::size_t k = 0; k < a.parameterCount() && i < piece.vertexRates.size(); ++k)
+            n += piece.vertexRates[i][k].norm() * a.parameterReach(k);
+        m = std::max(m, n);
+    }
     return m;
 }
 
@@ -35,8 +41,7 @@ std::optional<Set> typeCAxis(const Eigen::Vector3d& e, const Eigen::Vector3d& o,
     const double gc = constantPart(g);
     if (constantAngle && 1.0 - gc * gc < eps * eps) return std::nullopt;
     // Bound on any unit-axis separation over the C-space: the neutralising penalty.
-    const double big =
-        2.0 * (a.maxTranslation() + maxNorm(fixed.vertices) + maxNorm(moving.vertices)) + 1.0;
+    const double big = 2.0 * (a.maxTranslation() + maxNorm(fixed, a) + maxNorm(moving, a)) + 1.0;
     const PolyVec u = cross(re, o);
     std::array<Set, 2> signs;
     for (int sgn = 0; sgn < 2; ++sgn) {
@@ -45,14 +50,30 @@ std::optional<Set> typeCAxis(const Eigen::Vector3d& e, const Eigen::Vector3d& o,
         for (int i = 0; i < 3; ++i)
             ut.addProduct(u[i], a.t(i), s);
         std::vector<Expr> wTerms, vTerms;
-        for (const auto& w : fixed.vertices) {
+        // A designed vertex moves as w + Σ (p_k − p0_k) rate_k (§9.7): each rate adds its term,
+        // affine in p_k beside the translations, in the same algebra.
+        const bool designed = a.parameterCount() > 0;
+        for (std::size_t i = 0; i < fixed.vertices.size(); ++i) {
             Expr x(n);
-            x.addConstant(dot(o.cross(w), re), -s); // −u·w = −(o × w)·R e
+            x.addConstant(dot(o.cross(fixed.vertices[i]), re), -s); // −u·w = −(o × w)·R e
+            if (designed) {
+                for (std::size_t k = 0; k < a.parameterCount(); ++k)
+                    x.addProduct(dot(o.cross(fixed.vertexRates[i][k]), re), a.parameterShift(k),
+                                 -s);
+                x.clean();
+            }
             wTerms.push_back(std::move(x));
         }
-        for (const auto& v : moving.vertices) {
+        for (std::size_t i = 0; i < moving.vertices.size(); ++i) {
             Expr x(n);
-            x.addConstant(dot(o, rotate(a.r(), v.cross(e))), s); // u·R v = o·R(v × e)
+            x.addConstant(dot(o, rotate(a.r(), moving.vertices[i].cross(e))),
+                          s); // u·R v = o·R(v × e)
+            if (designed) {
+                for (std::size_t k = 0; k < a.parameterCount(); ++k)
+                    x.addProduct(dot(o, rotate(a.r(), moving.vertexRates[i][k].cross(e))),
+                                 a.parameterShift(k), s);
+                x.clean();
+            }
             vTerms.push_back(std::move(x));
         }
         auto wMin = reduceMin(std::move(wTerms));

@@ -124,11 +124,6 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
     for (const Body& b : scene.obstacles)
         refuseCurved(b.shape, "obstacle '" + b.name + "'");
     const double tolerance = options.tolerance > 0 ? options.tolerance : 1e-9 * scene.size();
-    if (!scene.parameters.empty() && scene.dims == 3)
-        throw PreciseMapError("scene '" + scene.name +
-                              "': analytic maps over design parameters are 2-D only (the Type C "
-                              "terms of 3-D pieces are not built over parameters); fix the "
-                              "parameters (--fix) or use an omnimodel method");
     const DesignEnds ends = designEnds(scene);
     const std::vector<double> shifts = maxShifts(scene);
     const std::vector<MovingBody> bodies = movingBodies(scene, tolerance, ends);
@@ -167,7 +162,8 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
             auto& slot = worldBuilders[cp.a];
             if (!slot)
                 slot = std::make_unique<PairObstacleBuilder>(
-                    RelativeMotion{scene.dims, a.chain, paramDims, paramBase}, options.contact);
+                    RelativeMotion{scene.dims, a.chain, paramDims, paramBase, shifts},
+                    options.contact);
             const PairObstacleBuilder& builder = *slot;
             for (const ConvexPiece& op : obstacles[cp.b]) {
                 const Eigen::AlignedBox3d ob = bounds(op, shifts);
@@ -184,7 +180,7 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
             const MovingBody& b = bodies[cp.b];
             const PairObstacleBuilder builder(RelativeMotion{scene.dims,
                                                              PoseChain::relative(b.chain, a.chain),
-                                                             paramDims, paramBase},
+                                                             paramDims, paramBase, shifts},
                                               options.contact);
             ++info.bodyPairs;
             for (std::size_t k = 0; k < a.pieces.size(); ++k)

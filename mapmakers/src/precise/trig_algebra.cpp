@@ -228,7 +228,8 @@ Set uniteExprs(const std::vector<Expr>& terms, const Algebra& algebra) {
 }
 
 RelativeMotion inverted(const RelativeMotion& m) {
-    return RelativeMotion{m.dims, m.chain.inverse(), m.parameters, m.parameterBase};
+    return RelativeMotion{m.dims, m.chain.inverse(), m.parameters, m.parameterBase,
+                          m.parameterReach};
 }
 
 } // namespace orienteer::mapmakers::trig

@@ -177,6 +177,8 @@ class Algebra {
             transDims_.push_back(d);
         }
         parameterBase_ = motion.parameterBase;
+        parameterReach_ = motion.parameterReach;
+        parameterReach_.resize(paramDims_.size(), 0.0);
         // Rotations merge with their like neighbours in the rotation-only sequence (two
         // z-rotations separated by a translation are one cumulative angle for R, §8.3).
         std::vector<std::pair<Eigen::Vector3d, LinearExpr>> sequence;
@@ -221,6 +223,8 @@ class Algebra {
         e.at(0).c = -parameterBase_[k];
         return e;
     }
+    /// The largest |p_k − p0_k| over parameter k's range.
+    double parameterReach(std::size_t k) const { return parameterReach_[k]; }
     std::size_t factorCount() const { return factors_.size(); }
     const LinearExpr& factor(std::size_t f) const { return factors_[f]; }
     /// Memo of emitted monomials: every term of a pair shares a few of them, and building one
@@ -308,7 +312,7 @@ class Algebra {
     int dims_;
     std::vector<Dimension> transDims_;
     std::vector<std::size_t> paramDims_; // indices into transDims_ of the design parameters
-    std::vector<double> parameterBase_;
+    std::vector<double> parameterBase_, parameterReach_;
     std::vector<LinearExpr> factors_;
     PolyMat r_;
     std::array<Expr, 3> t_ = {Expr(0), Expr(0), Expr(0)};

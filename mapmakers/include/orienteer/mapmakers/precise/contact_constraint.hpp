@@ -63,6 +63,9 @@ struct RelativeMotion {
     /// terms then hold p_k affinely beside the translations (Algebra's "translation" dims).
     std::vector<kernel::Dimension> parameters;
     std::vector<double> parameterBase;
+    /// Per parameter, the largest |p_k − p0_k| over its range: bounds how far a vertex moves
+    /// (the Type C terms' neutralising penalty must cover every design).
+    std::vector<double> parameterReach;
 };
 
 /// A nomad's DOFs as kernel dimensions (Dimension::named(dof.fullName)).
