@@ -25,16 +25,6 @@ namespace {
 const char* kUsage = "cspace drive MAP --from CONFIG --drive \"dof=value,...[;dof=value,...]\" "
                      "[--free \"dof,...\"] [--scene SCENE]";
 
-std::vector<std::string> splitList(const std::string& text) {
-    std::vector<std::string> items;
-    std::istringstream in(text);
-    for (std::string item; std::getline(in, item, ',');) {
-        const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-        items.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
-    }
-    return items;
-}
-
 std::size_t dofArg(const Scene& dofScene, const std::string& name, const std::string& option) {
     try {
         return dofScene.dofIndex(name);

@@ -18,16 +18,6 @@ namespace mm = orienteer::mapmakers;
 
 namespace {
 
-std::vector<std::string> splitList(const std::string& text) {
-    std::vector<std::string> items;
-    std::istringstream in(text);
-    for (std::string item; std::getline(in, item, ',');) {
-        const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-        items.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
-    }
-    return items;
-}
-
 std::size_t dofArg(const mm::Scene& scene, const std::string& name, const std::string& option) {
     try {
         return scene.dofIndex(name);
@@ -43,7 +33,7 @@ void startDrive(MainWindow& window, const std::string& drive,
     const mm::Scene& scene = window.model()->scene();
     std::vector<mm::DriveRole> roles(scene.dimension(), mm::DriveRole::Fixed);
     mm::Configuration to = window.model()->configuration();
-    for (const std::string& item : splitList(drive)) {
+    for (const std::string& item : mm::splitList(drive)) {
         const auto eq = item.find('=');
         if (eq == std::string::npos)
             throw ScreenshotInputError("--drive: expected dof=value, got '" + item + "'");
@@ -58,7 +48,7 @@ void startDrive(MainWindow& window, const std::string& drive,
         roles[k] = mm::DriveRole::Driven;
     }
     if (free)
-        for (const std::string& name : splitList(*free)) {
+        for (const std::string& name : mm::splitList(*free)) {
             const std::size_t k = dofArg(scene, name, "--free");
             if (roles[k] == mm::DriveRole::Driven)
                 throw ScreenshotInputError("--free: " + scene.dofs[k].fullName +

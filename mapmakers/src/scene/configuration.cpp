@@ -46,6 +46,16 @@ Configuration initialConfiguration(const Scene& scene) {
     return q;
 }
 
+std::vector<std::string> splitList(std::string_view text) {
+    std::vector<std::string> items;
+    std::istringstream in{std::string(text)};
+    for (std::string item; std::getline(in, item, ',');) {
+        const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+        items.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
+    }
+    return items;
+}
+
 double parseNumber(std::string_view text, const std::string& what) {
     const std::string_view t = trim(text);
     double v = 0;

@@ -38,6 +38,9 @@ Configuration initialConfiguration(const Scene& scene);
 Configuration parseConfiguration(const Scene& scene, std::string_view text,
                                  MissingDofs missing = MissingDofs::Error);
 
+/// The items of a comma-separated list ("a, b,c"), each trimmed of blanks; an empty item stays.
+std::vector<std::string> splitList(std::string_view text);
+
 /// Parses one number in full (no trailing garbage, finite). Throws ConfigError naming `what`.
 double parseNumber(std::string_view text, const std::string& what);
 
