@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -78,13 +77,16 @@ TEST(DriveCliCells, OnACellTreeMapSaysItIsApproximateAndJamsNearTheAnalyticEnd) 
     EXPECT_NE(r.out.find("\nt="), std::string::npos) << r.out;
     EXPECT_NE(r.out.find(" contact square obstacle\n"), std::string::npos) << r.out;
     // The analytic end is x = 5.5, y = 2.5 (DriveCli above); cells are 1/8 wide.
-    const std::regex end("end: (square.x=([-0-9.e]+),square.y=([-0-9.e]+)) jammed at t=");
-    std::smatch m;
-    ASSERT_TRUE(std::regex_search(r.out, m, end)) << r.out;
-    EXPECT_NEAR(std::stod(m[2]), 5.5 - 0.125, 0.13);
-    EXPECT_NEAR(std::stod(m[3]), 2.5, 0.5);
+    // "end: square.x=X,square.y=Y jammed at t=T"
+    const std::size_t at = r.out.find("end: square.x="), jam = r.out.find(" jammed at t=", at);
+    ASSERT_TRUE(at != std::string::npos && jam != std::string::npos) << r.out;
+    const std::string config = r.out.substr(at + 5, jam - at - 5);
+    const std::size_t comma = config.find(",square.y=");
+    ASSERT_NE(comma, std::string::npos) << r.out;
+    EXPECT_NEAR(std::stod(config.substr(9, comma - 9)), 5.5 - 0.125, 0.13);
+    EXPECT_NEAR(std::stod(config.substr(comma + 10)), 2.5, 0.5);
     const auto check =
-        runProgram("cspace", {"check", kScene.string(), "--at", m[1].str(), "--tolerance", "1e-6"});
+        runProgram("cspace", {"check", kScene.string(), "--at", config, "--tolerance", "1e-6"});
     EXPECT_NE(check.out, "prohibited\n") << check.err;
     EXPECT_EQ(check.status, 0) << check.err;
 }
