@@ -34,7 +34,6 @@ namespace {
 
 using detail::ActiveConstraint;
 using detail::Cone;
-using detail::leastChange;
 
 struct Motion {
     std::vector<double> velocity; ///< per DOF, per unit of t
@@ -52,7 +51,10 @@ class Driver {
         n_ = dofs_.size();
         for (std::size_t k = 0; k < n_; ++k) {
             dims_.push_back(kernel::Dimension::named(dofs_[k].fullName));
-            if (request.roles[k] == DriveRole::Free) free_.push_back(k);
+            if (request.roles[k] == DriveRole::Free) {
+                free_.push_back(k);
+                freeRanges_.push_back({dofs_[k].lo, dofs_[k].hi, wraps(dofs_[k])});
+            }
         }
         rate_.assign(n_, 0.0);
         for (std::size_t k = 0; k < n_; ++k)
@@ -98,6 +100,7 @@ class Driver {
     std::size_t n_ = 0;
     std::vector<kernel::Dimension> dims_;
     std::vector<std::size_t> free_;
+    std::vector<detail::FreeRange> freeRanges_; ///< free_'s ranges
     std::vector<double> rate_; ///< driven DOFs' velocity per unit t (short way round)
 };
 
@@ -106,39 +109,10 @@ std::optional<Motion> Driver::motion(const std::vector<Cone>& cones,
     std::optional<Motion> best;
     const Eigen::Index f = static_cast<Eigen::Index>(free_.size());
     for (const Cone& cone : cones) {
-        // Rows: normal_F · x ≥ −normal_D · rate (the constraint does not close), and a free DOF
-        // at an end of its (non-periodic) range cannot go beyond it.
-        std::vector<Eigen::VectorXd> rows;
-        std::vector<double> rhs;
-        for (const ActiveConstraint& c : cone) {
-            Eigen::VectorXd r(f);
-            double b = 0;
-            for (Eigen::Index j = 0; j < f; ++j)
-                r(j) = c.normal[free_[j]];
-            for (std::size_t k = 0; k < n_; ++k)
-                b -= c.normal[k] * rate_[k];
-            rows.push_back(r);
-            rhs.push_back(b);
-        }
-        for (Eigen::Index j = 0; j < f; ++j) {
-            const Dof& d = dofs_[free_[j]];
-            if (wraps(d)) continue;
-            const double eps = 1e-12 * std::max(1.0, d.hi - d.lo);
-            for (int side : {-1, 1})
-                if ((side < 0 ? q[free_[j]] - d.lo : d.hi - q[free_[j]]) <= eps) {
-                    Eigen::VectorXd r = Eigen::VectorXd::Zero(f);
-                    r(j) = side < 0 ? 1 : -1;
-                    rows.push_back(r);
-                    rhs.push_back(0);
-                }
-        }
-        Eigen::MatrixXd A(rows.size(), f);
-        Eigen::VectorXd b(rows.size());
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            A.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
-            b(static_cast<Eigen::Index>(i)) = rhs[i];
-        }
-        const auto x = leastChange(A, b);
+        std::vector<std::span<const double>> normals;
+        for (const ActiveConstraint& c : cone)
+            normals.emplace_back(c.normal);
+        const auto x = detail::leastFreeChange(normals, rate_, free_, freeRanges_, q);
         if (!x || (best && x->squaredNorm() >= best->change)) continue;
         Motion m{rate_, cone, x->squaredNorm()};
         for (Eigen::Index j = 0; j < f; ++j)

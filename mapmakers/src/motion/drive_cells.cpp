@@ -38,7 +38,10 @@ class CellDriver {
           fine_(finestCellSides(tree)) {
         rate_.assign(n_, 0.0);
         for (std::size_t k = 0; k < n_; ++k) {
-            if (request.roles[k] == DriveRole::Free) free_.push_back(k);
+            if (request.roles[k] == DriveRole::Free) {
+                free_.push_back(k);
+                freeRanges_.push_back({dofs_[k].lo, dofs_[k].hi, dofs_[k].periodic});
+            }
             if (request.roles[k] != DriveRole::Driven) continue;
             double d = request.target[k] - request.from[k];
             // A periodic DOF is driven the short way round.
@@ -78,6 +81,7 @@ class CellDriver {
     Vec fine_;
     Vec rate_;
     std::vector<std::size_t> free_;
+    std::vector<detail::FreeRange> freeRanges_; ///< free_'s ranges
 };
 
 // The centroid of the safe volume less that of the non-safe within the box p ± kReach finest
@@ -146,37 +150,8 @@ std::optional<Vec> CellDriver::normalAt(const Vec& p) const {
 // normal · (rate + x) ≥ 0 for each active normal, a free DOF at an end of its range held there.
 std::optional<Vec> CellDriver::motion(const std::vector<Vec>& active, const Vec& q) const {
     const Eigen::Index f = static_cast<Eigen::Index>(free_.size());
-    std::vector<Eigen::VectorXd> rows;
-    std::vector<double> rhs;
-    for (const Vec& normal : active) {
-        Eigen::VectorXd r(f);
-        for (Eigen::Index j = 0; j < f; ++j)
-            r(j) = normal[free_[j]];
-        double b = 0;
-        for (std::size_t k = 0; k < n_; ++k)
-            b -= normal[k] * rate_[k];
-        rows.push_back(r);
-        rhs.push_back(b);
-    }
-    for (Eigen::Index j = 0; j < f; ++j) {
-        const auto& d = dofs_[free_[j]];
-        if (d.periodic) continue;
-        const double eps = 1e-12 * std::max(1.0, d.hi - d.lo);
-        for (int side : {-1, 1})
-            if ((side < 0 ? q[free_[j]] - d.lo : d.hi - q[free_[j]]) <= eps) {
-                Eigen::VectorXd r = Eigen::VectorXd::Zero(f);
-                r(j) = side < 0 ? 1 : -1;
-                rows.push_back(r);
-                rhs.push_back(0);
-            }
-    }
-    Eigen::MatrixXd A(rows.size(), f);
-    Eigen::VectorXd b(rows.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        A.row(static_cast<Eigen::Index>(i)) = rows[i].transpose();
-        b(static_cast<Eigen::Index>(i)) = rhs[i];
-    }
-    const auto x = detail::leastChange(A, b);
+    std::vector<std::span<const double>> normals(active.begin(), active.end());
+    const auto x = detail::leastFreeChange(normals, rate_, free_, freeRanges_, q);
     if (!x) return std::nullopt;
     Vec v = rate_;
     for (Eigen::Index j = 0; j < f; ++j)
