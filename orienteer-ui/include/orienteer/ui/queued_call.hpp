@@ -1,7 +1,8 @@
 #pragma once
 // Reporting from a worker thread to a QObject: f(object) runs later on the object's own thread
 // (a queued call), and not at all if the object is gone by then. The background jobs
-// (MapBuildJob, PlanJob) send their progress and outcome this way.
+// (MapBuildJob, and PlanJob and DriveJob through worker_job.hpp) send their progress and
+// outcome this way.
 #include <QMetaObject>
 #include <QPointer>
 
