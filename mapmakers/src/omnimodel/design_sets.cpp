@@ -267,18 +267,6 @@ class Lifter {
 
 } // namespace
 
-Shape clippedObstacle(const Scene& scene, std::size_t obstacle) {
-    Shape clipped; // as obstacleSet (body_sets.cpp): the shape ∩ the workspace box
-    clipped.kind = Shape::Kind::Intersection;
-    clipped.children.push_back(scene.obstacles.at(obstacle).shape);
-    Shape box;
-    box.kind = Shape::Kind::Box;
-    box.lo = scene.boxLo;
-    box.hi = scene.boxHi;
-    clipped.children.push_back(box);
-    return clipped;
-}
-
 Set liftOverParameters(const Scene& scene, const DesignRange& range,
                        const std::function<Shape(const Scene&)>& shapeOf, const std::string& what) {
     std::vector<Shape> shapes{shapeOf(scene)};

@@ -34,9 +34,6 @@ struct DesignRange {
 };
 DesignRange designRange(const Scene& scene);
 
-/// An obstacle's shape ∩ the workspace box (the shape obstacleSet() maps).
-Shape clippedObstacle(const Scene& scene, std::size_t obstacle);
-
 /// The set of the shape shapeOf(design) picks (over the world axes "x", "y"(, "z"), as
 /// body_sets.hpp) as a function of the parameter dimensions too. Throws DesignSetError naming
 /// `what` (a body) and the parameter when a face turns, a piece appears or a number does not

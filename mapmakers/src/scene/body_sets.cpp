@@ -125,7 +125,7 @@ Set shapeSet(const Shape& shape, int dims, const FrameDims& frame) {
     return build(shape, Eigen::Isometry3d::Identity(), dims, frame);
 }
 
-Set obstacleSet(const Scene& scene, std::size_t obstacle, const FrameDims& frame) {
+Shape clippedObstacle(const Scene& scene, std::size_t obstacle) {
     Shape clipped;
     clipped.kind = Shape::Kind::Intersection;
     clipped.children.push_back(scene.obstacles.at(obstacle).shape);
@@ -134,7 +134,11 @@ Set obstacleSet(const Scene& scene, std::size_t obstacle, const FrameDims& frame
     box.lo = scene.boxLo;
     box.hi = scene.boxHi;
     clipped.children.push_back(box);
-    return shapeSet(clipped, scene.dims, frame);
+    return clipped;
+}
+
+Set obstacleSet(const Scene& scene, std::size_t obstacle, const FrameDims& frame) {
+    return shapeSet(clippedObstacle(scene, obstacle), scene.dims, frame);
 }
 
 Set movingSet(const Scene& scene, const MovingRef& ref, const FrameDims& frame) {

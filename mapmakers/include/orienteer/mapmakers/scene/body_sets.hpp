@@ -19,6 +19,8 @@ struct FrameDims {
 
 /// The shape as a set over `frame` (potential < 0 inside). 2-D shapes use only axes[0..1].
 kernel::Set shapeSet(const Shape& shape, int dims, const FrameDims& frame);
+/// An obstacle's shape ∩ the workspace box (the shape obstacleSet() maps).
+Shape clippedObstacle(const Scene& scene, std::size_t obstacle);
 /// An obstacle: its shape ∩ the workspace box, in world dimensions.
 kernel::Set obstacleSet(const Scene& scene, std::size_t obstacle, const FrameDims& frame);
 /// A moving body's set in its own frame.
