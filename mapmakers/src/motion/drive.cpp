@@ -13,13 +13,12 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "orienteer/kernel/cancelled.hpp"
-#include "orienteer/kernel/eval_interval.hpp"
-#include "orienteer/kernel/first_hit.hpp"
-#include "orienteer/kernel/prune.hpp"
+#include "orienteer/kernel/line_hit.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include "drive_contact.hpp"
 #include "least_change.hpp"
+#include "local_tape.hpp"
 
 #include <Eigen/Dense>
 
@@ -35,6 +34,24 @@ namespace {
 using detail::ActiveConstraint;
 using detail::Cone;
 
+constexpr double kLocalPad = 0.01;
+
+std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
+    std::vector<kernel::Dimension> dims;
+    for (const Dof& d : dofs)
+        dims.push_back(kernel::Dimension::named(d.fullName));
+    return dims;
+}
+
+/// The least margin of the drive's local tape (local_tape.hpp) past the boxes it prunes to: a
+/// hundredth of each DOF's range, enough for the stretches near one contact.
+std::vector<double> localPad(const std::vector<Dof>& dofs) {
+    std::vector<double> pad;
+    for (const Dof& d : dofs)
+        pad.push_back(kLocalPad * (d.hi - d.lo));
+    return pad;
+}
+
 struct Motion {
     std::vector<double> velocity; ///< per DOF, per unit of t
     Cone cone;
@@ -46,8 +63,8 @@ class Driver {
     Driver(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options)
         : map_(map), dofs_(map.dofs()), request_(request), tol_(map.tolerance()),
           curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
-          options_(options),
-          analyser_(map.tape(), map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
+          options_(options), local_(map.tape(), dimensions(map.dofs()), localPad(map.dofs())),
+          analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
         n_ = dofs_.size();
         for (std::size_t k = 0; k < n_; ++k) {
             dims_.push_back(kernel::Dimension::named(dofs_[k].fullName));
@@ -95,8 +112,11 @@ class Driver {
     const DriveRequest& request_;
     double tol_, curveTol_;
     DriveOptions options_;
+    detail::LocalTape local_; ///< before analyser_, which prunes with it
     detail::ContactAnalyser analyser_;
-    kernel::IntervalEvaluator chordPruner_;
+    kernel::LineTracer chord_;
+    std::vector<kernel::Interval> chordBox_; ///< per DOF (scratch)
+    std::vector<double> origin_, direction_; ///< per chord tape input (scratch)
     std::size_t n_ = 0;
     std::vector<kernel::Dimension> dims_;
     std::vector<std::size_t> free_;
@@ -153,77 +173,34 @@ void Driver::correct(std::vector<double>& q, Cone cone, double limit) {
 }
 
 // The parameter on the chord q → q1 of its first point of potential ≤ −tolerance (1: none),
-// by the kernel's exact first hit (thesis §9.6.1) on the obstacle restricted to the chord: the
-// tape pruned to the chord's box and rewritten over the chord parameter u, each flat term
-// a + b·u with b = normal · (q1 − q) summed before interval arithmetic sees it. A term the chord
-// slides along is then a constant, so the bisection does not grind along a contact it keeps
-// (over the DOF box it would: every box there reaches the surface). Across a curved contact the
-// obstacle is lowered by curveTolerance, so that the chord's own dip is not a new contact.
+// by the kernel's exact first hit along a line (thesis §9.6.1; kernel/line_hit.hpp) on the tape
+// pruned to the chord's box: each flat term is a + b·u over the chord parameter u, with
+// b = normal · (q1 − q) summed before interval arithmetic sees it. A term the chord slides along
+// is then a constant, so the bisection does not grind along a contact it keeps (over the DOF box
+// it would: every box there reaches the surface). Across a curved contact the obstacle is
+// lowered by curveTolerance, so that the chord's own dip is not a new contact.
 double Driver::firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                                bool curved) {
-    kernel::Box box;
+    chordBox_.resize(n_);
     for (std::size_t k = 0; k < n_; ++k)
-        box.set(dims_[k], kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k])));
-    auto [range, tape] = chordPruner_.evalAndPrune(map_.tape(), box, kernel::PruneMode::Exact);
+        chordBox_[k] = kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k]));
+    auto [range, tape] = local_.prune(chordBox_);
     const double raise = curved ? curveTol_ : 2 * tol_;
     if (!range.isEmpty() && range.lo() + raise > tol_) return 1.0;
-    const kernel::Dimension u = kernel::Dimension::named("drive.chord");
-    std::vector<int> rowDof(tape.inputs().size(), -1);
-    for (std::size_t r = 0; r < rowDof.size(); ++r)
+    // Inputs that are not DOFs read 0 (Point semantics), as everywhere in the map.
+    const auto inputs = tape.inputs();
+    origin_.assign(inputs.size(), 0.0);
+    direction_.assign(inputs.size(), 0.0);
+    for (std::size_t r = 0; r < inputs.size(); ++r)
         for (std::size_t k = 0; k < n_; ++k)
-            if (tape.inputs()[r] == dims_[k]) rowDof[r] = static_cast<int>(k);
-    auto line = [&](double a, double b) {
-        return b == 0 ? kernel::Set::constant(a)
-                      : kernel::Set::constant(a) + kernel::Set::constant(b) * kernel::Set::var(u);
-    };
-    const auto clauses = tape.clauses();
-    const auto terms = tape.terms();
-    std::vector<kernel::Set> sets(clauses.size());
-    for (std::size_t i = 0; i < clauses.size(); ++i) {
-        const auto& c = clauses[i];
-        switch (c.op) {
-        case kernel::Op::Constant:
-            sets[i] = kernel::Set::constant(c.imm);
-            break;
-        case kernel::Op::Var: {
-            const int k = rowDof[c.a];
-            sets[i] = k < 0 ? kernel::Set::constant(0) : line(q[k], q1[k] - q[k]);
-            break;
-        }
-        case kernel::Op::Flat: {
-            double a = c.imm, b = 0;
-            for (std::uint32_t j = c.a; j < c.a + c.b; ++j)
-                if (const int k = rowDof[terms[j].row]; k >= 0) {
-                    a += terms[j].coefficient * q[k];
-                    b += terms[j].coefficient * (q1[k] - q[k]);
-                }
-            sets[i] = line(a, b);
-            break;
-        }
-        case kernel::Op::Min:
-        case kernel::Op::Max: {
-            // The exact booleans: Set's own absorb constant operands by sign, not value.
-            const kernel::Set pair[] = {sets[c.a], sets[c.b]};
-            sets[i] = c.op == kernel::Op::Min ? exactUnion(pair) : exactIntersection(pair);
-            break;
-        }
-        default: {
-            const bool binary = c.op >= kernel::Op::Add;
-            sets[i] = kernel::applyOp(c.op, sets[c.a], binary ? sets[c.b] : kernel::Set(),
-                                      c.op == kernel::Op::Pow ? c.b : 0);
-        }
-        }
-    }
+            if (inputs[r] == dims_[k]) origin_[r] = q[k], direction_[r] = q1[k] - q[k];
     double length2 = 0;
     for (std::size_t k = 0; k < n_; ++k)
         length2 += (q1[k] - q[k]) * (q1[k] - q[k]);
     kernel::FirstHitOptions o;
     o.tolerance = length2 > 0 ? std::max(tol_ / std::sqrt(length2), 1e-15) : 1.0;
     o.surfaceTolerance = tol_;
-    kernel::Point a, b;
-    a.set(u, 0);
-    b.set(u, 1);
-    const auto hit = kernel::firstHit(sets.back() + kernel::Set::constant(raise), a, b, o);
+    const auto hit = chord_.firstHit(tape, origin_, direction_, o, raise);
     return hit ? std::min(1.0, hit->t) : 1.0;
 }
 

@@ -11,9 +11,9 @@ namespace orienteer::mapmakers::detail {
 
 using kernel::Op;
 
-ContactAnalyser::ContactAnalyser(const kernel::Tape& tape, std::span<const Dof> dofs, double above,
+ContactAnalyser::ContactAnalyser(LocalTape& local, std::span<const Dof> dofs, double above,
                                  double below)
-    : full_(tape), above_(above), below_(below) {
+    : local_(local), above_(above), below_(below) {
     for (const Dof& d : dofs) {
         dims_.push_back(kernel::Dimension::named(d.fullName));
         halfWidth_.push_back(std::max({1e-7 * (d.hi - d.lo), 4 * above, 1e-12}));
@@ -195,10 +195,10 @@ std::vector<Cone> ContactAnalyser::formula(std::uint32_t clause, double sign, do
 }
 
 std::vector<Cone> ContactAnalyser::at(std::span<const double> q, std::size_t maxCones) {
-    kernel::Box box;
+    box_.resize(dims_.size());
     for (std::size_t k = 0; k < dims_.size(); ++k)
-        box.set(dims_[k], kernel::Interval(q[k] - halfWidth_[k], q[k] + halfWidth_[k]));
-    auto [range, tape] = interval_.evalAndPrune(full_, box, kernel::PruneMode::Exact);
+        box_[k] = kernel::Interval(q[k] - halfWidth_[k], q[k] + halfWidth_[k]);
+    auto [range, tape] = local_.prune(box_);
     if (!range.isEmpty() && range.lo() > above_) return {Cone{}};
     pruned_ = std::move(tape);
     rowDof_.assign(pruned_.inputs().size(), -1);

@@ -12,13 +12,14 @@
 // one piece a disjunction.
 //
 // The tape is first pruned to a small box around q (thesis §3.2.10, PruneMode::Exact), which
-// drops every min/max branch that cannot win there; the terms' normals are their exact
-// gradients, by forward differentiation over the tape (the chain rule clause by clause, the same
-// derivative kernel::derivative builds symbolically).
+// drops every min/max branch that cannot win there (from the drive's LocalTape, local_tape.hpp);
+// the terms' normals are their exact gradients, by forward differentiation over the tape (the chain
+// rule clause by clause, the same derivative kernel::derivative builds symbolically).
 #include "orienteer/mapmakers/scene/scene.hpp"
 
-#include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/tape.hpp"
+
+#include "local_tape.hpp"
 
 #include <cstdint>
 #include <span>
@@ -41,8 +42,8 @@ class ContactAnalyser {
     /// `dofs` are the map's; a term from `below` under its threshold to `above` over it is
     /// active. `below` is the depth a kept state may have (drive.cpp: a quarter tolerance): an
     /// alternative deeper than that is false, or a motion chosen on it would start prohibited.
-    ContactAnalyser(const kernel::Tape& tape, std::span<const Dof> dofs, double above,
-                    double below);
+    /// `local` prunes the map's tape (the analyser keeps a reference to it).
+    ContactAnalyser(LocalTape& local, std::span<const Dof> dofs, double above, double below);
 
     /// The alternatives at q (empty: q is prohibited; one empty cone: nothing is active).
     /// At most `maxCones` alternatives (the rest dropped, so the motion is the least of those).
@@ -57,11 +58,12 @@ class ContactAnalyser {
                               std::size_t maxCones);
     ActiveConstraint term(std::uint32_t clause, double sign, double threshold) const;
 
-    kernel::Tape full_, pruned_;
+    LocalTape& local_;
+    kernel::Tape pruned_;
     std::vector<kernel::Dimension> dims_; ///< per DOF
     std::vector<double> halfWidth_;       ///< of the pruning box, per DOF
+    std::vector<kernel::Interval> box_;   ///< the pruning box (scratch)
     double above_, below_;
-    kernel::IntervalEvaluator interval_;
     std::vector<int> rowDof_;          ///< pruned tape input row → DOF index (−1: not a DOF)
     std::vector<double> value_;        ///< per clause
     std::vector<double> gradient_;     ///< per clause × DOF

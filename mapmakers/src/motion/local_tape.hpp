@@ -1,0 +1,67 @@
+#pragma once
+// A map's tape pruned to a box around where a drive is now (private to drive.cpp and
+// drive_contact.cpp). Every stretch of a drive prunes the map's tape to small boxes (the chord's
+// box, the contact analyser's box round a state, thesis §3.2.10); pruning the whole map tape
+// each time was most of a stretch. Exact pruning keeps every value inside its box, so a tape
+// pruned to a larger box B is the map's tape at every point of B, and pruning it again to a box
+// inside B gives what pruning the whole tape would, at the cost of the few clauses near B. The
+// larger box is kept while the boxes asked for stay inside it.
+#include "orienteer/kernel/eval_interval.hpp"
+#include "orienteer/kernel/point.hpp"
+#include "orienteer/kernel/prune.hpp"
+#include "orienteer/kernel/tape.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace orienteer::mapmakers::detail {
+
+class LocalTape {
+  public:
+    /// `dims` per DOF; `pad` per DOF: the least margin of the larger box past a box asked for.
+    LocalTape(kernel::Tape full, std::vector<kernel::Dimension> dims, std::vector<double> pad)
+        : full_(std::move(full)), dims_(std::move(dims)), pad_(std::move(pad)) {}
+
+    /// The range over `box` (per DOF, dims order) and the tape pruned to it (PruneMode::Exact).
+    std::pair<kernel::Interval, kernel::Tape> prune(const std::vector<kernel::Interval>& box) {
+        bool small = true;
+        for (std::size_t k = 0; k < box.size(); ++k) {
+            box_.set(dims_[k], box[k]);
+            small = small && box[k].width() <= pad_[k];
+        }
+        // A box wider than the margin (a long straight stretch) is pruned from the whole tape:
+        // a larger box round it would be most of the map.
+        if (!small) return evaluator_.evalAndPrune(full_, box_, kernel::PruneMode::Exact);
+        if (!inside(box)) {
+            kernel::Box larger;
+            outer_.resize(box.size());
+            for (std::size_t k = 0; k < box.size(); ++k) {
+                outer_[k] = kernel::Interval(box[k].lo() - pad_[k], box[k].hi() + pad_[k]);
+                larger.set(dims_[k], outer_[k]);
+            }
+            local_ = evaluator_.evalAndPrune(full_, larger, kernel::PruneMode::Exact).second;
+            valid_ = true;
+        }
+        return evaluator_.evalAndPrune(local_, box_, kernel::PruneMode::Exact);
+    }
+
+  private:
+    bool inside(const std::vector<kernel::Interval>& box) const {
+        if (!valid_) return false;
+        for (std::size_t k = 0; k < box.size(); ++k)
+            if (box[k].lo() < outer_[k].lo() || box[k].hi() > outer_[k].hi()) return false;
+        return true;
+    }
+
+    kernel::Tape full_, local_;
+    std::vector<kernel::Dimension> dims_;
+    std::vector<double> pad_;
+    std::vector<kernel::Interval> outer_;
+    bool valid_ = false;
+    kernel::Box box_; ///< scratch
+    kernel::IntervalEvaluator evaluator_;
+};
+
+} // namespace orienteer::mapmakers::detail
