@@ -7,10 +7,19 @@
 //     100 times across (y to ±3.5, outside), into the housing's outer face (x, y free) and back
 //     out: 300 drives, 100 new contacts, each a jam (the face's normal has no y).
 //
-//   mapmakers_drive_bench [--reps N]      (--benchmark_* flags are ignored)
+//   mapmakers_drive_bench [--reps N] [--path indexing|bounce]   (--benchmark_* flags ignored)
 //
-// Columns: drives, events (all DriveEvents / those not continuing), stretches traced, ms for the
-// whole path, ms per event (all events), ms per new contact (not continuing).
+// A contact event is a DriveEvent: a stretch of the drive ends where the motion meets a
+// constraint that was not active (drive.hpp). It is either a new contact (two bodies begin to
+// touch, `continuing` false) or a chord event (a stretch across a curved contact meeting that
+// same contact again, `continuing` true); every event costs one stretch traced to the map's
+// exact first hit and the contact analysis and least-change solve at its end. The time of a
+// path is that of all its drives (map built beforehand, not timed), so ms/event divides in the
+// free stretches too.
+//
+// Columns: drives; events (all DriveEvents) and new (those not continuing); stretches traced;
+// ms (wall) and cpu ms (this process's CPU time: on a loaded machine the steadier figure) for
+// the whole path; ms/event = ms / events; ms/new = ms / new contacts.
 #include "bench/bench_timing.hpp"
 #include "orienteer/mapmakers/motion/drive.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
@@ -20,6 +29,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -53,18 +63,23 @@ Tally runPath(const PreciseMap& map, std::vector<double> q, const std::vector<Le
     return t;
 }
 
+double cpuNow() {
+    return double(std::clock()) / CLOCKS_PER_SEC;
+}
+
 void row(const char* name, const PreciseMap& map, const std::vector<double>& from,
          const std::vector<Leg>& legs, int reps) {
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     Tally tally;
     for (int i = 0; i < reps; ++i) {
-        const double t0 = now();
+        const double t0 = now(), c0 = cpuNow();
         tally = runPath(map, from, legs);
         ms.push_back(1e3 * (now() - t0));
+        cpu.push_back(1e3 * (cpuNow() - c0));
     }
     const double m = median(ms);
-    std::printf("%-16s %6zu %8zu %9zu %9zu %10.1f %10.3f %12.3f\n", name, tally.drives,
-                tally.events, tally.contacts, tally.steps, m,
+    std::printf("%-16s %6zu %7zu %5zu %9zu %9.1f %9.1f %9.3f %9.3f\n", name, tally.drives,
+                tally.events, tally.contacts, tally.steps, m, median(cpu),
                 tally.events ? m / double(tally.events) : 0.0,
                 tally.contacts ? m / double(tally.contacts) : 0.0);
 }
@@ -77,18 +92,24 @@ Scene scene(const char* file) {
 
 int main(int argc, char** argv) {
     int reps = 5;
+    std::string only;
     for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc)
+        if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc) {
             reps = std::max(1, std::atoi(argv[++i]));
-        else if (std::strncmp(argv[i], "--benchmark", 11) != 0) {
-            std::fprintf(stderr, "usage: mapmakers_drive_bench [--reps N]\n");
+        } else if (std::strcmp(argv[i], "--path") == 0 && i + 1 < argc &&
+                   (std::strcmp(argv[i + 1], "indexing") == 0 ||
+                    std::strcmp(argv[i + 1], "bounce") == 0)) {
+            only = argv[++i];
+        } else if (std::strncmp(argv[i], "--benchmark", 11) != 0) {
+            std::fprintf(stderr,
+                         "usage: mapmakers_drive_bench [--reps N] [--path indexing|bounce]\n");
             return 2;
         }
     }
-    std::printf("%-16s %6s %8s %9s %9s %10s %10s %12s\n", "path", "drives", "events", "contacts",
-                "stretches", "ms", "ms/event", "ms/contact");
+    std::printf("%-16s %6s %7s %5s %9s %9s %9s %9s %9s\n", "path", "drives", "events", "new",
+                "stretches", "ms", "cpu ms", "ms/event", "ms/new");
     constexpr auto D = DriveRole::Driven, F = DriveRole::Free, X = DriveRole::Fixed;
-    {
+    if (only.empty() || only == "indexing") {
         const Scene s = scene("indexing_cycles_2d.json");
         const PreciseMap map = PreciseMap::build(s);
         const double rest =
@@ -99,7 +120,7 @@ int main(int argc, char** argv) {
                                         {{F, D, X}, {0, 0, 0}}};
         row("indexing cycle", map, {rest, 0, -3}, cycle, reps);
     }
-    {
+    if (only.empty() || only == "bounce") {
         const Scene s = scene("housing_catch_3d_6dof.json");
         const PreciseMap map = PreciseMap::build(s);
         std::vector<Leg> legs;

@@ -184,9 +184,10 @@ double Driver::firstProhibited(const std::vector<double>& q, const std::vector<d
     chordBox_.resize(n_);
     for (std::size_t k = 0; k < n_; ++k)
         chordBox_[k] = kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k]));
-    auto [range, tape] = local_.prune(chordBox_);
+    // The line tracer folds what the chord does not move and prunes per piece itself, so the
+    // tape is not pruned to the chord's box first (over the box, a pass of the whole tape).
+    const kernel::Tape& tape = local_.around(chordBox_);
     const double raise = curved ? curveTol_ : 2 * tol_;
-    if (!range.isEmpty() && range.lo() + raise > tol_) return 1.0;
     // Inputs that are not DOFs read 0 (Point semantics), as everywhere in the map.
     const auto inputs = tape.inputs();
     origin_.assign(inputs.size(), 0.0);
@@ -313,12 +314,30 @@ DriveResult Driver::run() {
         double tau = h;
         std::vector<double> next = at(tau);
         if (!ok(next)) {
-            // Back to the last point within the contact band (q itself is one).
-            double lo = 0, hi = tau;
-            for (int i = 0; i < 50 && hi - lo > 1e-15; ++i) {
-                const double mid = 0.5 * (lo + hi);
-                (ok(at(mid)) ? lo : hi) = mid;
-            }
+            // Back to the last point within the contact band (q itself is one), by bisection.
+            // The band's edge is a few tolerances before the hit unless the stretch grazes the
+            // surface: once a point `back` there is in the band, the halvings that only close in
+            // on it from q are taken without evaluating (the same points, the same end), and an
+            // end reached so is checked, with the full bisection if it is not in the band.
+            const double back = tau - (length > 0 ? 16 * tol_ / length : 1.0);
+            const bool backOk = back > 0 && ok(at(back));
+            auto bisect = [&](bool skip) {
+                double lo = 0, hi = tau;
+                bool checked = true;
+                for (int i = 0; i < 50 && hi - lo > 1e-15; ++i) {
+                    const double mid = 0.5 * (lo + hi);
+                    if (skip && mid <= back) {
+                        lo = mid, checked = false;
+                    } else if (ok(at(mid))) {
+                        lo = mid, checked = true;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                return checked || ok(at(lo)) ? std::optional<double>(lo) : std::nullopt;
+            };
+            const std::optional<double> fast = backOk ? bisect(true) : std::nullopt;
+            const double lo = fast ? *fast : *bisect(false);
             tau = lo;
             next = at(tau);
         }

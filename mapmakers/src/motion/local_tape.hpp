@@ -26,40 +26,51 @@ class LocalTape {
 
     /// The range over `box` (per DOF, dims order) and the tape pruned to it (PruneMode::Exact).
     std::pair<kernel::Interval, kernel::Tape> prune(const std::vector<kernel::Interval>& box) {
-        bool small = true;
-        for (std::size_t k = 0; k < box.size(); ++k) {
+        for (std::size_t k = 0; k < box.size(); ++k)
             box_.set(dims_[k], box[k]);
+        return evaluator_.evalAndPrune(around(box), box_, kernel::PruneMode::Exact);
+    }
+
+    /// A tape equal to the map's at every point of `box`: the local one when the box is inside
+    /// its larger box, else the whole map's. The larger box is made round a box no wider than
+    /// the margin the second time one is asked for near the last (a drive that stays: a contact
+    /// followed, a release searched for), not for a one-off stretch.
+    const kernel::Tape& around(const std::vector<kernel::Interval>& box) {
+        if (inside(box, outer_, valid_)) return local_;
+        bool small = true;
+        for (std::size_t k = 0; k < box.size(); ++k)
             small = small && box[k].width() <= pad_[k];
-        }
-        // A box wider than the margin (a long straight stretch) is pruned from the whole tape:
-        // a larger box round it would be most of the map.
-        if (!small) return evaluator_.evalAndPrune(full_, box_, kernel::PruneMode::Exact);
-        if (!inside(box)) {
-            kernel::Box larger;
-            outer_.resize(box.size());
-            for (std::size_t k = 0; k < box.size(); ++k) {
-                outer_[k] = kernel::Interval(box[k].lo() - pad_[k], box[k].hi() + pad_[k]);
-                larger.set(dims_[k], outer_[k]);
-            }
-            local_ = evaluator_.evalAndPrune(full_, larger, kernel::PruneMode::Exact).second;
-            valid_ = true;
-        }
-        return evaluator_.evalAndPrune(local_, box_, kernel::PruneMode::Exact);
+        if (!small) return full_;
+        const bool again = inside(box, near_, nearValid_);
+        near_.resize(box.size());
+        for (std::size_t k = 0; k < box.size(); ++k)
+            near_[k] = kernel::Interval(box[k].lo() - pad_[k], box[k].hi() + pad_[k]);
+        nearValid_ = true;
+        if (!again) return full_;
+        outer_ = near_;
+        kernel::Box larger;
+        for (std::size_t k = 0; k < box.size(); ++k)
+            larger.set(dims_[k], outer_[k]);
+        local_ = evaluator_.evalAndPrune(full_, larger, kernel::PruneMode::Exact).second;
+        valid_ = true;
+        return local_;
     }
 
   private:
-    bool inside(const std::vector<kernel::Interval>& box) const {
-        if (!valid_) return false;
+    static bool inside(const std::vector<kernel::Interval>& box,
+                       const std::vector<kernel::Interval>& outer, bool valid) {
+        if (!valid) return false;
         for (std::size_t k = 0; k < box.size(); ++k)
-            if (box[k].lo() < outer_[k].lo() || box[k].hi() > outer_[k].hi()) return false;
+            if (box[k].lo() < outer[k].lo() || box[k].hi() > outer[k].hi()) return false;
         return true;
     }
 
     kernel::Tape full_, local_;
     std::vector<kernel::Dimension> dims_;
     std::vector<double> pad_;
-    std::vector<kernel::Interval> outer_;
-    bool valid_ = false;
+    std::vector<kernel::Interval> outer_; ///< local_'s box
+    std::vector<kernel::Interval> near_;  ///< round the last small box asked for
+    bool valid_ = false, nearValid_ = false;
     kernel::Box box_; ///< scratch
     kernel::IntervalEvaluator evaluator_;
 };
