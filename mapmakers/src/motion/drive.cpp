@@ -88,7 +88,8 @@ class Driver {
   private:
     bool ok(std::span<const double> q) const { return map_.potential(q) >= -0.25 * tol_; }
     std::optional<Motion> motion(const std::vector<Cone>& cones, std::span<const double> q) const;
-    void correct(std::vector<double>& q, Cone cone, double limit);
+    void correct(std::vector<double>& q, Cone cone, double limit,
+                 const std::vector<double>& predicted);
     double firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                            bool curved);
     std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
@@ -143,17 +144,26 @@ std::optional<Motion> Driver::motion(const std::vector<Cone>& cones,
 }
 
 // Newton steps of the free DOFs, least norm, back onto the cone's terms that a chord across a
-// curved surface has left below their thresholds. A chord's dip is second order in its length,
-// so a step longer than `limit` (the stretch's own length) is no correction: it is a term past
-// the end of its face (a release), whose linearisation sends the free DOFs far round (a wheel
-// swung back through the bar that pushed it); such a step is not taken.
-void Driver::correct(std::vector<double>& q, Cone cone, double limit) {
+// curved surface has left off them: below their thresholds, or above them where the stretch
+// kept them (predicted, to first order, still on their thresholds): a chord along a contact
+// that curves away lifts the free DOFs off it, ahead of where the least change would have them
+// (the wheel turned past the bar that turns it), and the stretch would end in a release half
+// way along each chord. A chord's dip is second order in its length, so a step longer than
+// `limit` (the stretch's own length) is no correction: it is a term past the end of its face
+// (a release), whose linearisation sends the free DOFs far round (a wheel swung back through
+// the bar that pushed it); such a step is not taken. `predicted`: per cone term, its value
+// linearised along the stretch to q.
+void Driver::correct(std::vector<double>& q, Cone cone, double limit,
+                     const std::vector<double>& predicted) {
     if (free_.empty() || cone.empty()) return;
     for (int iteration = 0; iteration < 6; ++iteration) {
         analyser_.refresh(q, cone);
         std::vector<const ActiveConstraint*> low;
-        for (const ActiveConstraint& c : cone)
-            if (c.value < -0.1 * tol_) low.push_back(&c);
+        for (std::size_t i = 0; i < cone.size(); ++i) {
+            const ActiveConstraint& c = cone[i];
+            if (c.value < -0.1 * tol_ || (predicted[i] < 0.1 * tol_ && c.value > 0.1 * tol_))
+                low.push_back(&c);
+        }
         if (low.empty()) return;
         Eigen::MatrixXd J(low.size(), free_.size());
         Eigen::VectorXd r(low.size());
@@ -308,7 +318,16 @@ DriveResult Driver::run() {
         length = s * std::sqrt(length);
         auto at = [&](double tau) {
             std::vector<double> p = wrapped(along(q, v, tau * s));
-            if (curved) correct(p, m->cone, length);
+            if (curved) {
+                std::vector<double> predicted;
+                for (const ActiveConstraint& c : m->cone) {
+                    double value = c.value;
+                    for (std::size_t k = 0; k < n_; ++k)
+                        value += c.normal[k] * tau * s * v[k];
+                    predicted.push_back(value);
+                }
+                correct(p, m->cone, length, predicted);
+            }
             return p;
         };
         double tau = h;
