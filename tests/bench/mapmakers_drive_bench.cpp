@@ -19,7 +19,8 @@
 //
 // Columns: drives; events (all DriveEvents) and new (those not continuing); stretches traced;
 // ms (wall) and cpu ms (this process's CPU time: on a loaded machine the steadier figure) for
-// the whole path; ms/event = ms / events; ms/new = ms / new contacts.
+// the whole path; ms/event = ms / events; ms/new = ms / new contacts; ms/str = ms / stretches
+// (following a curved contact is stretches, not events: the indexing cycle meets 2 contacts).
 #include "bench/bench_timing.hpp"
 #include "orienteer/mapmakers/motion/drive.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
@@ -78,10 +79,11 @@ void row(const char* name, const PreciseMap& map, const std::vector<double>& fro
         cpu.push_back(1e3 * (cpuNow() - c0));
     }
     const double m = median(ms);
-    std::printf("%-16s %6zu %7zu %5zu %9zu %9.1f %9.1f %9.3f %9.3f\n", name, tally.drives,
+    std::printf("%-16s %6zu %7zu %5zu %9zu %9.1f %9.1f %9.3f %9.3f %9.3f\n", name, tally.drives,
                 tally.events, tally.contacts, tally.steps, m, median(cpu),
                 tally.events ? m / double(tally.events) : 0.0,
-                tally.contacts ? m / double(tally.contacts) : 0.0);
+                tally.contacts ? m / double(tally.contacts) : 0.0,
+                tally.steps ? m / double(tally.steps) : 0.0);
 }
 
 Scene scene(const char* file) {
@@ -106,8 +108,8 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    std::printf("%-16s %6s %7s %5s %9s %9s %9s %9s %9s\n", "path", "drives", "events", "new",
-                "stretches", "ms", "cpu ms", "ms/event", "ms/new");
+    std::printf("%-16s %6s %7s %5s %9s %9s %9s %9s %9s %9s\n", "path", "drives", "events", "new",
+                "stretches", "ms", "cpu ms", "ms/event", "ms/new", "ms/str");
     constexpr auto D = DriveRole::Driven, F = DriveRole::Free, X = DriveRole::Fixed;
     if (only.empty() || only == "indexing") {
         const Scene s = scene("indexing_cycles_2d.json");

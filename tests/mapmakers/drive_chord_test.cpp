@@ -4,9 +4,11 @@
 // Set: the same pruned tape rewritten clause by clause over the chord parameter, as the drive
 // did before the line tracer. The two must find the same first hit within the tolerance, and a
 // confirmed hit must be where the map's own point potential says the obstacle is.
+#include "orienteer/mapmakers/motion/drive.hpp"
 #include "orienteer/mapmakers/precise/contact_constraint.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/first_hit.hpp"
@@ -17,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <random>
 #include <string>
@@ -180,4 +183,32 @@ TEST(DriveChord, LineTracerAgreesWithFirstHitOnTheChordSetOnTheSixDofHousing) {
     EXPECT_GT(tally.prohibited, 15);
     EXPECT_GT(tally.free, 15);
     EXPECT_LE(tally.unconfirmed, 4);
+}
+
+TEST(DriveChord, TheStrokeAlongTheWheelsCurvedArmIsOneContactNotAnEventPerChord) {
+    // resources/scenes/indexing_cycles_2d.json, the bar's stroke up (DriveCycles): the bar
+    // pushes one arm round until the arm's end slides off the bar's corner at kRelease. The
+    // contact curves away from the free side, so each chord's tangent lifts the wheel off the
+    // bar; the free DOF is put back onto it, and the stroke is one contact, met once, however
+    // many chords follow it. Every state of the trajectory is non-penetrating by FCL.
+    const std::string file =
+        std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + "indexing_cycles_2d.json";
+    const Scene scene = loadScene(file);
+    const PreciseMap map = PreciseMap::build(scene);
+    const InterferenceChecker truth(scene, 1e-6);
+    const double release = std::atan2(std::sqrt(5.09), 2) + std::atan2(0.3, 3);
+    constexpr auto D = DriveRole::Driven, F = DriveRole::Free, X = DriveRole::Fixed;
+    const DriveResult r =
+        drive(map, {{release - std::numbers::pi / 2, 0, -3}, {F, X, D}, {0, 0, 4}});
+    ASSERT_FALSE(r.jammed);
+    EXPECT_NEAR(r.end[0], release, 1e-6);
+    // The bar (y = −3 + 7t) first touches the arm at y = −2, t = 1/7; its
+    // corner then meets the arm's face (a second constraint, on all three DOFs).
+    ASSERT_FALSE(r.events.empty());
+    EXPECT_NEAR(r.events.front().t, 1.0 / 7, 1e-6);
+    EXPECT_FALSE(r.events.front().continuing);
+    EXPECT_LE(r.events.size(), 3u) << "a chord event per chord along the arm";
+    EXPECT_GT(r.trajectory.size(), 20u); // the arm is followed chord by chord
+    for (const auto& q : r.trajectory)
+        EXPECT_NE(truth.classify(Configuration{q}), Classification::Prohibited);
 }
