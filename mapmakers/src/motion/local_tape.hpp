@@ -1,11 +1,12 @@
 #pragma once
 // A map's tape pruned to a box around where a drive is now (private to drive.cpp and
-// drive_contact.cpp). Every stretch of a drive prunes the map's tape to small boxes (the chord's
-// box, the contact analyser's box round a state, thesis §3.2.10); pruning the whole map tape
-// each time was most of a stretch. Exact pruning keeps every value inside its box, so a tape
-// pruned to a larger box B is the map's tape at every point of B, and pruning it again to a box
-// inside B gives what pruning the whole tape would, at the cost of the few clauses near B. The
-// larger box is kept while the boxes asked for stay inside it.
+// drive_contact.cpp). Every stretch of a drive reads the map's tape over small boxes (its chord,
+// the contact analyser's box round a state, thesis §3.2.10); pruning the whole map tape to each
+// was most of a stretch. Exact pruning keeps every value inside its box, so a tape pruned to a
+// larger box B is the map's tape at every point of B, and pruning it again to a box inside B
+// gives what pruning the whole tape would, at the cost of the few clauses near B. The larger box
+// is kept while the boxes asked for stay inside it; it is made round a box no wider than the
+// margin, the second time one is asked for near the last.
 #include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/prune.hpp"
