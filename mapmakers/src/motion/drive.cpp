@@ -13,13 +13,12 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "orienteer/kernel/cancelled.hpp"
-#include "orienteer/kernel/eval_interval.hpp"
-#include "orienteer/kernel/first_hit.hpp"
-#include "orienteer/kernel/prune.hpp"
+#include "orienteer/kernel/line_hit.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include "drive_contact.hpp"
 #include "least_change.hpp"
+#include "local_tape.hpp"
 
 #include <Eigen/Dense>
 
@@ -35,6 +34,24 @@ namespace {
 using detail::ActiveConstraint;
 using detail::Cone;
 
+constexpr double kLocalPad = 0.01;
+
+std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
+    std::vector<kernel::Dimension> dims;
+    for (const Dof& d : dofs)
+        dims.push_back(kernel::Dimension::named(d.fullName));
+    return dims;
+}
+
+/// The least margin of the drive's local tape (local_tape.hpp) past the boxes it prunes to: a
+/// hundredth of each DOF's range, enough for the stretches near one contact.
+std::vector<double> localPad(const std::vector<Dof>& dofs) {
+    std::vector<double> pad;
+    for (const Dof& d : dofs)
+        pad.push_back(kLocalPad * (d.hi - d.lo));
+    return pad;
+}
+
 struct Motion {
     std::vector<double> velocity; ///< per DOF, per unit of t
     Cone cone;
@@ -46,8 +63,8 @@ class Driver {
     Driver(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options)
         : map_(map), dofs_(map.dofs()), request_(request), tol_(map.tolerance()),
           curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
-          options_(options),
-          analyser_(map.tape(), map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
+          options_(options), local_(map.tape(), dimensions(map.dofs()), localPad(map.dofs())),
+          analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
         n_ = dofs_.size();
         for (std::size_t k = 0; k < n_; ++k) {
             dims_.push_back(kernel::Dimension::named(dofs_[k].fullName));
@@ -71,7 +88,8 @@ class Driver {
   private:
     bool ok(std::span<const double> q) const { return map_.potential(q) >= -0.25 * tol_; }
     std::optional<Motion> motion(const std::vector<Cone>& cones, std::span<const double> q) const;
-    void correct(std::vector<double>& q, Cone cone, double limit);
+    void correct(std::vector<double>& q, Cone cone, double limit,
+                 const std::vector<double>& predicted);
     double firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                            bool curved);
     std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
@@ -95,8 +113,11 @@ class Driver {
     const DriveRequest& request_;
     double tol_, curveTol_;
     DriveOptions options_;
+    detail::LocalTape local_; ///< before analyser_, which prunes with it
     detail::ContactAnalyser analyser_;
-    kernel::IntervalEvaluator chordPruner_;
+    kernel::LineTracer chord_;
+    std::vector<kernel::Interval> chordBox_; ///< per DOF (scratch)
+    std::vector<double> origin_, direction_; ///< per chord tape input (scratch)
     std::size_t n_ = 0;
     std::vector<kernel::Dimension> dims_;
     std::vector<std::size_t> free_;
@@ -123,17 +144,26 @@ std::optional<Motion> Driver::motion(const std::vector<Cone>& cones,
 }
 
 // Newton steps of the free DOFs, least norm, back onto the cone's terms that a chord across a
-// curved surface has left below their thresholds. A chord's dip is second order in its length,
-// so a step longer than `limit` (the stretch's own length) is no correction: it is a term past
-// the end of its face (a release), whose linearisation sends the free DOFs far round (a wheel
-// swung back through the bar that pushed it); such a step is not taken.
-void Driver::correct(std::vector<double>& q, Cone cone, double limit) {
+// curved surface has left off them: below their thresholds, or above them where the stretch
+// kept them (predicted, to first order, still on their thresholds): a chord along a contact
+// that curves away lifts the free DOFs off it, ahead of where the least change would have them
+// (the wheel turned past the bar that turns it), and the stretch would end in a release half
+// way along each chord. A chord's dip is second order in its length, so a step longer than
+// `limit` (the stretch's own length) is no correction: it is a term past the end of its face
+// (a release), whose linearisation sends the free DOFs far round (a wheel swung back through
+// the bar that pushed it); such a step is not taken. `predicted`: per cone term, its value
+// linearised along the stretch to q.
+void Driver::correct(std::vector<double>& q, Cone cone, double limit,
+                     const std::vector<double>& predicted) {
     if (free_.empty() || cone.empty()) return;
     for (int iteration = 0; iteration < 6; ++iteration) {
         analyser_.refresh(q, cone);
         std::vector<const ActiveConstraint*> low;
-        for (const ActiveConstraint& c : cone)
-            if (c.value < -0.1 * tol_) low.push_back(&c);
+        for (std::size_t i = 0; i < cone.size(); ++i) {
+            const ActiveConstraint& c = cone[i];
+            if (c.value < -0.1 * tol_ || (predicted[i] < 0.1 * tol_ && c.value > 0.1 * tol_))
+                low.push_back(&c);
+        }
         if (low.empty()) return;
         Eigen::MatrixXd J(low.size(), free_.size());
         Eigen::VectorXd r(low.size());
@@ -153,77 +183,35 @@ void Driver::correct(std::vector<double>& q, Cone cone, double limit) {
 }
 
 // The parameter on the chord q → q1 of its first point of potential ≤ −tolerance (1: none),
-// by the kernel's exact first hit (thesis §9.6.1) on the obstacle restricted to the chord: the
-// tape pruned to the chord's box and rewritten over the chord parameter u, each flat term
-// a + b·u with b = normal · (q1 − q) summed before interval arithmetic sees it. A term the chord
-// slides along is then a constant, so the bisection does not grind along a contact it keeps
-// (over the DOF box it would: every box there reaches the surface). Across a curved contact the
-// obstacle is lowered by curveTolerance, so that the chord's own dip is not a new contact.
+// by the kernel's exact first hit along a line (thesis §9.6.1; kernel/line_hit.hpp) on the tape
+// pruned to the chord's box: each flat term is a + b·u over the chord parameter u, with
+// b = normal · (q1 − q) summed before interval arithmetic sees it. A term the chord slides along
+// is then a constant, so the bisection does not grind along a contact it keeps (over the DOF box
+// it would: every box there reaches the surface). Across a curved contact the obstacle is
+// lowered by curveTolerance, so that the chord's own dip is not a new contact.
 double Driver::firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                                bool curved) {
-    kernel::Box box;
+    chordBox_.resize(n_);
     for (std::size_t k = 0; k < n_; ++k)
-        box.set(dims_[k], kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k])));
-    auto [range, tape] = chordPruner_.evalAndPrune(map_.tape(), box, kernel::PruneMode::Exact);
+        chordBox_[k] = kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k]));
+    // The line tracer folds what the chord does not move and prunes per piece itself, so the
+    // tape is not pruned to the chord's box first (over the box, a pass of the whole tape).
+    const kernel::Tape& tape = local_.around(chordBox_);
     const double raise = curved ? curveTol_ : 2 * tol_;
-    if (!range.isEmpty() && range.lo() + raise > tol_) return 1.0;
-    const kernel::Dimension u = kernel::Dimension::named("drive.chord");
-    std::vector<int> rowDof(tape.inputs().size(), -1);
-    for (std::size_t r = 0; r < rowDof.size(); ++r)
+    // Inputs that are not DOFs read 0 (Point semantics), as everywhere in the map.
+    const auto inputs = tape.inputs();
+    origin_.assign(inputs.size(), 0.0);
+    direction_.assign(inputs.size(), 0.0);
+    for (std::size_t r = 0; r < inputs.size(); ++r)
         for (std::size_t k = 0; k < n_; ++k)
-            if (tape.inputs()[r] == dims_[k]) rowDof[r] = static_cast<int>(k);
-    auto line = [&](double a, double b) {
-        return b == 0 ? kernel::Set::constant(a)
-                      : kernel::Set::constant(a) + kernel::Set::constant(b) * kernel::Set::var(u);
-    };
-    const auto clauses = tape.clauses();
-    const auto terms = tape.terms();
-    std::vector<kernel::Set> sets(clauses.size());
-    for (std::size_t i = 0; i < clauses.size(); ++i) {
-        const auto& c = clauses[i];
-        switch (c.op) {
-        case kernel::Op::Constant:
-            sets[i] = kernel::Set::constant(c.imm);
-            break;
-        case kernel::Op::Var: {
-            const int k = rowDof[c.a];
-            sets[i] = k < 0 ? kernel::Set::constant(0) : line(q[k], q1[k] - q[k]);
-            break;
-        }
-        case kernel::Op::Flat: {
-            double a = c.imm, b = 0;
-            for (std::uint32_t j = c.a; j < c.a + c.b; ++j)
-                if (const int k = rowDof[terms[j].row]; k >= 0) {
-                    a += terms[j].coefficient * q[k];
-                    b += terms[j].coefficient * (q1[k] - q[k]);
-                }
-            sets[i] = line(a, b);
-            break;
-        }
-        case kernel::Op::Min:
-        case kernel::Op::Max: {
-            // The exact booleans: Set's own absorb constant operands by sign, not value.
-            const kernel::Set pair[] = {sets[c.a], sets[c.b]};
-            sets[i] = c.op == kernel::Op::Min ? exactUnion(pair) : exactIntersection(pair);
-            break;
-        }
-        default: {
-            const bool binary = c.op >= kernel::Op::Add;
-            sets[i] = kernel::applyOp(c.op, sets[c.a], binary ? sets[c.b] : kernel::Set(),
-                                      c.op == kernel::Op::Pow ? c.b : 0);
-        }
-        }
-    }
+            if (inputs[r] == dims_[k]) origin_[r] = q[k], direction_[r] = q1[k] - q[k];
     double length2 = 0;
     for (std::size_t k = 0; k < n_; ++k)
         length2 += (q1[k] - q[k]) * (q1[k] - q[k]);
     kernel::FirstHitOptions o;
     o.tolerance = length2 > 0 ? std::max(tol_ / std::sqrt(length2), 1e-15) : 1.0;
     o.surfaceTolerance = tol_;
-    kernel::Point a, b;
-    a.set(u, 0);
-    b.set(u, 1);
-    const auto hit = kernel::firstHit(sets.back() + kernel::Set::constant(raise), a, b, o);
+    const auto hit = chord_.firstHit(tape, origin_, direction_, o, raise);
     return hit ? std::min(1.0, hit->t) : 1.0;
 }
 
@@ -330,18 +318,45 @@ DriveResult Driver::run() {
         length = s * std::sqrt(length);
         auto at = [&](double tau) {
             std::vector<double> p = wrapped(along(q, v, tau * s));
-            if (curved) correct(p, m->cone, length);
+            if (curved) {
+                std::vector<double> predicted;
+                for (const ActiveConstraint& c : m->cone) {
+                    double value = c.value;
+                    for (std::size_t k = 0; k < n_; ++k)
+                        value += c.normal[k] * tau * s * v[k];
+                    predicted.push_back(value);
+                }
+                correct(p, m->cone, length, predicted);
+            }
             return p;
         };
         double tau = h;
         std::vector<double> next = at(tau);
         if (!ok(next)) {
-            // Back to the last point within the contact band (q itself is one).
-            double lo = 0, hi = tau;
-            for (int i = 0; i < 50 && hi - lo > 1e-15; ++i) {
-                const double mid = 0.5 * (lo + hi);
-                (ok(at(mid)) ? lo : hi) = mid;
-            }
+            // Back to the last point within the contact band (q itself is one), by bisection.
+            // The band's edge is a few tolerances before the hit unless the stretch grazes the
+            // surface: once a point `back` there is in the band, the halvings that only close in
+            // on it from q are taken without evaluating (the same points, the same end), and an
+            // end reached so is checked, with the full bisection if it is not in the band.
+            const double back = tau - (length > 0 ? 16 * tol_ / length : 1.0);
+            const bool backOk = back > 0 && ok(at(back));
+            auto bisect = [&](bool skip) {
+                double lo = 0, hi = tau;
+                bool checked = true;
+                for (int i = 0; i < 50 && hi - lo > 1e-15; ++i) {
+                    const double mid = 0.5 * (lo + hi);
+                    if (skip && mid <= back) {
+                        lo = mid, checked = false;
+                    } else if (ok(at(mid))) {
+                        lo = mid, checked = true;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                return checked || ok(at(lo)) ? std::optional<double>(lo) : std::nullopt;
+            };
+            const std::optional<double> fast = backOk ? bisect(true) : std::nullopt;
+            const double lo = fast ? *fast : *bisect(false);
             tau = lo;
             next = at(tau);
         }
