@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace orienteer::kernel {
@@ -104,15 +105,30 @@ struct HitSearch {
 } // namespace
 
 SegmentTracer::SegmentTracer(const Set& set, const FirstHitOptions& options)
-    : tape_(Tape::compile(set)), options_(options) {
+    : SegmentTracer(Tape::compile(set), options) {}
+
+namespace {
+void checkOptions(const FirstHitOptions& options) {
     if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
         throw std::invalid_argument("firstHit: tolerance must be positive and finite");
     if (!std::isfinite(options.surfaceTolerance) || options.surfaceTolerance < 0.0)
         throw std::invalid_argument("firstHit: surface tolerance must be finite and >= 0");
 }
+} // namespace
+
+SegmentTracer::SegmentTracer(Tape tape, const FirstHitOptions& options)
+    : tape_(std::move(tape)), options_(options) {
+    checkOptions(options);
+}
 
 std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b) {
-    const double surface = options_.surfaceTolerance;
+    return firstHit(a, b, options_);
+}
+
+std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b,
+                                                const FirstHitOptions& options) {
+    checkOptions(options);
+    const double surface = options.surfaceTolerance;
     // Membership pruning keeps the sign at every point of the box, which is all a zero surface
     // tolerance asks; a positive one compares values, so it needs exact pruning.
     const PruneMode mode = surface == 0.0 ? PruneMode::Membership : PruneMode::Exact;
@@ -137,7 +153,7 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b) 
     // A leaf whose box (slightly wider than the segment) reaches the surface while no sample on
     // the segment does is only a candidate: the search goes on for a confirmed hit within
     // kConfirmWindow leaves, which is then reported with the candidate's proven-AIR bound.
-    HitSearch search{segment, options_, surface, points_, {}, {}, {}, {}};
+    HitSearch search{segment, options, surface, points_, {}, {}, {}, {}};
     search.hitAt = hitAt;
     DivisionSettings settings;
     settings.mode = mode;

@@ -51,8 +51,14 @@ struct FirstHitOptions {
 class SegmentTracer {
   public:
     explicit SegmentTracer(const Set& set, const FirstHitOptions& options = {});
+    /// The same over a tape already compiled (Tape::compile of the set): no compile per tracer.
+    explicit SegmentTracer(Tape tape, const FirstHitOptions& options = {});
     /// The first non-AIR point of the segment from a to b (see firstHit).
     std::optional<FirstHit> firstHit(const Point& a, const Point& b);
+    /// The same with other options for this query (a tolerance in t that depends on the
+    /// segment's length); throws as the constructor does for bad ones.
+    std::optional<FirstHit> firstHit(const Point& a, const Point& b,
+                                     const FirstHitOptions& options);
 
   private:
     Tape tape_;
