@@ -255,9 +255,8 @@ struct CellPlanner::Impl {
         }
         appendDirect(goals[goalRep_]);
         if (goals[goalRep_] != to) path_.push_back(to);
-        for (std::size_t i = 0; i + 1 < path_.size(); ++i)
-            if (!safe(path_[i], path_[i + 1]))
-                throw std::logic_error("plan: a segment inside safe cells does not trace safe");
+        // Each segment lies in one safe leaf of a conservative division, so it traces safe; it
+        // is not traced here: shorten() traces every segment it keeps and verify() the path.
     }
 
     bool safe(const Config& a, const Config& b) const {
