@@ -1,6 +1,8 @@
 #include "precise_division.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace orienteer::mapmakers::detail {
 
@@ -136,6 +138,98 @@ std::vector<PreciseDivision::Node> PreciseDivision::leavesAt(std::span<const dou
         if (q[c.dof] <= c.at) stack.push_back(c.lower);
     }
     return out;
+}
+
+void PreciseDivision::leavesUnder(Node n, std::vector<Node>& out) const {
+    std::vector<Node> stack{n};
+    while (!stack.empty()) {
+        const Node m = stack.back();
+        stack.pop_back();
+        const Cell& c = nodes_[m];
+        if (c.kind != CellTree::Kind::Split) {
+            out.push_back(m);
+            continue;
+        }
+        stack.push_back(c.upper);
+        stack.push_back(c.lower);
+    }
+}
+
+void PreciseDivision::collect(std::span<const double> qlo, std::span<const double> qhi,
+                              std::vector<Node>& out) const {
+    std::vector<Node> stack{0};
+    while (!stack.empty()) {
+        const Node n = stack.back();
+        stack.pop_back();
+        const Cell& c = nodes_[n];
+        if (c.kind != CellTree::Kind::Split) {
+            out.push_back(n);
+            continue;
+        }
+        // Closed cells: a query touching the split plane meets both sides. Lower first.
+        if (qhi[c.dof] >= c.at) stack.push_back(c.upper);
+        if (qlo[c.dof] <= c.at) stack.push_back(c.lower);
+    }
+}
+
+template <class Accept>
+void PreciseDivision::acrossPlane(Node n, std::size_t k, double myValue, double planeAt,
+                                  Accept accept, std::vector<Adjacency>& out) const {
+    std::vector<double> qlo(lo(n).begin(), lo(n).end()), qhi(hi(n).begin(), hi(n).end());
+    qlo[k] = qhi[k] = planeAt;
+    std::vector<Node> found;
+    collect(qlo, qhi, found);
+    const auto al = lo(n), ah = hi(n);
+    for (const Node b : found) {
+        if (b == n) continue;
+        const auto bl = lo(b), bh = hi(b);
+        if (!accept(bl[k], bh[k])) continue;
+        // A face patch of positive measure: overlap in every other DOF not fixed (a fixed DOF
+        // is the one value in every cell).
+        bool patch = true;
+        for (std::size_t j = 0; j < dofs_ && patch; ++j)
+            if (j != k && !fixed_.at[j]) patch = std::min(ah[j], bh[j]) > std::max(al[j], bl[j]);
+        if (patch) out.push_back({b, static_cast<std::uint32_t>(k), myValue, planeAt});
+    }
+}
+
+void PreciseDivision::neighbours(Node n, std::vector<Adjacency>& out) const {
+    // CellGraph::neighbours over the division's own tree (the same seams, the same order).
+    constexpr double kTurn = 2 * std::numbers::pi;
+    const auto l = lo(n), h = hi(n);
+    for (std::size_t k = 0; k < dofs_; ++k) {
+        if (fixed_.at[k]) continue;
+        const Dof& d = map_.dofs()[k];
+        const double lk = l[k], hk = h[k];
+        if (lk > d.lo)
+            acrossPlane(
+                n, k, lk, lk, [lk](double, double bh) { return bh == lk; }, out);
+        if (hk < d.hi)
+            acrossPlane(
+                n, k, hk, hk, [hk](double bl, double) { return bl == hk; }, out);
+        if (!wraps(d)) continue;
+        if (std::abs((d.hi - d.lo) - kTurn) <= 1e-9 * kTurn) {
+            if (lk == d.lo)
+                acrossPlane(
+                    n, k, lk, d.hi, [&d](double, double bh) { return bh == d.hi; }, out);
+            if (hk == d.hi)
+                acrossPlane(
+                    n, k, hk, d.lo, [&d](double bl, double) { return bl == d.lo; }, out);
+            continue;
+        }
+        const double up = d.lo + kTurn, down = d.hi - kTurn;
+        auto holds = [](double at) {
+            return [at](double bl, double bh) { return bl <= at && at <= bh; };
+        };
+        if (lk == d.lo) acrossPlane(n, k, lk, up, holds(up), out);
+        if (lk <= up && up <= hk)
+            acrossPlane(
+                n, k, up, d.lo, [&d](double bl, double) { return bl == d.lo; }, out);
+        if (hk == d.hi) acrossPlane(n, k, hk, down, holds(down), out);
+        if (lk <= down && down <= hk)
+            acrossPlane(
+                n, k, down, d.hi, [&d](double, double bh) { return bh == d.hi; }, out);
+    }
 }
 
 CellTree PreciseDivision::cells() {

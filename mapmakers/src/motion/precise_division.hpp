@@ -40,6 +40,24 @@ class PreciseDivision {
     /// Halves a refinable leaf once in every DOF below maxDepth, its parts decided or left
     /// contact.
     void refine(Node n);
+    /// The leaves inside node n's box (n itself when it is a leaf), appended in tree order.
+    void leavesUnder(Node n, std::vector<Node>& out) const;
+
+    /// One face patch from a leaf to a neighbour, as CellGraph::Adjacency: across DOF `dof`,
+    /// the leaf's side at `mine`, the neighbour's at `theirs` (a whole turn apart across a seam).
+    struct Adjacency {
+        Node leaf = 0;
+        std::uint32_t dof = 0;
+        double mine = 0, theirs = 0;
+    };
+    /// The leaf's face neighbours over the DOFs not fixed, seams glued as CellGraph glues them
+    /// (motion/cell_graph.hpp), appended to out in a fixed order. The division changes in
+    /// place, so these are found afresh on each call.
+    void neighbours(Node n, std::vector<Adjacency>& out) const;
+    std::span<const double> lo(Node n) const { return {&lo_[n * dofs_], dofs_}; }
+    std::span<const double> hi(Node n) const { return {&hi_[n * dofs_], dofs_}; }
+    std::size_t nodeCount() const { return nodes_.size(); }
+
     /// The time limit ran out during a division: the cells it left are contact.
     bool timedOut() const { return timedOut_; }
     std::size_t cellCount() const { return leafCount_; }
@@ -61,12 +79,16 @@ class PreciseDivision {
         Node lower = 0, upper = 0;
         kernel::Tape tape; ///< Contact: the tape pruned to the cell, for refine()
     };
-    std::span<const double> lo(Node n) const { return {&lo_[n * dofs_], dofs_}; }
-    std::span<const double> hi(Node n) const { return {&hi_[n * dofs_], dofs_}; }
     int depth(Node n, std::size_t k) const { return depth_[n * dofs_ + k]; }
     /// Splits leaf n in half across the shallowest DOF below target_ and descends into both.
     void split(const kernel::Division<PreciseDivision>& d, Node n, const kernel::Tape& tape);
     Node add(std::span<const double> lo, std::span<const double> hi, std::span<const int> depth);
+    /// Leaves whose closed boxes meet the closed box [qlo, qhi].
+    void collect(std::span<const double> qlo, std::span<const double> qhi,
+                 std::vector<Node>& out) const;
+    template <class Accept>
+    void acrossPlane(Node n, std::size_t k, double myValue, double planeAt, Accept accept,
+                     std::vector<Adjacency>& out) const;
 
     const PreciseMap& map_;
     std::size_t dofs_;

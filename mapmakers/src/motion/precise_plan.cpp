@@ -4,7 +4,9 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "cell_planner.hpp"
+#include "lazy_route.hpp"
 #include "precise_division.hpp"
+#include "precise_tracer.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -72,17 +74,13 @@ PlanResult planOnPreciseMap(const PreciseMap& map, const std::vector<double>& fr
     // Fixed design parameters: the division and the search keep to the slice through the start
     // (fixed_dofs.hpp); the map traces its segments with the fixed values put back.
     const detail::FixedDofs fixed = detail::fixedParameters(dofs, from, to, options);
-    const detail::FixedDofsMap slice(map, fixed);
+    const detail::PreciseTracer traced(map);
+    const detail::FixedDofsMap slice(traced, fixed);
     const std::vector<Dof> searchedDofs = fixed.searchedDofs(dofs);
     const std::vector<double> searchedFrom = fixed.searched(from), searchedTo = fixed.searched(to);
     detail::PlanBudget budget(options);
-    // Auto: 6 in up to 3 DOFs, shallower above so that a start depth divides into at most
-    // about 2^18 cells.
-    const int startDepth =
-        options.startDepth >= 0
-            ? options.startDepth
-            : std::clamp(18 / static_cast<int>(std::max<std::size_t>(1, searchedDofs.size())), 2,
-                         6);
+    // Auto: one halving of every DOF; the routes refine the rest (lazy_route.hpp).
+    const int startDepth = options.startDepth >= 0 ? options.startDepth : 1;
     PreciseDivision division(map, std::min(startDepth, options.maxDepth), options.maxDepth, budget,
                              fixed);
     std::size_t searched = 0, searches = 0;
@@ -110,6 +108,15 @@ PlanResult planOnPreciseMap(const PreciseMap& map, const std::vector<double>& fr
         }
     if (division.timedOut() || budget.expired()) return timeLimit();
     for (;;) {
+        // Refine along the cheapest route until it is safe or none is left (lazy_route.hpp);
+        // then the cell search over the division decides, as over any conservative cell tree.
+        detail::LazyRouter router(division, dofs, from, to, budget);
+        for (;;) {
+            const detail::LazyRoute l = router.step(searched);
+            ++searches;
+            if (division.timedOut() || budget.expired()) return timeLimit();
+            if (l != detail::LazyRoute::Refined) break;
+        }
         const CellTree cells = division.cells();
         detail::CellPlanner planner(cells, slice, searchedDofs, budget, options.seed);
         PlanResult r = planner.run(searchedFrom, searchedTo);

@@ -42,8 +42,8 @@ struct PlanOptions {
     /// Polled throughout; when it becomes true the planner throws kernel::Cancelled.
     const std::atomic<bool>* cancel = nullptr;
     /// Precise maps: the interval division first halves undecided cells to this depth in every
-    /// DOF (depth d: cells of the DOF's range over 2^d); negative: 6 in up to 3 DOFs, 18 / DOFs
-    /// (at least 2) above ...
+    /// DOF (depth d: cells of the DOF's range over 2^d); negative: 1, the routes tried refining
+    /// the rest ...
     int startDepth = -1;
     /// ... and refines them along the routes down to at most this depth.
     int maxDepth = 12;
