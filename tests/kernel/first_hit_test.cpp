@@ -193,3 +193,31 @@ TEST(FirstHit, ExitIsTheFirstHitOfTheComplement) {
     ASSERT_TRUE(exit);
     EXPECT_NEAR(exit->point[x], 0.8, 1e-10);
 }
+
+TEST(FirstHit, ATracerOverACompiledTapeWithOptionsPerQueryAnswersAsFirstHitDoes) {
+    // The planner's use: one tracer over a tape compiled once, each query with its own
+    // tolerances; every answer must be firstHit's own on the set.
+    RandomSets random(223);
+    int hits = 0;
+    for (int trial = 0; trial < 10; ++trial) {
+        const auto dims = orienteer::testing::dimensions("tape_d", random.integer(2, 4));
+        RandomSetOptions options;
+        options.flats = random.integer(3, 20);
+        const Set s = random.set(dims, options);
+        SegmentTracer tracer(Tape::compile(s));
+        for (int k = 0; k < 20; ++k) {
+            const Point a = random.point(dims, -1.5, 1.5), b = random.point(dims, -1.5, 1.5);
+            const FirstHitOptions o{k % 2 ? 1e-6 : 1e-9, k % 3 ? 0.0 : 1e-3};
+            const auto mine = tracer.firstHit(a, b, o), theirs = firstHit(s, a, b, o);
+            ASSERT_EQ(mine.has_value(), theirs.has_value());
+            if (!mine) continue;
+            ++hits;
+            EXPECT_EQ(mine->t, theirs->t);
+            EXPECT_EQ(mine->tLower, theirs->tLower);
+            EXPECT_EQ(mine->membership, theirs->membership);
+        }
+    }
+    EXPECT_GT(hits, 50); // most random segments meet the set
+    SegmentTracer tracer(Tape::compile(Set::constant(1)));
+    EXPECT_THROW(tracer.firstHit(Point{}, Point{}, {0.0, 0.0}), std::invalid_argument);
+}
