@@ -479,6 +479,21 @@ TEST(PlanOnPreciseMap, RefinesTheUndecidedCellsOfANarrowDoorUntilItIsPassed) {
     EXPECT_NE(coarse.why.find("at the deepest division"), std::string::npos) << coarse.why;
 }
 
+TEST(PlanOnPreciseMap, DividesDeepOnlyWhereTheRoutePassesTheNarrowDoor) {
+    // The door's passage is 0.1 wide in C-space, so a uniform division that resolves it has
+    // cells of at most 0.05 in y: 2^9 and more of them across each DOF's range. Refined along
+    // the routes tried, the division stays a small fraction of that (a start depth of 6 alone
+    // would be 2^12 cells).
+    const Scene scene = squareRoomWithDoors(1.1);
+    const PreciseMap map = PreciseMap::build(scene);
+    const PlanResult r = planOnPreciseMap(map, {0, 0}, {6, 0.5});
+    expectPathSafe(scene, map, scene.dofs, r, 0.005);
+    const double width = scene.dofs[1].hi - scene.dofs[1].lo;
+    const double uniform = std::pow(2.0, 2 * std::ceil(std::log2(width / 0.05)));
+    EXPECT_LT(static_cast<double>(r.cellsInMap), uniform / 200) << r.cellsInMap << " cells";
+    EXPECT_GT(r.searches, 1u);
+}
+
 TEST(PlanOnPreciseMap, ProvesThatASquareCannotLeaveARoomWithNarrowDoors) {
     const Scene scene = planScene("square_room_narrow_doors.json");
     const PreciseMap map = PreciseMap::build(scene);
