@@ -157,7 +157,8 @@ void PreciseDivision::leavesUnder(Node n, std::vector<Node>& out) const {
 
 void PreciseDivision::collect(std::span<const double> qlo, std::span<const double> qhi,
                               std::vector<Node>& out) const {
-    std::vector<Node> stack{0};
+    std::vector<Node>& stack = stack_;
+    stack.assign(1, 0);
     while (!stack.empty()) {
         const Node n = stack.back();
         stack.pop_back();
@@ -175,9 +176,12 @@ void PreciseDivision::collect(std::span<const double> qlo, std::span<const doubl
 template <class Accept>
 void PreciseDivision::acrossPlane(Node n, std::size_t k, double myValue, double planeAt,
                                   Accept accept, std::vector<Adjacency>& out) const {
-    std::vector<double> qlo(lo(n).begin(), lo(n).end()), qhi(hi(n).begin(), hi(n).end());
+    std::vector<double>&qlo = qlo_, &qhi = qhi_;
+    qlo.assign(lo(n).begin(), lo(n).end());
+    qhi.assign(hi(n).begin(), hi(n).end());
     qlo[k] = qhi[k] = planeAt;
-    std::vector<Node> found;
+    std::vector<Node>& found = found_;
+    found.clear();
     collect(qlo, qhi, found);
     const auto al = lo(n), ah = hi(n);
     for (const Node b : found) {

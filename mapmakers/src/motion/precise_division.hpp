@@ -104,6 +104,9 @@ class PreciseDivision {
     std::size_t leafCount_ = 1;
     std::vector<int> target_; ///< per DOF: the depth the current descent divides to
     kernel::Box box_;         ///< scratch for box()
+    /// Scratch for collect() and acrossPlane(): a division is not shared between threads.
+    mutable std::vector<Node> stack_, found_;
+    mutable std::vector<double> qlo_, qhi_;
     std::size_t examined_ = 0;
     bool timedOut_ = false;
 };
