@@ -21,6 +21,12 @@ class ShortCircuit {
   public:
     ShortCircuit() = default;
     ShortCircuit(const Tape& tape, std::span<const Dimension> dofs, double tolerance);
+    /// The same classifier with its evaluation order learned from `samples` (configurations,
+    /// dofs.size() values each): each min/max node takes first the operand with the least
+    /// expected work per chance of deciding it alone (a max safe, a min prohibited) at the
+    /// samples. Every answer is the same as without samples; only the work differs.
+    ShortCircuit(const Tape& tape, std::span<const Dimension> dofs, double tolerance,
+                 std::span<const double> samples);
     /// 0 prohibited (value < −tolerance), 1 contact (|value| ≤ tolerance), 2 safe; −1 when the
     /// tape has no min/max root or the skeleton left the root undecided (evaluate the whole
     /// tape). `executed` (optional): clauses run.
@@ -29,25 +35,47 @@ class ShortCircuit {
     /// Clauses of the whole tape (to compare with `executed`).
     std::size_t size() const { return code_.size(); }
     bool usable() const { return root_ >= 0; }
+    std::size_t prefixSize() const { return prefixEnd_; } ///< shared clauses, run first
+    std::size_t leafCount() const { return leaves_.size(); }
+    std::size_t nodeCount() const { return nodes_.size(); }
 
   private:
+    /// Per tape clause (leaves and skeleton nodes): expected work, and the fractions of the
+    /// samples where it is safe and prohibited.
+    struct Priority {
+        std::vector<double> cost, safe, prohibited;
+    };
+    void build(const Tape& tape, std::span<const Dimension> dofs, const Priority* priority);
+    /// Every leaf's class at q, written at its tape clause.
+    void leafClasses(const double* q, std::vector<double>& slots,
+                     std::vector<std::int8_t>& classOf) const;
+
     struct Node {
         bool isMax = false;
-        std::uint32_t children = 0; ///< child edges (leaves and nodes)
-        std::uint32_t rangeEnd = 0; ///< leaves_ index after this node's leaves
+        std::uint32_t clause = 0;  ///< in the tape
+        bool closed = false;       ///< no leaf or node below it has a parent outside its subtree
+        std::uint8_t children = 0; ///< child edges (leaves and nodes): 2, min and max are binary
+        std::uint32_t rangeBegin = 0, rangeEnd = 0; ///< leaves_ first visited through it
         std::vector<std::uint32_t> parents;
     };
     struct Leaf {
-        std::uint32_t begin = 0, end = 0; ///< code range (empty: computed in the prefix)
+        std::uint32_t begin = 0, end = 0;             ///< code of its own clauses (may be empty)
+        std::uint32_t groupsBegin = 0, groupsEnd = 0; ///< groups_ it needs, in groupOrder_
         std::uint32_t slot = 0;
+        std::uint32_t clause = 0; ///< in the tape
+        bool constant = false;    ///< a constant leaf (folded: never emitted), value `value`
+        double value = 0;
         std::vector<std::uint32_t> parents;
     };
+    struct Group {
+        std::uint32_t begin = 0, end = 0; ///< code range
+    };
     QueryTape code_;
-    std::uint32_t prefixEnd_ = 0;
+    std::uint32_t prefixEnd_ = 0; ///< code of every group (what the eager order ran first)
     std::vector<Node> nodes_;
-    std::vector<Leaf> leaves_; ///< in evaluation order
-    std::vector<std::int8_t> agg0_;
-    std::vector<std::uint32_t> pending0_;
+    std::vector<Leaf> leaves_;  ///< in evaluation order
+    std::vector<Group> groups_; ///< shared clauses, by the first leaf (in order) that needs them
+    std::vector<std::uint32_t> groupOrder_; ///< per leaf, ascending: dependencies first
     int root_ = -1;
     double tolerance_ = 0;
 };
