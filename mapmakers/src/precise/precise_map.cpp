@@ -133,7 +133,17 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
         eval_->tape = kernel::Tape::compile(eval_->prunable);
     }
     eval_->full = kernel::QueryTape(eval_->tape, eval_->dims);
-    eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_);
+    {
+        // The short circuit's order is learned from a deterministic sample of scattered
+        // configurations (kernel/short_circuit.hpp); its answers do not depend on it.
+        std::mt19937 rng(2);
+        std::vector<double> samples(256 * dofs_.size());
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            const Dof& d = dofs_[i % dofs_.size()];
+            samples[i] = std::uniform_real_distribution<double>(d.lo, d.hi)(rng);
+        }
+        eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_, samples);
+    }
     if (eval_->cold.usable()) {
         // Deterministic sample of the work it saves (clauses run, not time).
         std::mt19937 rng(1);
@@ -313,6 +323,20 @@ void PreciseMap::classifyBatch(std::span<const double> configs,
     for (std::size_t k = 0; k < n; ++k)
         coords[eval_->dims[k].index()] = columns[k].data();
     std::vector<double> values(block);
+    if (eval_->useCold) {
+        // Scattered rows: each classified by the short circuit (as a cold classify), which runs
+        // a small part of the tape; the rare row it leaves undecided runs the whole tape.
+        std::vector<double>& slots = cache.slots;
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            const double* q = configs.data() + i * n;
+            const int k = eval_->cold.classify(q, slots);
+            out[i] = k == 0   ? Classification::Prohibited
+                     : k == 1 ? Classification::Contact
+                     : k == 2 ? Classification::Safe
+                              : fromPotential(eval_->full.eval(q, slots));
+        }
+        return;
+    }
     for (std::size_t start = 0; start < out.size(); start += block) {
         const std::size_t count = std::min(block, out.size() - start);
         for (std::size_t i = 0; i < count; ++i)
