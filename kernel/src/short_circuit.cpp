@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <tuple>
 #include <utility>
 
 namespace orienteer::kernel {
@@ -341,8 +342,14 @@ void ShortCircuit::build(const Tape& tape, std::span<const Dimension> dofs,
     codeAt[m] = at;
     prefixEnd_ = 0;
     for (std::size_t r = 0; r < L; ++r) {
-        groups_.push_back({codeAt[groupRange[r].first], codeAt[groupRange[r].second]});
-        prefixEnd_ += groups_.back().end - groups_.back().begin;
+        Group g;
+        g.begin = codeAt[groupRange[r].first];
+        g.end = codeAt[groupRange[r].second];
+        g.depBegin = static_cast<std::uint32_t>(deps_.size());
+        deps_.insert(deps_.end(), groupDeps[r].begin(), groupDeps[r].end());
+        g.depEnd = static_cast<std::uint32_t>(deps_.size());
+        groups_.push_back(g);
+        prefixEnd_ += g.end - g.begin;
     }
     // Per leaf: the groups it needs, closed under the groups' own dependencies, ascending (a
     // group depends only on groups of smaller index: its clauses' operands are needed by its
@@ -364,6 +371,11 @@ void ShortCircuit::build(const Tape& tape, std::span<const Dimension> dofs,
         const auto& seg = segment[order[r]];
         groupsRead(seg, kNever, direct);
         if (owner[leafClause0] == kShared) direct.push_back(first[leafClause0]);
+        std::sort(direct.begin(), direct.end());
+        direct.erase(std::unique(direct.begin(), direct.end()), direct.end());
+        l.directBegin = static_cast<std::uint32_t>(deps_.size());
+        deps_.insert(deps_.end(), direct.begin(), direct.end());
+        l.directEnd = static_cast<std::uint32_t>(deps_.size());
         for (std::uint32_t g : direct)
             if (seen[g] != tag) {
                 seen[g] = tag;
@@ -390,6 +402,16 @@ void ShortCircuit::build(const Tape& tape, std::span<const Dimension> dofs,
         nodes_[i].rangeBegin = rangeBegin[i];
         nodes_[i].rangeEnd = rangeEnd[i];
     }
+    auto flatten = [&](auto& x) {
+        x.pBegin = static_cast<std::uint32_t>(parents_.size());
+        parents_.insert(parents_.end(), x.parents.begin(), x.parents.end());
+        x.pEnd = static_cast<std::uint32_t>(parents_.size());
+        x.parents = {};
+    };
+    for (Node& x : nodes_)
+        flatten(x);
+    for (Leaf& x : leaves_)
+        flatten(x);
 }
 
 namespace {
@@ -403,12 +425,13 @@ struct QueryState {
     std::vector<NodeState> nodes;
     std::vector<std::uint32_t> groupDone;
     std::vector<std::pair<std::uint32_t, int>> stack;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> groupStack; ///< group, next dependency
 };
 thread_local QueryState state;
 } // namespace
 
-int ShortCircuit::classify(const double* q, std::vector<double>& slots,
-                           std::size_t* executed) const {
+int ShortCircuit::classify(const double* q, std::vector<double>& slots, std::size_t* executed,
+                           std::size_t* leavesRun) const {
     if (root_ < 0) return -1;
     if (slots.size() < code_.slotCount()) slots.resize(code_.slotCount());
     double* s = slots.data();
@@ -434,59 +457,85 @@ int ShortCircuit::classify(const double* q, std::vector<double>& slots,
         return x;
     };
     auto decidedAt = [&](std::uint32_t i) { return ns[i].epoch == epoch && ns[i].cls >= 0; };
-    std::size_t work = 0;
+    const std::uint32_t* parents = parents_.data();
+    const std::uint32_t* deps = deps_.data();
+    auto& gstack = st.groupStack;
+    std::size_t work = 0, run = 0;
     // Classes: 0 prohibited < 1 contact < 2 safe; max/min of values ↔ max/min of classes.
     // offer() returns the outermost node decided by the offer of class c to `start` (or −1).
-    auto offer = [&](std::uint32_t start, int c) {
+    auto& stack = st.stack;
+    auto offer = [&](std::uint32_t i, int k) {
         std::int64_t top = -1;
-        auto& stack = st.stack;
-        stack.assign(1, {start, c});
-        while (!stack.empty()) {
-            auto [i, k] = stack.back();
-            stack.pop_back();
+        stack.clear();
+        for (;;) {
             NodeState& x = node(i);
-            if (x.cls >= 0) continue;
             const Node& nd = nodes_[i];
             int decided = -1;
-            if (nd.isMax ? k == 2 : k == 0) {
-                decided = k;
-            } else {
-                x.agg = static_cast<std::int8_t>(nd.isMax ? std::max<int>(x.agg, k)
-                                                          : std::min<int>(x.agg, k));
-                if (--x.pending == 0) decided = x.agg;
+            if (x.cls < 0) {
+                if (nd.isMax ? k == 2 : k == 0) {
+                    decided = k;
+                } else {
+                    x.agg = static_cast<std::int8_t>(nd.isMax ? std::max<int>(x.agg, k)
+                                                              : std::min<int>(x.agg, k));
+                    if (--x.pending == 0) decided = x.agg;
+                }
             }
-            if (decided < 0) continue;
-            x.cls = static_cast<std::int8_t>(decided);
-            top = i;
-            for (std::uint32_t p : nd.parents)
-                stack.emplace_back(p, decided);
+            if (decided >= 0) {
+                x.cls = static_cast<std::int8_t>(decided);
+                top = i;
+                if (nd.pEnd - nd.pBegin == 1) { // the common case: one parent, no stack
+                    i = parents[nd.pBegin];
+                    k = decided;
+                    continue;
+                }
+                for (std::uint32_t p = nd.pBegin; p < nd.pEnd; ++p)
+                    stack.emplace_back(parents[p], decided);
+            }
+            if (stack.empty()) return top;
+            std::tie(i, k) = stack.back();
+            stack.pop_back();
         }
-        return top;
     };
     const auto root = static_cast<std::uint32_t>(root_);
-    for (std::size_t i = 0; i < leaves_.size();) {
+    const std::size_t count = leaves_.size();
+    for (std::size_t i = 0; i < count;) {
         const Leaf& l = leaves_[i];
         bool needed = false;
-        for (std::uint32_t p : l.parents)
-            needed = needed || !decidedAt(p);
+        for (std::uint32_t p = l.pBegin; p < l.pEnd && !needed; ++p)
+            needed = !decidedAt(parents[p]);
         if (!needed) {
             ++i;
             continue;
         }
-        for (std::uint32_t j = l.groupsBegin; j < l.groupsEnd; ++j) {
-            const std::uint32_t g = groupOrder_[j];
-            if (done[g] == epoch) continue;
-            done[g] = epoch;
-            code_.run(q, s, groups_[g].begin, groups_[g].end);
-            work += groups_[g].end - groups_[g].begin;
+        // Its groups, each after the groups it reads (depth first; a group done this query
+        // ends the descent).
+        for (std::uint32_t j = l.directBegin; j < l.directEnd; ++j) {
+            if (done[deps[j]] == epoch) continue;
+            gstack.clear();
+            gstack.emplace_back(deps[j], groups_[deps[j]].depBegin);
+            while (!gstack.empty()) {
+                const std::uint32_t g = gstack.back().first;
+                const std::uint32_t next = gstack.back().second;
+                if (next < groups_[g].depEnd) {
+                    gstack.back().second = next + 1;
+                    const std::uint32_t h = deps[next];
+                    if (done[h] != epoch) gstack.emplace_back(h, groups_[h].depBegin);
+                    continue;
+                }
+                gstack.pop_back();
+                done[g] = epoch;
+                code_.run(q, s, groups_[g].begin, groups_[g].end);
+                work += groups_[g].end - groups_[g].begin;
+            }
         }
         code_.run(q, s, l.begin, l.end);
         work += l.end - l.begin;
+        ++run;
         const double v = l.constant ? l.value : s[l.slot];
         const int c = std::abs(v) <= tolerance_ ? 1 : v < 0 ? 0 : 2;
         std::int64_t top = -1;
-        for (std::uint32_t p : l.parents) {
-            const std::int64_t t = offer(p, c);
+        for (std::uint32_t p = l.pBegin; p < l.pEnd; ++p) {
+            const std::int64_t t = offer(parents[p], c);
             if (t >= 0) top = t;
         }
         if (decidedAt(root)) break;
@@ -498,6 +547,7 @@ int ShortCircuit::classify(const double* q, std::vector<double>& slots,
                                                  : i + 1;
     }
     if (executed) *executed = work;
+    if (leavesRun) *leavesRun = run;
     return decidedAt(root) ? ns[root].cls : -1;
 }
 

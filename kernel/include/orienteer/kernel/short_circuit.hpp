@@ -30,8 +30,9 @@ class ShortCircuit {
     /// 0 prohibited (value < −tolerance), 1 contact (|value| ≤ tolerance), 2 safe; −1 when the
     /// tape has no min/max root or the skeleton left the root undecided (evaluate the whole
     /// tape). `executed` (optional): clauses run.
-    int classify(const double* q, std::vector<double>& slots,
-                 std::size_t* executed = nullptr) const;
+    /// `leavesRun` (optional): leaves evaluated (each costs some bookkeeping besides its code).
+    int classify(const double* q, std::vector<double>& slots, std::size_t* executed = nullptr,
+                 std::size_t* leavesRun = nullptr) const;
     /// Clauses of the whole tape (to compare with `executed`).
     std::size_t size() const { return code_.size(); }
     bool usable() const { return root_ >= 0; }
@@ -56,19 +57,23 @@ class ShortCircuit {
         bool closed = false;       ///< no leaf or node below it has a parent outside its subtree
         std::uint8_t children = 0; ///< child edges (leaves and nodes): 2, min and max are binary
         std::uint32_t rangeBegin = 0, rangeEnd = 0; ///< leaves_ first visited through it
-        std::vector<std::uint32_t> parents;
+        std::vector<std::uint32_t> parents;         ///< while building; then parents_[pBegin, pEnd)
+        std::uint32_t pBegin = 0, pEnd = 0;
     };
     struct Leaf {
         std::uint32_t begin = 0, end = 0;             ///< code of its own clauses (may be empty)
         std::uint32_t groupsBegin = 0, groupsEnd = 0; ///< groups_ it needs, in groupOrder_
+        std::uint32_t directBegin = 0, directEnd = 0; ///< groups its own clauses read, in deps_
         std::uint32_t slot = 0;
         std::uint32_t clause = 0; ///< in the tape
         bool constant = false;    ///< a constant leaf (folded: never emitted), value `value`
         double value = 0;
-        std::vector<std::uint32_t> parents;
+        std::vector<std::uint32_t> parents; ///< while building; then parents_[pBegin, pEnd)
+        std::uint32_t pBegin = 0, pEnd = 0;
     };
     struct Group {
-        std::uint32_t begin = 0, end = 0; ///< code range
+        std::uint32_t begin = 0, end = 0;       ///< code range
+        std::uint32_t depBegin = 0, depEnd = 0; ///< groups its clauses read, in deps_
     };
     QueryTape code_;
     std::uint32_t prefixEnd_ = 0; ///< code of every group (what the eager order ran first)
@@ -76,6 +81,8 @@ class ShortCircuit {
     std::vector<Leaf> leaves_;  ///< in evaluation order
     std::vector<Group> groups_; ///< shared clauses, by the first leaf (in order) that needs them
     std::vector<std::uint32_t> groupOrder_; ///< per leaf, ascending: dependencies first
+    std::vector<std::uint32_t> parents_;    ///< of every node and leaf, flat
+    std::vector<std::uint32_t> deps_;       ///< direct group dependencies, flat
     int root_ = -1;
     double tolerance_ = 0;
 };
