@@ -14,6 +14,7 @@
 #include "orienteer/kernel/tape.hpp"
 
 #include "prunable_form.hpp"
+#include "translation_index.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -55,9 +56,11 @@ struct PreciseMap::Evaluators {
     kernel::Set prunable; ///< detail::prunableForm(obstacle)
     kernel::Tape tape;    ///< of prunable
     kernel::QueryTape full;
-    kernel::ShortCircuit cold; ///< classify without a cached level
-    bool useCold = false;      ///< when it runs less than half the tape on typical queries
-    std::vector<double> range; ///< hi − lo per DOF (level k half-width: range / (16 · 4^k))
+    kernel::ShortCircuit cold;      ///< classify without a cached level
+    detail::TranslationIndex index; ///< decided cells over the translation DOFs
+    bool useCold = false;           ///< when it costs less than the whole tape on typical queries
+    bool useColdBatch = false;      ///< when it costs less than the batch evaluator's whole tape
+    std::vector<double> range;      ///< hi − lo per DOF (level k half-width: range / (16 · 4^k))
     std::uint64_t id = 0;
 };
 
@@ -145,19 +148,28 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
         eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_, samples);
     }
     if (eval_->cold.usable()) {
-        // Deterministic sample of the work it saves (clauses run, not time).
+        // Deterministic sample of its cost against the whole tape's, in a count model of time
+        // (per clause run, per leaf's bookkeeping; the batch evaluator's clauses are SIMD, some
+        // six times cheaper per configuration than one configuration's).
+        constexpr double kClause = 1.0, kLeaf = 14.0, kBatchClause = 0.15;
         std::mt19937 rng(1);
         std::vector<double> q(dofs_.size()), slots;
-        std::size_t work = 0, runs = 32;
+        double cost = 0;
+        const std::size_t runs = 64;
+        const auto whole = static_cast<double>(eval_->full.size());
         for (std::size_t r = 0; r < runs; ++r) {
             for (std::size_t i = 0; i < q.size(); ++i)
                 q[i] = std::uniform_real_distribution<double>(dofs_[i].lo, dofs_[i].hi)(rng);
-            std::size_t w = eval_->full.size();
-            if (eval_->cold.classify(q.data(), slots, &w) < 0) w = 2 * eval_->full.size();
-            work += w;
+            std::size_t work = 0, leaves = 0;
+            cost += eval_->cold.classify(q.data(), slots, &work, &leaves) < 0
+                        ? 2 * whole * kClause
+                        : kClause * static_cast<double>(work) + kLeaf * static_cast<double>(leaves);
         }
-        eval_->useCold = 2 * work < runs * eval_->full.size();
+        cost /= static_cast<double>(runs);
+        eval_->useCold = cost < kClause * whole;
+        eval_->useColdBatch = cost < kBatchClause * whole;
     }
+    eval_->index = detail::TranslationIndex(dofs_, eval_->dims, eval_->tape, tolerance_);
     eval_->id = nextMapId++;
 }
 
@@ -287,6 +299,11 @@ Classification PreciseMap::classify(std::span<const double> q) const {
         if (l->range.lo() > tolerance_) return Classification::Safe;
         if (l->range.hi() < -tolerance_) return Classification::Prohibited;
     }
+    if (!l) {
+        // A cell of the translation index decided by its range (translation_index.hpp).
+        const int k = eval_->index.classify(q.data());
+        if (k >= 0) return k == 0 ? Classification::Prohibited : Classification::Safe;
+    }
     if (!l && eval_->useCold) {
         // Cold: evaluate the terms until the min/max skeleton decides (kernel/short_circuit.hpp).
         const int k = eval_->cold.classify(q.data(), c.slots);
@@ -313,6 +330,29 @@ void PreciseMap::classifyBatch(std::span<const double> configs,
             scratch[i] = wrapValue(dofs_[i % n], scratch[i]);
         configs = scratch;
     }
+    // Rows in cells the translation index decides are answered; the others are evaluated.
+    std::vector<std::size_t> open;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const int k = eval_->index.classify(configs.data() + i * n);
+        if (k < 0)
+            open.push_back(i);
+        else
+            out[i] = k == 0 ? Classification::Prohibited : Classification::Safe;
+    }
+    if (eval_->useColdBatch) {
+        // Scattered rows: each classified by the short circuit (as a cold classify), which runs
+        // a small part of the tape; a row it leaves undecided runs the whole tape.
+        std::vector<double>& slots = cache.slots;
+        for (std::size_t i : open) {
+            const double* q = configs.data() + i * n;
+            const int k = eval_->cold.classify(q, slots);
+            out[i] = k == 0   ? Classification::Prohibited
+                     : k == 1 ? Classification::Contact
+                     : k == 2 ? Classification::Safe
+                              : fromPotential(eval_->full.eval(q, slots));
+        }
+        return;
+    }
     // Structure of arrays: one column per DOF, indexed by Dimension::index().
     std::uint32_t maxIndex = 0;
     for (auto d : eval_->dims)
@@ -323,28 +363,14 @@ void PreciseMap::classifyBatch(std::span<const double> configs,
     for (std::size_t k = 0; k < n; ++k)
         coords[eval_->dims[k].index()] = columns[k].data();
     std::vector<double> values(block);
-    if (eval_->useCold) {
-        // Scattered rows: each classified by the short circuit (as a cold classify), which runs
-        // a small part of the tape; the rare row it leaves undecided runs the whole tape.
-        std::vector<double>& slots = cache.slots;
-        for (std::size_t i = 0; i < out.size(); ++i) {
-            const double* q = configs.data() + i * n;
-            const int k = eval_->cold.classify(q, slots);
-            out[i] = k == 0   ? Classification::Prohibited
-                     : k == 1 ? Classification::Contact
-                     : k == 2 ? Classification::Safe
-                              : fromPotential(eval_->full.eval(q, slots));
-        }
-        return;
-    }
-    for (std::size_t start = 0; start < out.size(); start += block) {
-        const std::size_t count = std::min(block, out.size() - start);
+    for (std::size_t start = 0; start < open.size(); start += block) {
+        const std::size_t count = std::min(block, open.size() - start);
         for (std::size_t i = 0; i < count; ++i)
             for (std::size_t k = 0; k < n; ++k)
-                columns[k][i] = configs[(start + i) * n + k];
+                columns[k][i] = configs[open[start + i] * n + k];
         cache.batch.eval(eval_->tape, coords, count, values.data());
         for (std::size_t i = 0; i < count; ++i)
-            out[start + i] = fromPotential(values[i]);
+            out[open[start + i]] = fromPotential(values[i]);
     }
 }
 
