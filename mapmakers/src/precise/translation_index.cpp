@@ -9,11 +9,13 @@ namespace orienteer::mapmakers::detail {
 
 namespace {
 
-// Budget: interval evaluations (with pruning) of about 3·10^6 clauses in all (some 0.1 s), at
-// most 8191 cells; no cell narrower than 1/64 of a DOF's range. An index that decides under a
-// fifth of a scattered sample is dropped: rotation ranges make the bounds of most 6-DOF maps
-// too loose for cells over translations alone to decide.
-constexpr double kClauseBudget = 3e6;
+// Budget: interval evaluations (with pruning, some 100 ns a clause) of about 10^6 clauses in
+// all, at most 8191 cells, none narrower than 1/64 of a DOF's range; a tape too long for 64
+// cells gets no index. An index that decides under a fifth of a scattered sample is dropped:
+// rotation ranges make the bounds of most 6-DOF maps too loose for cells over translations
+// alone to decide.
+constexpr double kClauseBudget = 1e6;
+constexpr double kMinCells = 64;
 constexpr double kMinDecided = 0.2;
 constexpr std::size_t kMaxCells = 8191;
 constexpr double kMinFraction = 1.0 / 64;
@@ -54,8 +56,9 @@ TranslationIndex::TranslationIndex(const std::vector<Dof>& dofs,
     for (std::size_t i = 0; i < dofs.size(); ++i)
         if (dofs[i].type == DofType::Translate && dofs[i].hi > dofs[i].lo) moving.push_back(i);
     if (moving.empty() || tape.size() == 0) return;
-    const auto budget = static_cast<std::size_t>(std::clamp(
-        kClauseBudget / static_cast<double>(tape.size()), 15.0, static_cast<double>(kMaxCells)));
+    const double cells = kClauseBudget / static_cast<double>(tape.size());
+    if (cells < kMinCells) return;
+    const auto budget = static_cast<std::size_t>(std::min(cells, static_cast<double>(kMaxCells)));
     CellStep step{dims, {}};
     const kernel::Division<CellStep> division(step, {kernel::PruneMode::Exact, 64, nullptr});
     // Depth first (one pruned tape per level held at a time), no deeper than the budget would
