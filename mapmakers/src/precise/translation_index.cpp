@@ -16,6 +16,7 @@ namespace {
 // alone to decide.
 constexpr double kClauseBudget = 1e6;
 constexpr double kMinCells = 64;
+constexpr std::size_t kProbes = 16;
 constexpr double kMinDecided = 0.2;
 constexpr std::size_t kMaxCells = 8191;
 constexpr double kMinFraction = 1.0 / 64;
@@ -40,7 +41,11 @@ struct CellStep {
             scratch.set(dims[i], kernel::Interval(c.lo[i], c.hi[i]));
         return scratch;
     }
-    kernel::Examine examine(const Cell&) const { return kernel::Examine::Prune; }
+    bool prune = true;
+
+    kernel::Examine examine(const Cell&) const {
+        return prune ? kernel::Examine::Prune : kernel::Examine::Range;
+    }
     void divide(const kernel::Division<CellStep>&, Cell& c, const kernel::Examination& e) {
         c.range = e.range();
         c.tape = e.tape();
@@ -59,8 +64,33 @@ TranslationIndex::TranslationIndex(const std::vector<Dof>& dofs,
     const double cells = kClauseBudget / static_cast<double>(tape.size());
     if (cells < kMinCells) return;
     const auto budget = static_cast<std::size_t>(std::min(cells, static_cast<double>(kMaxCells)));
-    CellStep step{dims, {}};
+    CellStep step{dims, {}, false};
     const kernel::Division<CellStep> division(step, {kernel::PruneMode::Exact, 64, nullptr});
+    std::mt19937 rng(3);
+    std::vector<double> q(dofs.size());
+    auto decides = [&](const Cell& c) {
+        return !c.range.isEmpty() && (c.range.lo() > tolerance || c.range.hi() < -tolerance);
+    };
+    {
+        // Probe: cells of the finest size about scattered points. Where hardly any decides
+        // (loose rotation bounds), no index would decide a fifth of the queries: build none.
+        std::size_t decided = 0;
+        for (std::size_t r = 0; r < kProbes; ++r) {
+            Cell c;
+            for (std::size_t i = 0; i < dofs.size(); ++i) {
+                const double x =
+                    std::uniform_real_distribution<double>(dofs[i].lo, dofs[i].hi)(rng);
+                const bool small = std::find(moving.begin(), moving.end(), i) != moving.end();
+                const double h = 0.5 * kMinFraction * (dofs[i].hi - dofs[i].lo);
+                c.lo.push_back(small ? std::max(dofs[i].lo, x - h) : dofs[i].lo);
+                c.hi.push_back(small ? std::min(dofs[i].hi, x + h) : dofs[i].hi);
+            }
+            division.descend(tape, c);
+            decided += decides(c);
+        }
+        if (static_cast<double>(decided) < kMinDecided * kProbes) return;
+    }
+    step.prune = true;
     // Depth first (one pruned tape per level held at a time), no deeper than the budget would
     // allow were every cell split, plus a few levels: the undecided cells are a thin shell.
     std::size_t depthLimit = 3;
@@ -71,12 +101,8 @@ TranslationIndex::TranslationIndex(const std::vector<Dof>& dofs,
     auto visit = [&](auto& self, Cell& c, const kernel::Tape& parent, std::size_t depth) -> void {
         division.descend(parent, c);
         ++examined;
-        if (!c.range.isEmpty() && c.range.lo() > tolerance) {
-            nodes_[c.node].cls = 2;
-            return;
-        }
-        if (!c.range.isEmpty() && c.range.hi() < -tolerance) {
-            nodes_[c.node].cls = 0;
+        if (decides(c)) {
+            nodes_[c.node].cls = c.range.lo() > tolerance ? 2 : 0;
             return;
         }
         // Split the widest translation DOF (relative to its range), if still wide enough.
@@ -113,8 +139,6 @@ TranslationIndex::TranslationIndex(const std::vector<Dof>& dofs,
         root.hi.push_back(d.hi);
     }
     visit(visit, root, tape, 0);
-    std::mt19937 rng(3);
-    std::vector<double> q(dofs.size());
     std::size_t decided = 0;
     const std::size_t samples = 256;
     for (std::size_t r = 0; r < samples; ++r) {

@@ -3,9 +3,16 @@
 // min/max clauses above the root form a skeleton whose leaves are arithmetic terms; the class of
 // a value (prohibited < contact < safe, by the tolerance) commutes with min and max, so a max is
 // safe as soon as one operand is and a min prohibited as soon as one operand is. Leaves are
-// evaluated cheapest first, each from its own clauses (those no other leaf needs; shared clauses
-// run first), by a QueryTape (query_tape.hpp) in that order, and the evaluation stops when the
-// root's class is decided. The answer is the class of the full tape's value at q.
+// evaluated depth first from the root — each node's operands cheapest first, or in the order
+// learned from sample configurations (least expected work per chance of deciding the node) —
+// each from its own clauses (those no other leaf needs), by a QueryTape (query_tape.hpp), and the
+// evaluation stops when the root's class is decided. A clause several leaves share belongs to
+// the group of the first leaf in the order that needs it and runs once a query, when a leaf
+// reading it first runs (after the groups it reads in turn): a query decided by a few leaves
+// skips most shared work. A decided node's remaining leaves are skipped when no node outside it
+// reads them (it is "closed"); elsewhere a leaf runs unless all its parents are decided, so the
+// root is always decided. The answer is the class of the full tape's value at q, bit for bit
+// the values the full tape computes (same operations, same order within each clause).
 #include "orienteer/kernel/dimension.hpp"
 #include "orienteer/kernel/query_tape.hpp"
 #include "orienteer/kernel/tape.hpp"
@@ -27,10 +34,9 @@ class ShortCircuit {
     /// samples. Every answer is the same as without samples; only the work differs.
     ShortCircuit(const Tape& tape, std::span<const Dimension> dofs, double tolerance,
                  std::span<const double> samples);
-    /// 0 prohibited (value < −tolerance), 1 contact (|value| ≤ tolerance), 2 safe; −1 when the
-    /// tape has no min/max root or the skeleton left the root undecided (evaluate the whole
-    /// tape). `executed` (optional): clauses run.
-    /// `leavesRun` (optional): leaves evaluated (each costs some bookkeeping besides its code).
+    /// 0 prohibited (value < −tolerance), 1 contact (|value| ≤ tolerance), 2 safe; −1 only when
+    /// not usable() (evaluate the whole tape). `executed` (optional): clauses run; `leavesRun`
+    /// (optional): leaves evaluated (each costs some bookkeeping besides its code).
     int classify(const double* q, std::vector<double>& slots, std::size_t* executed = nullptr,
                  std::size_t* leavesRun = nullptr) const;
     /// Clauses of the whole tape (to compare with `executed`).
