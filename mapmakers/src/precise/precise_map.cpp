@@ -151,7 +151,8 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
         // Deterministic sample of its cost against the whole tape's, in a count model of time
         // (per clause run, per leaf's bookkeeping; the batch evaluator's clauses are SIMD, some
         // six times cheaper per configuration than one configuration's).
-        constexpr double kClause = 1.0, kLeaf = 14.0, kBatchClause = 0.15;
+        // A query's own bookkeeping (setting up, the index lookup) is some 60 clauses' worth.
+        constexpr double kClause = 1.0, kLeaf = 14.0, kBatchClause = 0.15, kQuery = 60.0;
         std::mt19937 rng(1);
         std::vector<double> q(dofs_.size()), slots;
         double cost = 0;
@@ -165,7 +166,7 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
                         ? 2 * whole * kClause
                         : kClause * static_cast<double>(work) + kLeaf * static_cast<double>(leaves);
         }
-        cost /= static_cast<double>(runs);
+        cost = cost / static_cast<double>(runs) + kQuery;
         eval_->useCold = cost < kClause * whole;
         eval_->useColdBatch = cost < kBatchClause * whole;
     }
