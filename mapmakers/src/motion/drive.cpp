@@ -63,7 +63,8 @@ class Driver {
     Driver(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options)
         : map_(map), dofs_(map.dofs()), request_(request), tol_(map.tolerance()),
           curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
-          options_(options), local_(map.tape(), dimensions(map.dofs()), localPad(map.dofs())),
+          options_(options), local_(detail::LocalTape::forMap(map.tape(), dimensions(map.dofs()),
+                                                              localPad(map.dofs()))),
           analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
         n_ = dofs_.size();
         for (std::size_t k = 0; k < n_; ++k) {
@@ -86,7 +87,17 @@ class Driver {
     DriveResult run();
 
   private:
-    bool ok(std::span<const double> q) const { return map_.potential(q) >= -0.25 * tol_; }
+    /// Within the contact band; read off the local tape where it holds (the band bisection's
+    /// points are near the last contact), else the map's potential (its own query cache).
+    bool ok(std::span<const double> q) const {
+        const bool local = inRange(q) && local_.holds(q);
+        return (local ? local_.value(q) : map_.potential(q)) >= -0.25 * tol_;
+    }
+    bool inRange(std::span<const double> q) const {
+        for (std::size_t k = 0; k < n_; ++k)
+            if (!(q[k] >= dofs_[k].lo && q[k] <= dofs_[k].hi)) return false;
+        return true;
+    }
     std::optional<Motion> motion(const std::vector<Cone>& cones, std::span<const double> q) const;
     void correct(std::vector<double>& q, Cone cone, double limit,
                  const std::vector<double>& predicted);
@@ -113,7 +124,7 @@ class Driver {
     const DriveRequest& request_;
     double tol_, curveTol_;
     DriveOptions options_;
-    detail::LocalTape local_; ///< before analyser_, which prunes with it
+    detail::LocalTape& local_; ///< this thread's (kept across drives); before analyser_
     detail::ContactAnalyser analyser_;
     kernel::LineTracer chord_;
     std::vector<kernel::Interval> chordBox_; ///< per DOF (scratch)
@@ -339,7 +350,15 @@ DriveResult Driver::run() {
             // on it from q are taken without evaluating (the same points, the same end), and an
             // end reached so is checked, with the full bisection if it is not in the band.
             const double back = tau - (length > 0 ? 16 * tol_ / length : 1.0);
-            const bool backOk = back > 0 && ok(at(back));
+            // The bisection's points are between `back` and the hit, where the next stretch
+            // starts: the local tape is made round them, so they are read off it.
+            const std::vector<double> backPoint = back > 0 ? at(back) : q;
+            std::vector<kernel::Interval> band(n_);
+            for (std::size_t k = 0; k < n_; ++k)
+                band[k] = kernel::Interval(std::min(backPoint[k], next[k]),
+                                           std::max(backPoint[k], next[k]));
+            local_.settle(band);
+            const bool backOk = back > 0 && ok(backPoint);
             auto bisect = [&](bool skip) {
                 double lo = 0, hi = tau;
                 bool checked = true;

@@ -7,13 +7,21 @@
 // gives what pruning the whole tape would, at the cost of the few clauses near B. The larger box
 // is kept while the boxes asked for stay inside it; it is made round a box no wider than the
 // margin, the second time one is asked for near the last.
+//
+// A drive's next drive usually starts where it ended (a mechanism driven stroke by stroke), so
+// the local tape outlives a drive: forMap() keeps one per thread, for the last map driven on it.
+// It is known by its full tape's clause storage, which the cache holds a copy of (tapes share
+// their data), so while cached no other tape can have that storage: a different map always gets
+// a fresh LocalTape, and a kept one is only read inside the box it was pruned to.
 #include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/prune.hpp"
+#include "orienteer/kernel/query_tape.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include <algorithm>
 #include <cstddef>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -24,6 +32,33 @@ class LocalTape {
     /// `dims` per DOF; `pad` per DOF: the least margin of the larger box past a box asked for.
     LocalTape(kernel::Tape full, std::vector<kernel::Dimension> dims, std::vector<double> pad)
         : full_(std::move(full)), dims_(std::move(dims)), pad_(std::move(pad)) {}
+
+    /// This thread's LocalTape for a map whose tape is `full` (per DOF `dims`, `pad`): the one
+    /// the last drive on this thread used when it was for the same tape, DOFs and margins (it
+    /// keeps its larger box and pruned tape), else a new one in its place.
+    static LocalTape& forMap(const kernel::Tape& full, const std::vector<kernel::Dimension>& dims,
+                             const std::vector<double>& pad) {
+        thread_local LocalTape kept{kernel::Tape(), {}, {}};
+        const bool same = kept.full_.clauses().data() == full.clauses().data() &&
+                          kept.full_.size() == full.size() && kept.dims_ == dims &&
+                          kept.pad_ == pad;
+        if (!same) kept = LocalTape(full, dims, pad);
+        return kept;
+    }
+
+    /// Whether configuration q (per DOF) is inside the larger box, where value() holds.
+    bool holds(std::span<const double> q) const {
+        if (!valid_) return false;
+        for (std::size_t k = 0; k < q.size(); ++k)
+            if (!(q[k] >= outer_[k].lo() && q[k] <= outer_[k].hi())) return false;
+        return true;
+    }
+    /// The map's potential at q, for q where holds(q): the local tape's value, which exact
+    /// pruning keeps equal to the whole tape's bit for bit (the same clauses left, in order).
+    double value(std::span<const double> q) {
+        if (!codeValid_) code_ = kernel::QueryTape(local_, dims_), codeValid_ = true;
+        return code_.eval(q.data(), slots_);
+    }
 
     /// The range over `box` (per DOF, dims order) and the tape pruned to it (PruneMode::Exact).
     std::pair<kernel::Interval, kernel::Tape> prune(const std::vector<kernel::Interval>& box) {
@@ -48,16 +83,34 @@ class LocalTape {
             near_[k] = kernel::Interval(box[k].lo() - pad_[k], box[k].hi() + pad_[k]);
         nearValid_ = true;
         if (!again) return full_;
-        outer_ = near_;
-        kernel::Box larger;
-        for (std::size_t k = 0; k < box.size(); ++k)
-            larger.set(dims_[k], outer_[k]);
-        local_ = evaluator_.evalAndPrune(full_, larger, kernel::PruneMode::Exact).second;
-        valid_ = true;
-        return local_;
+        return make(near_);
+    }
+
+    /// Makes the larger box round `box` now, if it is not inside the larger box already and no
+    /// wider than the margin: where a drive knows it will stay (the band round a new contact,
+    /// which its next stretch starts from).
+    void settle(const std::vector<kernel::Interval>& box) {
+        if (inside(box, outer_, valid_)) return;
+        std::vector<kernel::Interval> outer(box.size());
+        for (std::size_t k = 0; k < box.size(); ++k) {
+            if (!(box[k].width() <= pad_[k])) return;
+            outer[k] = kernel::Interval(box[k].lo() - pad_[k], box[k].hi() + pad_[k]);
+        }
+        make(outer);
     }
 
   private:
+    const kernel::Tape& make(const std::vector<kernel::Interval>& outer) {
+        outer_ = outer;
+        kernel::Box larger;
+        for (std::size_t k = 0; k < outer_.size(); ++k)
+            larger.set(dims_[k], outer_[k]);
+        local_ = evaluator_.evalAndPrune(full_, larger, kernel::PruneMode::Exact).second;
+        valid_ = true;
+        codeValid_ = false;
+        return local_;
+    }
+
     static bool inside(const std::vector<kernel::Interval>& box,
                        const std::vector<kernel::Interval>& outer, bool valid) {
         if (!valid) return false;
@@ -71,8 +124,10 @@ class LocalTape {
     std::vector<double> pad_;
     std::vector<kernel::Interval> outer_; ///< local_'s box
     std::vector<kernel::Interval> near_;  ///< round the last small box asked for
-    bool valid_ = false, nearValid_ = false;
-    kernel::Box box_; ///< scratch
+    bool valid_ = false, nearValid_ = false, codeValid_ = false;
+    kernel::QueryTape code_;    ///< local_'s, made on the first value() after local_ changes
+    std::vector<double> slots_; ///< code_'s scratch
+    kernel::Box box_;           ///< scratch
     kernel::IntervalEvaluator evaluator_;
 };
 

@@ -1,0 +1,106 @@
+// drive() keeps the map's tape pruned round the last drive's end per thread, for the next drive
+// (mapmakers/src/motion/local_tape.hpp). That must not change any answer: a drive gives bit for
+// bit what it gives on a fresh thread (nothing kept), whatever was driven before it on its
+// thread: another map with the same DOFs, a map built where a destroyed one was, a drive far
+// from the kept box. The answers are also checked against the geometry (closed form).
+#include "orienteer/mapmakers/motion/drive.hpp"
+#include "orienteer/mapmakers/precise/precise_map.hpp"
+#include "orienteer/mapmakers/scene/scene_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+#include <thread>
+
+using namespace orienteer::mapmakers;
+
+namespace {
+
+// One square nomad (x, y in [−8, 8]) in every scene, so every map has the same DOFs.
+Scene scene(const std::string& obstacles) {
+    return parseScene(
+        R"({"name": "drive cache", "workspace": {"dims": 2, "box": [[-10, 10], [-10, 10]]},
+            "obstacles": [)" +
+            obstacles + R"(], "nomads": [{"name": "square", "shape": {"box": [[-0.5, 0.5],
+            [-0.5, 0.5]]}, "dofs": [{"name": "x", "type": "translate", "axis": "x",
+            "range": [-8, 8]}, {"name": "y", "type": "translate", "axis": "y", "range": [-8, 8]}],
+            "initial": {"x": 0, "y": -2}}]})",
+        "drive cache");
+}
+
+const std::string kSlope = R"({"name": "slope", "shape": {"polygon": [[1, -3], [8, -3], [8, 4]]}})";
+const std::string kWall = R"({"name": "wall", "shape": {"box": [[3, 4], [-5, 5]]}})";
+
+constexpr auto D = DriveRole::Driven, F = DriveRole::Free;
+
+// The square pushed right from (0, −2), its height free: up the slope to (5, 2), or into the wall
+// (its face x = 3 stops the square's side at x = 2.5).
+const DriveRequest kPush{{0, -2}, {D, F}, {5, 0}};
+// Far from both contacts: down and left, touching nothing.
+const DriveRequest kFar{{-6, 6}, {D, D}, {-7, 7}};
+
+/// The drive on a thread of its own: nothing kept from an earlier drive.
+DriveResult alone(const PreciseMap& map, const DriveRequest& request) {
+    DriveResult r;
+    std::thread([&] { r = drive(map, request); }).join();
+    return r;
+}
+
+void expectSame(const DriveResult& a, const DriveResult& b, const std::string& what) {
+    SCOPED_TRACE(what);
+    EXPECT_EQ(a.end, b.end);
+    EXPECT_EQ(a.t, b.t);
+    EXPECT_EQ(a.jammed, b.jammed);
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(a.trajectory, b.trajectory);
+    ASSERT_EQ(a.events.size(), b.events.size());
+    for (std::size_t i = 0; i < a.events.size(); ++i) {
+        EXPECT_EQ(a.events[i].t, b.events[i].t);
+        EXPECT_EQ(a.events[i].q, b.events[i].q);
+        EXPECT_EQ(a.events[i].dofs, b.events[i].dofs);
+        EXPECT_EQ(a.events[i].continuing, b.events[i].continuing);
+    }
+}
+
+TEST(DriveCache, TwoMapsDrivenAlternatelyOnOneThreadGiveWhatEachGivesAlone) {
+    const Scene slopeScene = scene(kSlope), wallScene = scene(kWall);
+    const PreciseMap slope = PreciseMap::build(slopeScene), wall = PreciseMap::build(wallScene);
+    const DriveResult slopeAlone = alone(slope, kPush), wallAlone = alone(wall, kPush);
+    // The geometry: up the slope to (5, 2); against the wall at x = 2.5, jammed.
+    EXPECT_FALSE(slopeAlone.jammed);
+    EXPECT_NEAR(slopeAlone.end[1], 2, 1e-7);
+    EXPECT_TRUE(wallAlone.jammed);
+    EXPECT_NEAR(wallAlone.end[0], 2.5, 1e-7);
+    for (int round = 0; round < 2; ++round) {
+        expectSame(drive(slope, kPush), slopeAlone, "slope, round " + std::to_string(round));
+        expectSame(drive(wall, kPush), wallAlone, "wall, round " + std::to_string(round));
+    }
+}
+
+TEST(DriveCache, AMapBuiltWhereADestroyedOneWasGetsNothingOfIt) {
+    const Scene slopeScene = scene(kSlope), wallScene = scene(kWall);
+    auto first = std::make_unique<PreciseMap>(PreciseMap::build(slopeScene));
+    drive(*first, kPush);
+    drive(*first, kPush);
+    first.reset();
+    const auto second = std::make_unique<PreciseMap>(PreciseMap::build(wallScene));
+    const DriveResult r = drive(*second, kPush);
+    expectSame(r, alone(*second, kPush), "wall after a destroyed slope map");
+    EXPECT_TRUE(r.jammed);
+    EXPECT_NEAR(r.end[0], 2.5, 1e-7);
+}
+
+TEST(DriveCache, ADriveFarFromTheKeptBoxGivesWhatItGivesAlone) {
+    const Scene s = scene(kSlope + "," + kWall);
+    const PreciseMap map = PreciseMap::build(s);
+    const DriveResult nearAlone = alone(map, kPush), farAlone = alone(map, kFar);
+    EXPECT_FALSE(farAlone.jammed);
+    EXPECT_TRUE(farAlone.events.empty());
+    EXPECT_EQ(farAlone.end, (std::vector<double>{-7, 7}));
+    expectSame(drive(map, kPush), nearAlone, "near");
+    expectSame(drive(map, kFar), farAlone, "far after near");
+    expectSame(drive(map, kPush), nearAlone, "near after far");
+}
+
+} // namespace
