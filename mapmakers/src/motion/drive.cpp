@@ -14,6 +14,7 @@
 
 #include "orienteer/kernel/cancelled.hpp"
 #include "orienteer/kernel/line_hit.hpp"
+#include "orienteer/kernel/query_tape.hpp"
 #include "orienteer/kernel/tape.hpp"
 
 #include "drive_contact.hpp"
@@ -90,9 +91,17 @@ class Driver {
     /// Within the contact band; read off the local tape where it holds (the band bisection's
     /// points are near the last contact), else the map's potential (its own query cache).
     bool ok(std::span<const double> q) const {
-        const bool local = inRange(q) && local_.holds(q);
-        return (local ? local_.value(q) : map_.potential(q)) >= -0.25 * tol_;
+        if (!inRange(q)) return map_.potential(q) >= -0.25 * tol_;
+        if (inBand(q)) return bandCode_.eval(q.data(), bandSlots_) >= -0.25 * tol_;
+        return (local_.holds(q) ? local_.value(q) : map_.potential(q)) >= -0.25 * tol_;
     }
+    bool inBand(std::span<const double> q) const {
+        if (bandBox_.empty()) return false;
+        for (std::size_t k = 0; k < n_; ++k)
+            if (!(q[k] >= bandBox_[k].lo() && q[k] <= bandBox_[k].hi())) return false;
+        return true;
+    }
+    void makeBand(const std::vector<double>& a, const std::vector<double>& b);
     bool inRange(std::span<const double> q) const {
         for (std::size_t k = 0; k < n_; ++k)
             if (!(q[k] >= dofs_[k].lo && q[k] <= dofs_[k].hi)) return false;
@@ -126,6 +135,10 @@ class Driver {
     DriveOptions options_;
     detail::LocalTape& local_; ///< this thread's (kept across drives); before analyser_
     detail::ContactAnalyser analyser_;
+    /// The tape pruned to the box of the last band bisection (its points: makeBand).
+    std::vector<kernel::Interval> bandBox_;
+    kernel::QueryTape bandCode_;
+    mutable std::vector<double> bandSlots_;
     kernel::LineTracer chord_;
     std::vector<kernel::Interval> chordBox_; ///< per DOF (scratch)
     std::vector<double> origin_, direction_; ///< per chord tape input (scratch)
@@ -224,6 +237,23 @@ double Driver::firstProhibited(const std::vector<double>& q, const std::vector<d
     o.surfaceTolerance = tol_;
     const auto hit = chord_.firstHit(tape, origin_, direction_, o, raise);
     return hit ? std::min(1.0, hit->t) : 1.0;
+}
+
+// The band bisection's points are between a (at `back`) and b (the hit), where the next
+// stretch starts: the drive's local tape is made round them (it is where the drive stays), and
+// pruned again to their box, widened by its own width and a few tolerances for the corrections
+// of a curved stretch, so the bisection reads a tape of the few clauses there (values exact).
+void Driver::makeBand(const std::vector<double>& a, const std::vector<double>& b) {
+    std::vector<kernel::Interval> hull(n_);
+    for (std::size_t k = 0; k < n_; ++k)
+        hull[k] = kernel::Interval(std::min(a[k], b[k]), std::max(a[k], b[k]));
+    local_.settle(hull);
+    bandBox_.resize(n_);
+    for (std::size_t k = 0; k < n_; ++k) {
+        const double widen = hull[k].width() + 4 * tol_;
+        bandBox_[k] = kernel::Interval(hull[k].lo() - widen, hull[k].hi() + widen);
+    }
+    bandCode_ = kernel::QueryTape(local_.prune(bandBox_).second, dims_);
 }
 
 // How far along v (in t) a stretch may go: to t = 1, no non-periodic free DOF out of its range,
@@ -353,11 +383,7 @@ DriveResult Driver::run() {
             // The bisection's points are between `back` and the hit, where the next stretch
             // starts: the local tape is made round them, so they are read off it.
             const std::vector<double> backPoint = back > 0 ? at(back) : q;
-            std::vector<kernel::Interval> band(n_);
-            for (std::size_t k = 0; k < n_; ++k)
-                band[k] = kernel::Interval(std::min(backPoint[k], next[k]),
-                                           std::max(backPoint[k], next[k]));
-            local_.settle(band);
+            makeBand(backPoint, next);
             const bool backOk = back > 0 && ok(backPoint);
             auto bisect = [&](bool skip) {
                 double lo = 0, hi = tau;
