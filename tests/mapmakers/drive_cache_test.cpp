@@ -6,6 +6,7 @@
 #include "orienteer/mapmakers/motion/drive.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
+#include "orienteer/mapmakers/truth/interference_checker.hpp"
 
 #include <gtest/gtest.h>
 
@@ -101,6 +102,39 @@ TEST(DriveCache, ADriveFarFromTheKeptBoxGivesWhatItGivesAlone) {
     expectSame(drive(map, kPush), nearAlone, "near");
     expectSame(drive(map, kFar), farAlone, "far after near");
     expectSame(drive(map, kPush), nearAlone, "near after far");
+}
+
+TEST(DriveCache, TheSixDofBounceGivesWhatEachDriveGivesAloneAndNeverPenetrates) {
+    // tests/bench/mapmakers_drive_bench.cpp's bounce, two rounds each way: the catch across
+    // outside the housing, in until its face stops it (x, y free: a jam), back out. Each
+    // drive starts where the last ended, so the kept box and the band's tape are reused.
+    const Scene s = loadScene(std::string(ORIENTEER_SOURCE_DIR) +
+                              "/resources/scenes/housing_catch_3d_6dof.json");
+    const PreciseMap map = PreciseMap::build(s);
+    const InterferenceChecker truth(s, 1e-6);
+    constexpr auto X = DriveRole::Fixed;
+    std::vector<double> q{-6, 0, 0, 0, 0, 0};
+    for (int i = 0; i < 4; ++i) {
+        const double y = i % 2 ? -3.5 : 3.5;
+        const std::vector<DriveRequest> legs = {
+            {q, {X, D, X, X, X, X}, {0, y, 0, 0, 0, 0}},
+            {{-6, y, 0, 0, 0, 0}, {D, F, X, X, X, X}, {-1, 0, 0, 0, 0, 0}},
+            {{}, {D, X, X, X, X, X}, {-6, 0, 0, 0, 0, 0}}};
+        for (std::size_t l = 0; l < legs.size(); ++l) {
+            DriveRequest request = legs[l];
+            request.from = q;
+            const DriveResult r = drive(map, request);
+            expectSame(r, alone(map, request), "leg " + std::to_string(3 * i + l));
+            for (const auto& p : r.trajectory)
+                EXPECT_NE(truth.classify(Configuration{p}), Classification::Prohibited);
+            if (l == 1) {
+                // The face's normal has no y: the catch jams against it.
+                EXPECT_TRUE(r.jammed);
+                EXPECT_EQ(r.events.size(), 1u);
+            }
+            q = r.end;
+        }
+    }
 }
 
 } // namespace
