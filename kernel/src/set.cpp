@@ -30,36 +30,39 @@ bool sameBits(double a, double b) {
 
 Node::Node(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, NodePtr a,
            NodePtr b)
-    : op_(op), exponent_(exponent), value_(value), terms_(std::move(terms)), a_(std::move(a)),
-      b_(std::move(b)) {
+    : value_(value), a_(std::move(a)), b_(std::move(b)), exponent_(exponent),
+      termCount_(static_cast<std::uint16_t>(terms.size())), op_(op) {
+    if (terms.size() > 0xffff)
+        throw std::invalid_argument("Set: a flat of more than 65535 dimensions");
+    if (!terms.empty()) {
+        auto* p = static_cast<FlatTerm*>(::operator new(terms.size() * sizeof(FlatTerm)));
+        std::uninitialized_copy(terms.begin(), terms.end(), p);
+        terms_.reset(p);
+    }
     std::size_t h = mix(static_cast<std::size_t>(op) + 1, bits(value));
     h = mix(h, exponent);
-    for (const FlatTerm& t : terms_)
+    for (const FlatTerm& t : this->terms())
         h = mix(mix(h, t.dim.index()), bits(t.coefficient));
     if (a_) h = mix(h, a_->hash());
     if (b_) h = mix(h, b_->hash());
     hash_ = h;
 }
+static_assert(sizeof(void*) != 8 || sizeof(Node) <= 88, "a node fills one 96-byte malloc chunk");
 
-// The process-wide hash-consing table: open addressing with linear probing over slots that keep
-// the hash, a raw pointer (for comparison under the lock) and a weak_ptr (to hand out a new
-// reference); deletion shifts later slots back (no tombstones). A node's deleter erases its slot
-// under the lock *before* deleting it, so a raw pointer found in the table is alive while locked.
-// (One probe touches one contiguous slot, where std::unordered_multimap touched a bucket, a list
-// node and a modulo: interning is the hot path of every construction.)
+// The process-wide hash-consing table: open addressing with linear probing over slots that hold
+// one raw pointer each (the node keeps its hash and its own weak reference, from which a new
+// reference is handed out); deletion shifts later slots back (no tombstones). A node's deleter
+// erases its slot under the lock *before* deleting it, so a raw pointer found in the table is
+// alive while locked. (One slot is 8 bytes where a {hash, pointer, weak_ptr} slot was 32: the
+// table, 2 to 4 slots per live node, was the largest single part of a big map's build.)
 // Entries are weak: the table holds no reference, so a node lives exactly as long as some Set
 // holds it, and equal subtrees built while one is alive are that one node. The slot array grows
 // at half full and halves below an eighth full (no smaller than kMinSlots), so a long-running
 // process keeps no table sized for the largest map it ever built.
 struct NodeTable {
-    struct Slot {
-        std::size_t hash = 0;
-        const Node* raw = nullptr; ///< nullptr: empty
-        std::weak_ptr<const Node> weak;
-    };
     static constexpr std::size_t kMinSlots = 1024;
     std::mutex mutex;
-    std::vector<Slot> slots = std::vector<Slot>(kMinSlots);
+    std::vector<const Node*> slots = std::vector<const Node*>(kMinSlots, nullptr);
     std::size_t used = 0;
 
     static NodeTable& instance() {
@@ -79,9 +82,9 @@ struct NodeTable {
 
     static bool equal(const Node& x, const Node& y) {
         if (x.op_ != y.op_ || x.exponent_ != y.exponent_ || !sameBits(x.value_, y.value_) ||
-            x.a_ != y.a_ || x.b_ != y.b_ || x.terms_.size() != y.terms_.size())
+            x.a_ != y.a_ || x.b_ != y.b_ || x.termCount_ != y.termCount_)
             return false;
-        for (std::size_t i = 0; i < x.terms_.size(); ++i)
+        for (std::size_t i = 0; i < x.termCount_; ++i)
             if (x.terms_[i].dim != y.terms_[i].dim ||
                 !sameBits(x.terms_[i].coefficient, y.terms_[i].coefficient))
                 return false;
@@ -89,45 +92,43 @@ struct NodeTable {
     }
 
     void rehash(std::size_t size) {
-        std::vector<Slot> old(size);
+        std::vector<const Node*> old(size, nullptr);
         old.swap(slots);
-        for (Slot& s : old)
-            if (s.raw) {
-                std::size_t i = spread(s.hash) & mask();
-                while (slots[i].raw)
+        for (const Node* raw : old)
+            if (raw) {
+                std::size_t i = spread(raw->hash_) & mask();
+                while (slots[i])
                     i = (i + 1) & mask();
-                slots[i] = std::move(s);
+                slots[i] = raw;
             }
     }
 
-    void insert(std::size_t hash, const Node* raw, const NodePtr& strong) {
+    void insert(const Node* raw) {
         if (2 * (used + 1) > slots.size()) rehash(slots.size() * 2);
-        std::size_t i = spread(hash) & mask();
-        while (slots[i].raw)
+        std::size_t i = spread(raw->hash_) & mask();
+        while (slots[i])
             i = (i + 1) & mask();
-        slots[i].hash = hash;
-        slots[i].raw = raw;
-        slots[i].weak = strong;
+        slots[i] = raw;
         ++used;
     }
 
     void erase(const Node* node) {
         std::size_t i = spread(node->hash_) & mask();
-        while (slots[i].raw && slots[i].raw != node)
+        while (slots[i] && slots[i] != node)
             i = (i + 1) & mask();
-        if (!slots[i].raw) return;
+        if (!slots[i]) return;
         // Backward-shift deletion: move later members of the cluster into the hole when their
         // home slot is not strictly between the hole and themselves.
         std::size_t hole = i;
-        for (std::size_t j = (i + 1) & mask(); slots[j].raw; j = (j + 1) & mask()) {
-            const std::size_t home = spread(slots[j].hash) & mask();
+        for (std::size_t j = (i + 1) & mask(); slots[j]; j = (j + 1) & mask()) {
+            const std::size_t home = spread(slots[j]->hash_) & mask();
             const bool between =
                 hole <= j ? (hole < home && home <= j) : (hole < home || home <= j);
             if (between) continue;
-            slots[hole] = std::move(slots[j]);
+            slots[hole] = slots[j];
             hole = j;
         }
-        slots[hole] = Slot{};
+        slots[hole] = nullptr;
         --used;
         if (slots.size() > kMinSlots && 8 * used < slots.size()) rehash(slots.size() / 2);
     }
@@ -167,17 +168,16 @@ NodePtr intern(Op op, double value, unsigned exponent, std::vector<FlatTerm> ter
     {
         std::lock_guard lock(t.mutex);
         const std::size_t h = candidate->hash();
-        for (std::size_t i = NodeTable::spread(h) & t.mask(); t.slots[i].raw;
-             i = (i + 1) & t.mask()) {
-            const NodeTable::Slot& s = t.slots[i];
-            if (s.hash != h || !NodeTable::equal(*s.raw, *candidate)) continue;
-            found = s.weak.lock(); // empty only while the node's deleter waits for the lock
+        for (std::size_t i = NodeTable::spread(h) & t.mask(); t.slots[i]; i = (i + 1) & t.mask()) {
+            const Node* s = t.slots[i];
+            if (s->hash() != h || !NodeTable::equal(*s, *candidate)) continue;
+            found = s->weak_from_this().lock(); // empty only while its deleter waits for the lock
             if (found) break;
         }
         if (!found) {
             const Node* raw = candidate.release();
             found = NodePtr(raw, [](const Node* n) { NodeTable::release(n); });
-            t.insert(h, raw, found);
+            t.insert(raw);
         }
     }
     return found; // `candidate`, if unused, is destroyed here, outside the lock

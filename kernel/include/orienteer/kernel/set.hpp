@@ -53,13 +53,15 @@ class Node;
 using NodePtr = std::shared_ptr<const Node>;
 
 /// An immutable DAG node. Construct only through Set's factory functions (hash-consing).
-class Node {
+/// Its own weak reference (enable_shared_from_this) is what the hash-consing table hands out a
+/// new reference from, so the table's slot is one pointer (kernel/src/set.cpp).
+class Node : public std::enable_shared_from_this<Node> {
   public:
     Op op() const { return op_; }
-    double value() const { return value_; }                    ///< Constant: value; Flat: offset
-    unsigned exponent() const { return exponent_; }            ///< Pow
-    Dimension var() const { return terms_.front().dim; }       ///< Var
-    std::span<const FlatTerm> terms() const { return terms_; } ///< Flat, sorted by dimension
+    double value() const { return value_; }         ///< Constant: value; Flat: offset
+    unsigned exponent() const { return exponent_; } ///< Pow
+    Dimension var() const { return terms_[0].dim; } ///< Var
+    std::span<const FlatTerm> terms() const { return {terms_.get(), termCount_}; } ///< Flat
     const NodePtr& a() const { return a_; } ///< first child (unary and binary ops)
     const NodePtr& b() const { return b_; } ///< second child (binary ops)
     std::size_t hash() const { return hash_; }
@@ -69,13 +71,19 @@ class Node {
 
   private:
     friend struct NodeTable;
-    Op op_;
-    unsigned exponent_;
+    // Laid out to fill 88 bytes (one 96-byte malloc chunk): a map holds up to millions of these.
     double value_;
-    std::vector<FlatTerm> terms_;
-    NodePtr a_, b_;
     std::size_t hash_;
+    NodePtr a_, b_;
+    struct FreeTerms { // raw storage: FlatTerm has no default constructor (nor needs a destructor)
+        void operator()(FlatTerm* p) const noexcept { ::operator delete(p); }
+    };
+    std::unique_ptr<FlatTerm[], FreeTerms>
+        terms_;                                 ///< Flat: sorted by dimension; Var: its dimension
     mutable const Node* pendingNext_ = nullptr; // deferred-deletion list (no deep recursion)
+    unsigned exponent_;
+    std::uint16_t termCount_;
+    Op op_;
 };
 
 /// A handle on a DAG node: a set (when used as one) or a primitive expression. Cheap to copy.
