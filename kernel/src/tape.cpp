@@ -4,7 +4,7 @@
 #include "tape_builder.hpp"
 
 #include <algorithm>
-#include <unordered_map>
+#include <cstdint>
 
 namespace orienteer::kernel {
 
@@ -13,18 +13,100 @@ Tape::Tape() {
     data_ = zero.data_;
 }
 
+namespace {
+
+// Node → clause index while compiling: open addressing over {node, clause} pairs, sized once for
+// every node alive in the process (the set's distinct nodes are among them, so it never grows)
+// at load ≤ 0.7. (A std::unordered_map here, beside topologicalOrder's own visited set, was a
+// third of a big map's compile-time peak: one 32-byte list node per DAG node, and a table grown
+// by doubling holds 2 to 4 slots per node and, while it grows, both arrays.)
+__extension__ typedef unsigned __int128 U128;
+
+class NodeIndex {
+  public:
+    static constexpr std::uint32_t kUnset = 0xffffffffu;
+    explicit NodeIndex(std::size_t capacity)
+        : slots_(std::max<std::size_t>(64, capacity * 10 / 7 + 2)) {}
+    /// Adds n (clause kUnset); false when it is there already.
+    bool insert(const Node* n) {
+        if (10 * (count_ + 1) > 7 * slots_.size()) grow(); // only if liveNodeCount() was short
+        Entry& e = probe(n);
+        if (e.node) return false;
+        e.node = n;
+        ++count_;
+        return true;
+    }
+    /// The clause of n, which must have been inserted.
+    std::uint32_t& operator[](const Node* n) { return probe(n).clause; }
+
+  private:
+    struct Entry {
+        const Node* node = nullptr;
+        std::uint32_t clause = kUnset;
+    };
+    // splitmix64's finaliser, then Lemire's multiply-shift onto [0, size) (size need not be a
+    // power of two, so the table is sized to the load and no further).
+    std::size_t home(const Node* n) const {
+        std::uint64_t h = reinterpret_cast<std::uintptr_t>(n);
+        h ^= h >> 30;
+        h *= 0xbf58476d1ce4e5b9ULL;
+        h ^= h >> 27;
+        h *= 0x94d049bb133111ebULL;
+        h ^= h >> 31;
+        return static_cast<std::size_t>((static_cast<U128>(h) * slots_.size()) >> 64);
+    }
+    Entry& probe(const Node* n) {
+        std::size_t i = home(n);
+        while (slots_[i].node && slots_[i].node != n)
+            i = i + 1 == slots_.size() ? 0 : i + 1;
+        return slots_[i];
+    }
+    void grow() {
+        std::vector<Entry> old(slots_.size() * 2);
+        old.swap(slots_);
+        for (const Entry& e : old)
+            if (e.node) probe(e.node) = e;
+    }
+    std::vector<Entry> slots_;
+    std::size_t count_ = 0;
+};
+
+} // namespace
+
 Tape Tape::compile(const Set& s) {
+    // Pass 1: every distinct node once, children before parents, root last (the order of
+    // detail::topologicalOrder), so that pass 2 can reserve the clauses and terms exactly: a
+    // vector grown by doubling would keep up to twice the map's tape for the map's life.
+    const std::size_t live = liveNodeCount();
+    NodeIndex index(live);
+    std::vector<const Node*> order;
+    order.reserve(live); // the same bound
+    std::size_t termCount = 0;
+    std::vector<std::pair<const Node*, bool>> stack{{s.node().get(), false}};
+    while (!stack.empty()) {
+        auto [n, expanded] = stack.back();
+        stack.pop_back();
+        if (expanded) {
+            order.push_back(n);
+            continue;
+        }
+        if (!index.insert(n)) continue;
+        if (n->op() == Op::Flat) termCount += n->terms().size();
+        stack.emplace_back(n, true);
+        if (n->b()) stack.emplace_back(n->b().get(), false);
+        if (n->a()) stack.emplace_back(n->a().get(), false);
+    }
+    stack = {};
     TapeBuilder builder;
-    std::vector<const Node*> order = detail::topologicalOrder(s.node().get());
-    std::unordered_map<const Node*, std::uint32_t> index;
-    index.reserve(order.size());
+    builder.clauses.reserve(order.size());
+    builder.terms.reserve(termCount);
     for (const Node* n : order) {
         Clause c{};
         c.op = n->op();
         switch (n->op()) {
-        case Op::Constant:
-            index[n] = builder.constant(n->value());
-            continue;
+        case Op::Constant: // interned by value bits already: no deduplication needed
+            c.imm = n->value();
+            break;
         case Op::Var:
             c.a = builder.row(n->var());
             break;
@@ -36,20 +118,17 @@ Tape Tape::compile(const Set& s) {
                 builder.terms.push_back({builder.row(t.dim), t.coefficient});
             break;
         default:
-            c.a = index.at(n->a().get());
+            c.a = index[n->a().get()];
             if (n->op() == Op::Pow)
                 c.b = n->exponent();
             else if (detail::isBinary(n->op()))
-                c.b = index.at(n->b().get());
+                c.b = index[n->b().get()];
         }
         index[n] = builder.push(c);
     }
-    // The root must be the last clause (a constant root may have been deduplicated earlier).
-    std::uint32_t root = index.at(order.back());
-    if (root != builder.clauses.size() - 1) {
-        Clause c = builder.clauses[root];
-        builder.push(c);
-    }
+    // One clause per distinct node, in order: the root is the last clause, as finish() needs.
+    order = {};
+    index = NodeIndex(0);
     return builder.finish();
 }
 
