@@ -15,10 +15,24 @@
 // allocator: kernel/memory_meter.hpp; "?" when unavailable); cold us = median classify of scattered
 // random configurations; near us = median classify of configurations within ±1e-4 of each DOF range
 // about points on the obstacle surface (found by bisection), each after the previous one; drag us =
-// median classify along a slider drag through such a point (one DOF, steps of 1/2000 of its range).
+// median classify along a slider drag through such a point (one DOF, steps of 1/2000 of its range);
+// clauses = the compiled tape's clauses (kernel/tape.hpp: one per distinct DAG node).
+//
+// What the two memory columns count. The thesis's "Max. memory usage" (§6.10) is the maximum
+// memory of the svLis-m mapping program over its run, by whatever the IRIX tools reported: the
+// thesis does not say more, so it is at least the set tree the build made and whatever the
+// program held besides (its code, the input, svLis's own tables). Ours, peak MB, is narrower:
+// the high-water mark of heap bytes held through operator new from the start of
+// PreciseMap::build to the finished map, less what was held before (so neither the program, nor
+// the parsed scene, nor memory C libraries take by malloc directly), counted by malloc chunk
+// (what the heap really gives, header and rounding included). It does include everything the
+// build needs and the map keeps: the obstacle's hash-consed DAG, its tape and the two query forms
+// built from it (kernel/query_tape.hpp, kernel/short_circuit.hpp), and every scratch array of
+// the construction while it lives. target = thesis MB / 20 (issue #16 item 4).
 #include "bench/bench_timing.hpp"
 #include "bench/plot/bench_plot.hpp"
 #include "orienteer/kernel/set_composition.hpp"
+#include "orienteer/kernel/tape.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
@@ -200,11 +214,11 @@ int main(int argc, char** argv) {
          "U",
          "1x9,5x6,5x5,2x4,2x3 / 2x16,2x7"},
     };
-    std::printf("%-30s %-20s %3s | %9s %9s | %9s %7s %7s %7s | %9s %9s %9s | %6s %6s %5s | "
+    std::printf("%-30s %-20s %3s | %9s %9s | %9s %7s %7s %7s | %9s %9s %9s | %6s %6s %5s %7s | "
                 "%7s %7s %7s %9s | %s\n",
                 "case", "DOFs", "B?", "thesis s", "thesis MB", "build s", "speedup", "peak MB",
                 "target", "flats(th)", "prims(th)", "maxprim", "stored", "nodes", "pairs",
-                "cold us", "near us", "drag us", "batch/FCL",
+                "clauses", "cold us", "near us", "drag us", "batch/FCL",
                 "input: thesis | ours (obstacle / nomad, products x flats)");
     std::map<std::string, orienteer::kernel::SetComposition> ours;
     for (std::size_t ci = 0; ci < cases.size(); ++ci) {
@@ -311,13 +325,13 @@ int main(int argc, char** argv) {
         const auto tree = orienteer::kernel::composition(map->obstacle());
         ours[std::string(c.label) + " " + dofs] = tree;
         std::printf("%-30s %-20s %3s | %9.2f %9.1f | %9.4f %7.0f %7s %7.2f | %9.3g %9.3g %9.3g | "
-                    "%6zu %6zu %5zu | %7.1f %7.2f %7.2f %9.2f | %s | %s\n",
+                    "%6zu %6zu %5zu %7zu | %7.1f %7.2f %7.2f %9.2f | %s | %s\n",
                     c.label, dofs.c_str(), c.bounded, c.thesisSeconds, c.thesisMb, build,
                     c.thesisSeconds / build, peak, c.thesisMb / 20, tree.flats, tree.primitives,
                     tree.maxPrimitiveFlats, map->obstacle().flatCount(),
-                    map->obstacle().nodeCount(), map->buildInfo().piecePairs, median(cold) * 1e6,
-                    median(near) * 1e6, median(drag) * 1e6, fcl / batch, c.thesisInput,
-                    inputComposition(scene).c_str());
+                    map->obstacle().nodeCount(), map->buildInfo().piecePairs, map->tape().size(),
+                    median(cold) * 1e6, median(near) * 1e6, median(drag) * 1e6, fcl / batch,
+                    c.thesisInput, inputComposition(scene).c_str());
         std::fflush(stdout);
         const auto bytes = map->buildInfo().peakBytes;
         ratios.push_back({std::string(c.label) + " (" + dofs + ")", c.thesisSeconds / build,
