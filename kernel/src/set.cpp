@@ -8,6 +8,7 @@
 #include <cstring>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <stdexcept>
 #include <vector>
 
@@ -47,14 +48,15 @@ Node::Node(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, 
     if (b_) h = mix(h, b_->hash());
     hash_ = h;
 }
-static_assert(sizeof(void*) != 8 || sizeof(Node) <= 88, "a node fills one 96-byte malloc chunk");
+static_assert(sizeof(void*) != 8 || sizeof(Node) <= 80,
+              "with its control block, one 112-byte chunk");
 
 // The process-wide hash-consing table: open addressing with linear probing over slots that hold
 // one raw pointer each (the node keeps its hash and its own weak reference, from which a new
-// reference is handed out); deletion shifts later slots back (no tombstones). A node's deleter
-// erases its slot under the lock *before* deleting it, so a raw pointer found in the table is
-// alive while locked. (One slot is 8 bytes where a {hash, pointer, weak_ptr} slot was 32: the
-// table, 2 to 4 slots per live node, was the largest single part of a big map's build.)
+// reference is handed out); deletion shifts later slots back (no tombstones). A node's destructor
+// erases its slot under the lock before anything of it is destroyed, so a raw pointer found in
+// the table is readable while locked. (One slot is 8 bytes where a {hash, pointer, weak_ptr} slot
+// was 32: the table, 2 to 4 slots per live node, was the largest single part of a big map's build.)
 // Entries are weak: the table holds no reference, so a node lives exactly as long as some Set
 // holds it, and equal subtrees built while one is alive are that one node. The slot array grows
 // at half full and halves below an eighth full (no smaller than kMinSlots), so a long-running
@@ -103,7 +105,8 @@ struct NodeTable {
             }
     }
 
-    void insert(const Node* raw) {
+    void insert(Node* raw) {
+        raw->interned_ = true;
         if (2 * (used + 1) > slots.size()) rehash(slots.size() * 2);
         std::size_t i = spread(raw->hash_) & mask();
         while (slots[i])
@@ -133,36 +136,73 @@ struct NodeTable {
         if (slots.size() > kMinSlots && 8 * used < slots.size()) rehash(slots.size() / 2);
     }
 
-    // Deletion is deferred through a per-thread intrusive list so that releasing a long chain
-    // of nodes does not recurse once per level.
-    static inline thread_local const Node* pendingHead = nullptr;
-    static inline thread_local bool draining = false;
+    // Releasing a node releases its children from its destructor, which would recurse once per
+    // level of a deep DAG (a chain of 10^5 sums). Up to kDepth levels it does; below that the
+    // children wait in a per-thread list that the outermost release drains. The list's storage
+    // lives only while a drain needs it, and the thread-locals are trivially destructible, so
+    // static Sets may be released at exit in any order.
+    static constexpr unsigned kDepth = 128;
+    static inline constinit thread_local unsigned depth = 0;
+    static inline constinit thread_local bool draining = false;
+    static inline constinit thread_local NodePtr* deferred = nullptr;
+    static inline constinit thread_local std::size_t deferredSize = 0, deferredCapacity = 0;
 
-    static void release(const Node* node) {
-        {
-            NodeTable& t = instance();
-            std::lock_guard lock(t.mutex);
-            t.erase(node);
+    static void defer(NodePtr& p) {
+        if (deferredSize == deferredCapacity) {
+            const std::size_t capacity = std::max<std::size_t>(64, 2 * deferredCapacity);
+            auto* grown = static_cast<NodePtr*>(::operator new(capacity * sizeof(NodePtr)));
+            for (std::size_t i = 0; i < deferredSize; ++i) {
+                new (grown + i) NodePtr(std::move(deferred[i]));
+                deferred[i].~NodePtr();
+            }
+            ::operator delete(deferred);
+            deferred = grown;
+            deferredCapacity = capacity;
         }
-        node->pendingNext_ = pendingHead;
-        pendingHead = node;
-        if (draining) return;
+        new (deferred + deferredSize++) NodePtr(std::move(p));
+    }
+
+    static void releaseChildren(NodePtr& a, NodePtr& b) {
+        ++depth;
+        for (NodePtr* p : {&a, &b})
+            if (*p) {
+                if (depth < kDepth)
+                    p->reset(); // may run the child's destructor, one level deeper
+                else
+                    defer(*p);
+            }
+        --depth;
+        if (depth > 0 || draining || deferredSize == 0) return;
         draining = true;
-        while (pendingHead) {
-            const Node* n = pendingHead;
-            pendingHead = n->pendingNext_;
-            delete n; // may push children onto the list
+        while (deferredSize > 0) {
+            NodePtr p = std::move(deferred[deferredSize - 1]);
+            deferred[--deferredSize].~NodePtr();
+            p.reset(); // may defer more
         }
+        ::operator delete(deferred);
+        deferred = nullptr;
+        deferredCapacity = 0;
         draining = false;
     }
 };
+
+Node::~Node() {
+    if (interned_) {
+        // Under the lock, a node found in the table is readable: its destructor waits here
+        // before anything of it is destroyed, and its weak reference no longer locks.
+        NodeTable& t = NodeTable::instance();
+        std::lock_guard lock(t.mutex);
+        t.erase(this);
+    }
+    NodeTable::releaseChildren(a_, b_);
+}
 
 namespace detail {
 
 NodePtr intern(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, NodePtr a,
                NodePtr b) {
     auto candidate =
-        std::make_unique<Node>(op, value, exponent, std::move(terms), std::move(a), std::move(b));
+        std::make_shared<Node>(op, value, exponent, std::move(terms), std::move(a), std::move(b));
     NodeTable& t = NodeTable::instance();
     NodePtr found;
     {
@@ -171,13 +211,12 @@ NodePtr intern(Op op, double value, unsigned exponent, std::vector<FlatTerm> ter
         for (std::size_t i = NodeTable::spread(h) & t.mask(); t.slots[i]; i = (i + 1) & t.mask()) {
             const Node* s = t.slots[i];
             if (s->hash() != h || !NodeTable::equal(*s, *candidate)) continue;
-            found = s->weak_from_this().lock(); // empty only while its deleter waits for the lock
+            found = s->weak_from_this().lock(); // empty only while its destructor waits
             if (found) break;
         }
         if (!found) {
-            const Node* raw = candidate.release();
-            found = NodePtr(raw, [](const Node* n) { NodeTable::release(n); });
-            t.insert(raw);
+            t.insert(candidate.get());
+            found = std::move(candidate);
         }
     }
     return found; // `candidate`, if unused, is destroyed here, outside the lock

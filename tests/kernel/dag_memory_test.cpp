@@ -35,17 +35,17 @@ Set tree(const char* dim, std::size_t n) {
 
 } // namespace
 
-// A node is one 96-byte chunk, its shared_ptr control block one of 32 and its hash-consing slot
-// 8 bytes at 2 to 4 slots a node: at most 160. (A 32-byte {hash, pointer, weak_ptr} slot made it
-// up to 256.)
-TEST(DagMemory, AnInternedNodeHoldsAtMost176Bytes) {
+// A node and its shared_ptr control block are one 112-byte chunk (make_shared) and its
+// hash-consing slot 8 bytes at 2 to 4 slots a node: at most 144. (A separate control block and a
+// 32-byte {hash, pointer, weak_ptr} slot made it up to 256.)
+TEST(DagMemory, AnInternedNodeHoldsAtMost160Bytes) {
     ASSERT_TRUE(memory::counting());
     constexpr std::size_t n = 100000;
     const std::size_t before = memory::liveBytes().value();
     const Set s = chain("dag_memory.x", n);
     const std::size_t held = memory::liveBytes().value() - before;
     EXPECT_EQ(s.nodeCount(), n + 1);
-    EXPECT_LE(held, 176 * n) << held / n << " bytes a node";
+    EXPECT_LE(held, 160 * n) << held / n << " bytes a node";
 }
 
 // A tape keeps 32 bytes a clause and a sign flag; compiling needs little more than the tape

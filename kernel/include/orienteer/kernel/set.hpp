@@ -54,7 +54,8 @@ using NodePtr = std::shared_ptr<const Node>;
 
 /// An immutable DAG node. Construct only through Set's factory functions (hash-consing).
 /// Its own weak reference (enable_shared_from_this) is what the hash-consing table hands out a
-/// new reference from, so the table's slot is one pointer (kernel/src/set.cpp).
+/// new reference from, so the table's slot is one pointer (kernel/src/set.cpp). Allocated with
+/// its shared_ptr control block by make_shared.
 class Node : public std::enable_shared_from_this<Node> {
   public:
     Op op() const { return op_; }
@@ -68,22 +69,27 @@ class Node : public std::enable_shared_from_this<Node> {
 
     // Implementation detail of hash-consing; use the Set factories.
     Node(Op op, double value, unsigned exponent, std::vector<FlatTerm> terms, NodePtr a, NodePtr b);
+    /// Leaves the hash-consing table, then releases the children without recursing once per
+    /// level of a deep DAG (kernel/src/set.cpp).
+    ~Node();
+    Node(const Node&) = delete;
+    Node& operator=(const Node&) = delete;
 
   private:
     friend struct NodeTable;
-    // Laid out to fill 88 bytes (one 96-byte malloc chunk): a map holds up to millions of these.
-    double value_;
-    std::size_t hash_;
-    NodePtr a_, b_;
     struct FreeTerms { // raw storage: FlatTerm has no default constructor (nor needs a destructor)
         void operator()(FlatTerm* p) const noexcept { ::operator delete(p); }
     };
-    std::unique_ptr<FlatTerm[], FreeTerms>
-        terms_;                                 ///< Flat: sorted by dimension; Var: its dimension
-    mutable const Node* pendingNext_ = nullptr; // deferred-deletion list (no deep recursion)
+    // 80 bytes: with make_shared's control block, one 112-byte malloc chunk (a separate control
+    // block was one more of 32). A map holds up to millions of these.
+    double value_;
+    std::size_t hash_;
+    NodePtr a_, b_;
+    std::unique_ptr<FlatTerm[], FreeTerms> terms_; ///< Flat: by dimension; Var: its dimension
     unsigned exponent_;
     std::uint16_t termCount_;
     Op op_;
+    bool interned_ = false; ///< in the table (not a candidate found equal to a node there)
 };
 
 /// A handle on a DAG node: a set (when used as one) or a primitive expression. Cheap to copy.
