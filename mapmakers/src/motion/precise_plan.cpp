@@ -6,7 +6,6 @@
 #include "cell_planner.hpp"
 #include "lazy_route.hpp"
 #include "precise_division.hpp"
-#include "precise_tracer.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -74,8 +73,7 @@ PlanResult planOnPreciseMap(const PreciseMap& map, const std::vector<double>& fr
     // Fixed design parameters: the division and the search keep to the slice through the start
     // (fixed_dofs.hpp); the map traces its segments with the fixed values put back.
     const detail::FixedDofs fixed = detail::fixedParameters(dofs, from, to, options);
-    const detail::PreciseTracer traced(map);
-    const detail::FixedDofsMap slice(traced, fixed);
+    const detail::FixedDofsMap slice(map, fixed);
     const std::vector<Dof> searchedDofs = fixed.searchedDofs(dofs);
     const std::vector<double> searchedFrom = fixed.searched(from), searchedTo = fixed.searched(to);
     detail::PlanBudget budget(options);

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -378,7 +379,17 @@ void PreciseMap::classifyBatch(std::span<const double> configs,
 namespace {
 // The kernel first hit (thesis §9.6.1) of `set` on the segment, exact to `tolerance` in C-space
 // distance along it; its solid points are prohibited, its surface ones contact.
-TraceResult firstHitOn(const kernel::Set& set, const std::vector<kernel::Dimension>& dims,
+/// Per thread, the tracers of the map traced last (thesis §9.6.1's exact trace): one over the
+/// obstacle's tape, one over obstacle + 2·tolerance for traceProhibited, each compiled once for
+/// the map, not once a segment (a planner or a drive traces thousands). Keyed by the map's id,
+/// which no other map shares.
+struct TraceCache {
+    std::uint64_t mapId = 0;
+    std::optional<kernel::SegmentTracer> obstacle, prohibited;
+};
+thread_local TraceCache traceCache;
+
+TraceResult firstHitOn(kernel::SegmentTracer& tracer, const std::vector<kernel::Dimension>& dims,
                        std::span<const double> from, std::span<const double> to, double tolerance) {
     kernel::Point a, b;
     double length2 = 0;
@@ -390,7 +401,7 @@ TraceResult firstHitOn(const kernel::Set& set, const std::vector<kernel::Dimensi
     kernel::FirstHitOptions o;
     o.tolerance = length2 > 0 ? std::max(tolerance / std::sqrt(length2), 1e-15) : 1.0;
     o.surfaceTolerance = tolerance;
-    const auto hit = kernel::firstHit(set, a, b, o);
+    const auto hit = tracer.firstHit(a, b, o);
     if (!hit) return {1.0, Classification::Safe};
     TraceResult r;
     r.t = std::min(1.0, hit->t);
@@ -400,19 +411,33 @@ TraceResult firstHitOn(const kernel::Set& set, const std::vector<kernel::Dimensi
 }
 } // namespace
 
+kernel::SegmentTracer& PreciseMap::tracer(bool prohibited) const {
+    if (traceCache.mapId != eval_->id) {
+        traceCache.obstacle.reset();
+        traceCache.prohibited.reset();
+        traceCache.mapId = eval_->id;
+    }
+    std::optional<kernel::SegmentTracer>& t =
+        prohibited ? traceCache.prohibited : traceCache.obstacle;
+    // Potential v: contact |v| ≤ tol, prohibited v < −tol; (v + 2 tol) ≤ tol ⇔ v ≤ −tol.
+    if (!t)
+        t.emplace(prohibited ? kernel::Tape::compile(eval_->prunable +
+                                                     kernel::Set::constant(2 * tolerance_))
+                             : eval_->tape);
+    return *t;
+}
+
 TraceResult PreciseMap::trace(std::span<const double> from, std::span<const double> to) const {
     checkRange(from, false);
     checkRange(to, false);
-    return firstHitOn(eval_->prunable, eval_->dims, from, to, tolerance_);
+    return firstHitOn(tracer(false), eval_->dims, from, to, tolerance_);
 }
 
 TraceResult PreciseMap::traceProhibited(std::span<const double> from,
                                         std::span<const double> to) const {
     checkRange(from, false);
     checkRange(to, false);
-    // Potential v: contact |v| ≤ tol, prohibited v < −tol; (v + 2 tol) ≤ tol ⇔ v ≤ −tol.
-    return firstHitOn(eval_->prunable + kernel::Set::constant(2 * tolerance_), eval_->dims, from,
-                      to, tolerance_);
+    return firstHitOn(tracer(true), eval_->dims, from, to, tolerance_);
 }
 
 const kernel::Tape& PreciseMap::tape() const {

@@ -35,6 +35,10 @@ namespace orienteer::kernel {
 class Tape;
 }
 
+namespace orienteer::kernel {
+class SegmentTracer;
+}
+
 namespace orienteer::mapmakers {
 
 /// What one interval-pruned slice did (PreciseMap::sampleSlice; for the benchmark and tests).
@@ -144,6 +148,8 @@ class PreciseMap final : public CSpaceMap {
     /// q, or q with its periodic values wrapped into range held in `scratch`.
     std::span<const double> inRange(std::span<const double> q, std::vector<double>& scratch) const;
     Classification fromPotential(double v) const;
+    /// This thread's exact tracer of the obstacle (prohibited: of obstacle + 2·tolerance).
+    kernel::SegmentTracer& tracer(bool prohibited) const;
 
     std::vector<Dof> dofs_;
     kernel::Set obstacle_;
