@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -57,6 +58,9 @@ struct PreciseMap::Evaluators {
     kernel::Set prunable; ///< detail::prunableForm(obstacle)
     kernel::Tape tape;    ///< of prunable
     kernel::QueryTape full;
+    // Built at the first classification that needs them (prepareColdQueries), not with the map:
+    // a map that is only traced, divided or driven (plan, drive) never pays for them.
+    std::once_flag coldOnce;
     kernel::ShortCircuit cold;      ///< classify without a cached level
     detail::TranslationIndex index; ///< decided cells over the translation DOFs
     bool useCold = false;           ///< when it costs less than the whole tape on typical queries
@@ -137,42 +141,48 @@ PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double toler
         eval_->tape = kernel::Tape::compile(eval_->prunable);
     }
     eval_->full = kernel::QueryTape(eval_->tape, eval_->dims);
-    {
-        // The short circuit's order is learned from a deterministic sample of scattered
-        // configurations (kernel/short_circuit.hpp); its answers do not depend on it.
-        std::mt19937 rng(2);
-        std::vector<double> samples(256 * dofs_.size());
-        for (std::size_t i = 0; i < samples.size(); ++i) {
-            const Dof& d = dofs_[i % dofs_.size()];
-            samples[i] = std::uniform_real_distribution<double>(d.lo, d.hi)(rng);
+    eval_->id = nextMapId++;
+}
+
+void PreciseMap::prepareColdQueries() const {
+    std::call_once(eval_->coldOnce, [this] {
+        {
+            // The short circuit's order is learned from a deterministic sample of scattered
+            // configurations (kernel/short_circuit.hpp); its answers do not depend on it.
+            std::mt19937 rng(2);
+            std::vector<double> samples(256 * dofs_.size());
+            for (std::size_t i = 0; i < samples.size(); ++i) {
+                const Dof& d = dofs_[i % dofs_.size()];
+                samples[i] = std::uniform_real_distribution<double>(d.lo, d.hi)(rng);
+            }
+            eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_, samples);
         }
-        eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_, samples);
-    }
-    if (eval_->cold.usable()) {
-        // Deterministic sample of its cost against the whole tape's, in a count model of time
-        // (per clause run, per leaf's bookkeeping; the batch evaluator's clauses are SIMD, some
-        // six times cheaper per configuration than one configuration's).
-        // A query's own bookkeeping (setting up, the index lookup) is some 60 clauses' worth.
-        constexpr double kClause = 1.0, kLeaf = 14.0, kBatchClause = 0.15, kQuery = 60.0;
-        std::mt19937 rng(1);
-        std::vector<double> q(dofs_.size()), slots;
-        double cost = 0;
-        const std::size_t runs = 64;
-        const auto whole = static_cast<double>(eval_->full.size());
-        for (std::size_t r = 0; r < runs; ++r) {
-            for (std::size_t i = 0; i < q.size(); ++i)
-                q[i] = std::uniform_real_distribution<double>(dofs_[i].lo, dofs_[i].hi)(rng);
-            std::size_t work = 0, leaves = 0;
-            cost += eval_->cold.classify(q.data(), slots, &work, &leaves) < 0
+        if (eval_->cold.usable()) {
+            // Deterministic sample of its cost against the whole tape's, in a count model of time
+            // (per clause run, per leaf's bookkeeping; the batch evaluator's clauses are SIMD, some
+            // six times cheaper per configuration than one configuration's).
+            // A query's own bookkeeping (setting up, the index lookup) is some 60 clauses' worth.
+            constexpr double kClause = 1.0, kLeaf = 14.0, kBatchClause = 0.15, kQuery = 60.0;
+            std::mt19937 rng(1);
+            std::vector<double> q(dofs_.size()), slots;
+            double cost = 0;
+            const std::size_t runs = 64;
+            const auto whole = static_cast<double>(eval_->full.size());
+            for (std::size_t r = 0; r < runs; ++r) {
+                for (std::size_t i = 0; i < q.size(); ++i)
+                    q[i] = std::uniform_real_distribution<double>(dofs_[i].lo, dofs_[i].hi)(rng);
+                std::size_t work = 0, leaves = 0;
+                cost +=
+                    eval_->cold.classify(q.data(), slots, &work, &leaves) < 0
                         ? 2 * whole * kClause
                         : kClause * static_cast<double>(work) + kLeaf * static_cast<double>(leaves);
+            }
+            cost = cost / static_cast<double>(runs) + kQuery;
+            eval_->useCold = cost < kClause * whole;
+            eval_->useColdBatch = cost < kBatchClause * whole;
         }
-        cost = cost / static_cast<double>(runs) + kQuery;
-        eval_->useCold = cost < kClause * whole;
-        eval_->useColdBatch = cost < kBatchClause * whole;
-    }
-    eval_->index = detail::TranslationIndex(dofs_, eval_->dims, eval_->tape, tolerance_);
-    eval_->id = nextMapId++;
+        eval_->index = detail::TranslationIndex(dofs_, eval_->dims, eval_->tape, tolerance_);
+    });
 }
 
 PreciseMap::~PreciseMap() = default;
@@ -301,6 +311,7 @@ Classification PreciseMap::classify(std::span<const double> q) const {
         if (l->range.lo() > tolerance_) return Classification::Safe;
         if (l->range.hi() < -tolerance_) return Classification::Prohibited;
     }
+    if (!l) prepareColdQueries();
     if (!l) {
         // A cell of the translation index decided by its range (translation_index.hpp).
         const int k = eval_->index.classify(q.data());
@@ -333,6 +344,7 @@ void PreciseMap::classifyBatch(std::span<const double> configs,
         configs = scratch;
     }
     // Rows in cells the translation index decides are answered; the others are evaluated.
+    prepareColdQueries();
     std::vector<std::size_t> open;
     for (std::size_t i = 0; i < out.size(); ++i) {
         const int k = eval_->index.classify(configs.data() + i * n);

@@ -150,6 +150,9 @@ class PreciseMap final : public CSpaceMap {
     Classification fromPotential(double v) const;
     /// This thread's exact tracer of the obstacle (prohibited: of obstacle + 2·tolerance).
     kernel::SegmentTracer& tracer(bool prohibited) const;
+    /// Builds, once, what scattered classifications use (the trained short circuit, its cost
+    /// model, the translation index); thread-safe.
+    void prepareColdQueries() const;
 
     std::vector<Dof> dofs_;
     kernel::Set obstacle_;
