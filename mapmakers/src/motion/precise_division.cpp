@@ -124,19 +124,10 @@ void PreciseDivision::refine(Node n) {
 }
 
 std::vector<PreciseDivision::Node> PreciseDivision::leavesAt(std::span<const double> q) const {
-    std::vector<Node> out, stack{0};
-    while (!stack.empty()) {
-        const Node n = stack.back();
-        stack.pop_back();
-        const Cell& c = nodes_[n];
-        if (c.kind != CellTree::Kind::Split) {
-            out.push_back(n);
-            continue;
-        }
-        // Closed cells: a point on the split plane lies in both halves.
-        if (q[c.dof] >= c.at) stack.push_back(c.upper);
-        if (q[c.dof] <= c.at) stack.push_back(c.lower);
-    }
+    // Closed cells: a point on a split plane lies in both halves (collect's box test with the
+    // point as its box).
+    std::vector<Node> out;
+    collect(q, q, out);
     return out;
 }
 
