@@ -1,21 +1,11 @@
 #include "orienteer/mapmakers/motion/cell_graph.hpp"
 
+#include "glued_faces.hpp"
+
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 namespace orienteer::mapmakers {
-
-namespace {
-
-constexpr double kTurn = 2 * std::numbers::pi;
-
-/// A wrapping range of exactly one turn (to rounding): its lo and hi faces are one plane.
-bool oneTurn(const Dof& d) {
-    return std::abs((d.hi - d.lo) - kTurn) <= 1e-9 * kTurn;
-}
-
-} // namespace
 
 CellGraph::CellGraph(const CellTree& tree, std::vector<Dof> dofs)
     : tree_(tree), dofs_(std::move(dofs)) {
@@ -144,42 +134,11 @@ void CellGraph::acrossPlane(Leaf leaf, std::size_t k, double myValue, double pla
 
 void CellGraph::neighbours(Leaf leaf, std::vector<Adjacency>& out) const {
     const auto l = lo(leaf), h = hi(leaf);
-    for (std::size_t k = 0; k < dofs_.size(); ++k) {
-        const Dof& d = dofs_[k];
-        const double lk = l[k], hk = h[k];
-        // Ordinary faces: the neighbour's opposite face lies on the same split plane.
-        if (lk > d.lo)
-            acrossPlane(
-                leaf, k, lk, lk, [lk](double, double bh) { return bh == lk; }, out);
-        if (hk < d.hi)
-            acrossPlane(
-                leaf, k, hk, hk, [hk](double bl, double) { return bl == hk; }, out);
-        if (!wraps(d)) continue;
-        if (oneTurn(d)) {
-            // The two end faces are one plane of configurations.
-            if (lk == d.lo)
-                acrossPlane(
-                    leaf, k, lk, d.hi, [&d](double, double bh) { return bh == d.hi; }, out);
-            if (hk == d.hi)
-                acrossPlane(
-                    leaf, k, hk, d.lo, [&d](double bl, double) { return bl == d.lo; }, out);
-            continue;
-        }
-        // Longer than a turn: the lo face is glued to the plane lo + 2π, the hi face to
-        // hi − 2π, both inside the range; a leaf may hold the plane or touch the end face.
-        const double up = d.lo + kTurn, down = d.hi - kTurn;
-        auto holds = [](double at) {
-            return [at](double bl, double bh) { return bl <= at && at <= bh; };
-        };
-        if (lk == d.lo) acrossPlane(leaf, k, lk, up, holds(up), out);
-        if (lk <= up && up <= hk)
-            acrossPlane(
-                leaf, k, up, d.lo, [&d](double bl, double) { return bl == d.lo; }, out);
-        if (hk == d.hi) acrossPlane(leaf, k, hk, down, holds(down), out);
-        if (lk <= down && down <= hk)
-            acrossPlane(
-                leaf, k, down, d.hi, [&d](double, double bh) { return bh == d.hi; }, out);
-    }
+    for (std::size_t k = 0; k < dofs_.size(); ++k)
+        detail::forEachGluedFace(dofs_[k], l[k], h[k],
+                                 [&](double myValue, double planeAt, auto accept) {
+                                     acrossPlane(leaf, k, myValue, planeAt, accept, out);
+                                 });
 }
 
 void CellGraph::facePoint(Leaf leaf, const Adjacency& a, std::vector<double>& mine,

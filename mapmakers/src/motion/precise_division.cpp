@@ -1,8 +1,8 @@
 #include "precise_division.hpp"
+#include "glued_faces.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace orienteer::mapmakers::detail {
 
@@ -189,41 +189,15 @@ void PreciseDivision::acrossPlane(Node n, std::size_t k, double myValue, double 
 }
 
 void PreciseDivision::neighbours(Node n, std::vector<Adjacency>& out) const {
-    // CellGraph::neighbours over the division's own tree (the same seams, the same order).
-    constexpr double kTurn = 2 * std::numbers::pi;
+    // CellGraph::neighbours over the division's own tree (the same seams, the same order); a
+    // fixed DOF is the one value in every cell and has no faces.
     const auto l = lo(n), h = hi(n);
     for (std::size_t k = 0; k < dofs_; ++k) {
         if (fixed_.at[k]) continue;
-        const Dof& d = map_.dofs()[k];
-        const double lk = l[k], hk = h[k];
-        if (lk > d.lo)
-            acrossPlane(
-                n, k, lk, lk, [lk](double, double bh) { return bh == lk; }, out);
-        if (hk < d.hi)
-            acrossPlane(
-                n, k, hk, hk, [hk](double bl, double) { return bl == hk; }, out);
-        if (!wraps(d)) continue;
-        if (std::abs((d.hi - d.lo) - kTurn) <= 1e-9 * kTurn) {
-            if (lk == d.lo)
-                acrossPlane(
-                    n, k, lk, d.hi, [&d](double, double bh) { return bh == d.hi; }, out);
-            if (hk == d.hi)
-                acrossPlane(
-                    n, k, hk, d.lo, [&d](double bl, double) { return bl == d.lo; }, out);
-            continue;
-        }
-        const double up = d.lo + kTurn, down = d.hi - kTurn;
-        auto holds = [](double at) {
-            return [at](double bl, double bh) { return bl <= at && at <= bh; };
-        };
-        if (lk == d.lo) acrossPlane(n, k, lk, up, holds(up), out);
-        if (lk <= up && up <= hk)
-            acrossPlane(
-                n, k, up, d.lo, [&d](double bl, double) { return bl == d.lo; }, out);
-        if (hk == d.hi) acrossPlane(n, k, hk, down, holds(down), out);
-        if (lk <= down && down <= hk)
-            acrossPlane(
-                n, k, down, d.hi, [&d](double, double bh) { return bh == d.hi; }, out);
+        detail::forEachGluedFace(map_.dofs()[k], l[k], h[k],
+                                 [&](double myValue, double planeAt, auto accept) {
+                                     acrossPlane(n, k, myValue, planeAt, accept, out);
+                                 });
     }
 }
 
