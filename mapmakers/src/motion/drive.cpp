@@ -18,6 +18,7 @@
 #include "orienteer/kernel/tape.hpp"
 
 #include "drive_contact.hpp"
+#include "drive_request.hpp"
 #include "least_change.hpp"
 #include "local_tape.hpp"
 
@@ -467,24 +468,10 @@ DriveResult Driver::run() {
 } // namespace
 
 DriveResult drive(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options) {
-    const auto& dofs = map.dofs();
-    if (request.from.size() != dofs.size() || request.roles.size() != dofs.size() ||
-        request.target.size() != dofs.size())
-        throw DriveInputError("drive: the request has not one value per DOF of the map (" +
-                              std::to_string(dofs.size()) + ")");
-    DriveRequest r = request;
-    for (std::size_t k = 0; k < dofs.size(); ++k) {
-        const Dof& d = dofs[k];
-        r.from[k] = wrapValue(d, r.from[k]);
-        if (!d.contains(r.from[k]))
-            throw DriveInputError("start: " + d.fullName + " is outside its range");
-        if (r.roles[k] != DriveRole::Driven) continue;
-        r.target[k] = wrapValue(d, r.target[k]);
-        if (!std::isfinite(r.target[k]) || !d.contains(r.target[k]))
-            throw DriveInputError("--drive: " + d.fullName + "=" +
-                                  std::to_string(request.target[k]) + " is outside its range [" +
-                                  std::to_string(d.lo) + ", " + std::to_string(d.hi) + "]");
-    }
+    std::vector<detail::DriveDofRange> ranges;
+    for (const Dof& d : map.dofs())
+        ranges.push_back({d.fullName, d.lo, d.hi, wraps(d)});
+    const DriveRequest r = detail::checkedDriveRequest(request, ranges);
     if (map.classify(r.from) == Classification::Prohibited)
         throw DriveInputError("--from: the start configuration is prohibited");
     return Driver(map, r, options).run();

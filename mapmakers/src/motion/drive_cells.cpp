@@ -8,6 +8,7 @@
 
 #include "orienteer/kernel/cancelled.hpp"
 
+#include "drive_request.hpp"
 #include "least_change.hpp"
 
 #include <algorithm>
@@ -345,24 +346,10 @@ std::string cellDriveNote(const CellTree& map) {
 }
 
 DriveResult drive(const CellTree& map, const DriveRequest& request, const DriveOptions& options) {
-    const auto& dofs = map.dofs();
-    if (request.from.size() != dofs.size() || request.roles.size() != dofs.size() ||
-        request.target.size() != dofs.size())
-        throw DriveInputError("drive: the request has not one value per DOF of the map (" +
-                              std::to_string(dofs.size()) + ")");
-    DriveRequest r = request;
-    for (std::size_t k = 0; k < dofs.size(); ++k) {
-        const auto& d = dofs[k];
-        if (d.periodic) r.from[k] = wrapTurn(r.from[k], d.lo, d.hi);
-        if (!(r.from[k] >= d.lo && r.from[k] <= d.hi))
-            throw DriveInputError("start: " + d.name + " is outside its range");
-        if (r.roles[k] != DriveRole::Driven) continue;
-        if (d.periodic) r.target[k] = wrapTurn(r.target[k], d.lo, d.hi);
-        if (!(r.target[k] >= d.lo && r.target[k] <= d.hi))
-            throw DriveInputError("--drive: " + d.name + "=" + std::to_string(request.target[k]) +
-                                  " is outside its range [" + std::to_string(d.lo) + ", " +
-                                  std::to_string(d.hi) + "]");
-    }
+    std::vector<detail::DriveDofRange> ranges;
+    for (const CellTree::DofRange& d : map.dofs())
+        ranges.push_back({d.name, d.lo, d.hi, d.periodic});
+    const DriveRequest r = detail::checkedDriveRequest(request, ranges);
     switch (map.classify(r.from)) {
     case Classification::Prohibited:
         throw DriveInputError("--from: the start configuration is prohibited");
