@@ -2,6 +2,8 @@
 
 #include "orienteer/kernel/division.hpp"
 
+#include "first_hit_rules.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -46,11 +48,8 @@ std::vector<Dimension> namedBy(const Point& a, const Point& b) {
     return dims;
 }
 
-/// Below this many clauses a tape is evaluated without building a pruned copy.
-constexpr std::size_t kPruneAbove = 24;
-/// How many tolerance-wide leaves past an unconfirmed candidate are searched for a confirmed
-/// hit (a segment meeting a surface at a shallow angle has undecided leaves before it).
-constexpr double kConfirmWindow = 256;
+using detail::kFirstHitConfirmWindow;
+using detail::kFirstHitPruneAbove;
 
 /// A piece [t0, t1] of the segment's parameter.
 struct Piece {
@@ -74,7 +73,7 @@ struct HitSearch {
     std::optional<FirstHit> hit;
     Box scratch;
 
-    double window() const { return kConfirmWindow * options.tolerance; }
+    double window() const { return kFirstHitConfirmWindow * options.tolerance; }
     const Box& box(const Piece& p) {
         scratch = segment.box(p.t0, p.t1);
         return scratch;
@@ -107,18 +106,9 @@ struct HitSearch {
 SegmentTracer::SegmentTracer(const Set& set, const FirstHitOptions& options)
     : SegmentTracer(Tape::compile(set), options) {}
 
-namespace {
-void checkOptions(const FirstHitOptions& options) {
-    if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
-        throw std::invalid_argument("firstHit: tolerance must be positive and finite");
-    if (!std::isfinite(options.surfaceTolerance) || options.surfaceTolerance < 0.0)
-        throw std::invalid_argument("firstHit: surface tolerance must be finite and >= 0");
-}
-} // namespace
-
 SegmentTracer::SegmentTracer(Tape tape, const FirstHitOptions& options)
     : tape_(std::move(tape)), options_(options) {
-    checkOptions(options);
+    detail::checkFirstHitOptions(options);
 }
 
 std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b) {
@@ -127,7 +117,7 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b) 
 
 std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b,
                                                 const FirstHitOptions& options) {
-    checkOptions(options);
+    detail::checkFirstHitOptions(options);
     const double surface = options.surfaceTolerance;
     // Membership pruning keeps the sign at every point of the box, which is all a zero surface
     // tolerance asks; a positive one compares values, so it needs exact pruning.
@@ -152,12 +142,12 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b,
     // Depth-first, earliest half first: the first undecided leaf found is the first hit.
     // A leaf whose box (slightly wider than the segment) reaches the surface while no sample on
     // the segment does is only a candidate: the search goes on for a confirmed hit within
-    // kConfirmWindow leaves, which is then reported with the candidate's proven-AIR bound.
+    // kFirstHitConfirmWindow leaves, which is then reported with the candidate's proven-AIR bound.
     HitSearch search{segment, options, surface, points_, {}, {}, {}, {}};
     search.hitAt = hitAt;
     DivisionSettings settings;
     settings.mode = mode;
-    settings.pruneMinClauses = kPruneAbove + 1;
+    settings.pruneMinClauses = kFirstHitPruneAbove + 1;
     Piece root{0.0, 1.0};
     Division<HitSearch>(search, settings).descend(tape_, root);
     if (search.hit) return search.hit;

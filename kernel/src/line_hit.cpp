@@ -1,5 +1,6 @@
 #include "orienteer/kernel/line_hit.hpp"
 
+#include "first_hit_rules.hpp"
 #include "ops.hpp"
 #include "rounding.hpp"
 
@@ -8,16 +9,8 @@
 #include <string>
 
 namespace orienteer::kernel {
-namespace {
-
-/// How many tolerance-wide leaves past an unconfirmed candidate are searched for a confirmed
-/// hit: first_hit.cpp's kConfirmWindow, so the two searches report the same hit.
-constexpr double kConfirmWindow = 256;
-
-} // namespace
-
-/// Below this many steps code is not pruned for a piece's halves: first_hit.cpp's kPruneAbove.
-constexpr std::size_t kPruneAbove = 24;
+using detail::kFirstHitConfirmWindow;
+using detail::kFirstHitPruneAbove;
 
 void LineTracer::prepare(const Tape& tape, std::span<const double> origin,
                          std::span<const double> direction, double offset) {
@@ -229,7 +222,7 @@ FirstHit LineTracer::hitAt(const std::vector<Step>& code, double tLower, double 
 // reaches the surface while none of its three samples does is a candidate, and the search goes
 // on for a confirmed hit within the window past it. code_[depth] is valid over [t0, t1].
 bool LineTracer::descend(std::size_t depth, double t0, double t1) {
-    if (candidate_ && t0 > *candidate_ + kConfirmWindow * tolerance_) return true;
+    if (candidate_ && t0 > *candidate_ + kFirstHitConfirmWindow * tolerance_) return true;
     const std::vector<Step>& code = code_[depth];
     const Interval r = rangeOf(code, t0, t1);
     if (r.lo() > surface_) return false;
@@ -247,7 +240,7 @@ bool LineTracer::descend(std::size_t depth, double t0, double t1) {
         return false;
     }
     std::size_t child = depth;
-    if (code.size() > kPruneAbove && depth + 1 < code_.size()) {
+    if (code.size() > kFirstHitPruneAbove && depth + 1 < code_.size()) {
         pruneInto(code, code_[depth + 1]); // from this piece's ranges, before the halves' own
         child = depth + 1;
     }
@@ -258,10 +251,7 @@ bool LineTracer::descend(std::size_t depth, double t0, double t1) {
 std::optional<FirstHit> LineTracer::firstHit(const Tape& tape, std::span<const double> origin,
                                              std::span<const double> direction,
                                              const FirstHitOptions& options, double offset) {
-    if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
-        throw std::invalid_argument("firstHit: tolerance must be positive and finite");
-    if (!std::isfinite(options.surfaceTolerance) || options.surfaceTolerance < 0.0)
-        throw std::invalid_argument("firstHit: surface tolerance must be finite and >= 0");
+    detail::checkFirstHitOptions(options);
     prepare(tape, origin, direction, offset);
     surface_ = options.surfaceTolerance;
     tolerance_ = options.tolerance;
