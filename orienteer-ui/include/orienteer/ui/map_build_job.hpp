@@ -6,14 +6,13 @@
 // its current obstacle piece.
 #include "orienteer/mapmakers/cspace_map.hpp"
 #include "orienteer/mapmakers/scene/scene.hpp"
+#include "orienteer/ui/worker_job.hpp"
 
 #include <QObject>
 #include <QString>
 
-#include <atomic>
 #include <memory>
 #include <string>
-#include <thread>
 
 namespace orienteer::ui {
 
@@ -24,12 +23,10 @@ struct MapBuildRequest {
     unsigned threads = 0;              ///< 0: all cores
 };
 
-class MapBuildJob : public QObject {
+class MapBuildJob : public WorkerJob {
     Q_OBJECT
   public:
     explicit MapBuildJob(QObject* parent = nullptr);
-    /// Cancels and waits for the worker.
-    ~MapBuildJob() override;
 
     /// Every method the job can build, named as in docs/maps.md: "analytic" then the omnimodel
     /// methods.
@@ -37,21 +34,12 @@ class MapBuildJob : public QObject {
 
     /// Starts a build (the scene is copied). False when one is already running.
     bool start(const mapmakers::Scene& scene, const MapBuildRequest& request);
-    void cancel();
-    bool running() const { return running_; }
-    /// Blocks until the worker has stopped (its signals still arrive through the event loop).
-    void wait();
 
   signals:
     void progress(double fraction);
     void finished(std::shared_ptr<const orienteer::mapmakers::CSpaceMap> map);
     void failed(const QString& message);
     void cancelled();
-
-  private:
-    std::thread worker_;
-    std::atomic<bool> cancel_{false};
-    bool running_ = false;
 };
 
 } // namespace orienteer::ui

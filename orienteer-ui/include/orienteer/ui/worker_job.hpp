@@ -1,8 +1,9 @@
 #pragma once
 // A job that computes one result on a worker thread and reports it on the thread that owns the
-// job (PlanJob, DriveJob): finished(result), cancelled(), or failed(message), each through a queued
-// call (queued_call.hpp). A cancel asked before the result reaches the owner wins, as for map
-// builds (MapBuildJob). The derived class declares the three signals.
+// job (PlanJob, DriveJob, MapBuildJob): finished(result), cancelled(), or failed(message), each
+// through a queued call (queued_call.hpp). A cancel asked before the result reaches the owner
+// wins: the user asked for no new result, however fast it came. The derived class declares the
+// three signals (and any others its compute posts, such as a map build's progress).
 #include "orienteer/kernel/cancelled.hpp"
 #include "orienteer/ui/queued_call.hpp"
 
@@ -13,6 +14,7 @@
 #include <atomic>
 #include <exception>
 #include <thread>
+#include <type_traits>
 #include <utility>
 
 namespace orienteer::ui {
@@ -34,7 +36,9 @@ class WorkerJob : public QObject {
     }
 
   protected:
-    /// Runs compute() (which polls cancelFlag()) on a new worker; false when one is running.
+    /// Runs compute() (which polls cancelFlag()) on a new worker; false when one is running. A
+    /// compute that takes an argument is given `post`, which runs f(Job&) on the owner's thread
+    /// (for progress reports).
     template <class Job, class Compute> bool launch(Job* job, Compute compute) {
         if (running_) return false;
         wait();
@@ -42,9 +46,14 @@ class WorkerJob : public QObject {
         running_ = true;
         QPointer<Job> self(job);
         auto post = [self](auto&& f) { queuedCall(self, std::forward<decltype(f)>(f)); };
-        worker_ = std::thread([compute = std::move(compute), post] {
+        worker_ = std::thread([compute = std::move(compute), post]() mutable {
             try {
-                auto result = compute();
+                auto result = [&] {
+                    if constexpr (std::is_invocable_v<Compute&, decltype(post)&>)
+                        return compute(post);
+                    else
+                        return compute();
+                }();
                 post([result = std::move(result)](Job& j) {
                     j.running_ = false;
                     if (j.cancel_)
