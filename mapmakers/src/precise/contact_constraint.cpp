@@ -189,6 +189,27 @@ Set PairObstacleBuilder::obstacle(const ConvexPiece& fixed, const ConvexPiece& m
     return exactIntersection(halfspaces);
 }
 
+Set PairObstacleBuilder::separationGuard(const Eigen::Vector3d& fixedCentre, double fixedRadius,
+                                         const Eigen::Vector3d& movingCentre,
+                                         double movingRadius) const {
+    const Algebra& forward = algebras_->forward;
+    std::vector<Set> squares;
+    for (int i = 0; i < algebras_->dims; ++i) {
+        // i-th coordinate of T + R c_m − c_f, in the fixed frame.
+        Expr e = forward.t(i);
+        for (int j = 0; j < 3; ++j)
+            if (movingCentre[j] != 0) e.addConstant(forward.r()[i][j], movingCentre[j]);
+        e.setConstant(e.constant() - fixedCentre[i]);
+        e.clean();
+        squares.push_back(pow(e.emit(forward), 2));
+    }
+    Set norm2 = squares[0];
+    for (std::size_t i = 1; i < squares.size(); ++i)
+        norm2 = norm2 + squares[i];
+    const double radii = fixedRadius + movingRadius;
+    return sqrt(norm2) - Set::constant(radii + radii / 20);
+}
+
 Set convexPairObstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
                        const RelativeMotion& motion, const ContactOptions& options,
                        ContactCounts* counts) {

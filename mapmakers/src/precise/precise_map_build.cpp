@@ -46,6 +46,64 @@ double radius(const ConvexPiece& p, const std::vector<double>& maxShift) {
     return r;
 }
 
+// A ball holding piece p over every design: about its box centre, or about `centre` if given.
+struct Ball {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double radius = 0;
+};
+Ball ballAbout(const ConvexPiece& p, const Eigen::Vector3d& centre,
+               const std::vector<double>& maxShift) {
+    Ball b{centre, 0};
+    for (std::size_t i = 0; i < p.vertices.size(); ++i)
+        b.radius =
+            std::max(b.radius, (p.vertices[i] - centre).norm() + designReach(p, i, maxShift));
+    return b;
+}
+Ball ballOf(const ConvexPiece& p, const std::vector<double>& maxShift) {
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& v : p.vertices)
+        box.extend(v);
+    return ballAbout(p, box.center(), maxShift);
+}
+// A ball holding every piece, about their common box centre (or about `centre`).
+Ball ballOf(const std::vector<ConvexPiece>& pieces, const std::vector<double>& maxShift,
+            const Eigen::Vector3d* centre = nullptr) {
+    Eigen::AlignedBox3d box;
+    for (const ConvexPiece& p : pieces)
+        for (const Eigen::Vector3d& v : p.vertices)
+            box.extend(v);
+    Ball b{centre ? *centre : box.center(), 0};
+    for (const ConvexPiece& p : pieces)
+        b.radius = std::max(b.radius, ballAbout(p, b.centre, maxShift).radius);
+    return b;
+}
+
+// One collision pair's obstacle: the union over its piece pairs, each intersected with its
+// separation guard, and the union intersected with the bodies' guard (contact_constraint.hpp
+// PairObstacleBuilder::separationGuard; docs/maps.md "Separation guards"). The moving body's
+// ball is about its frame origin, so that for a nomad against the world the guard reads the
+// translation DOFs alone and interval bounds over a translation cell stay tight.
+struct GuardedPairs {
+    std::vector<kernel::Set> pieces;
+    void add(const PairObstacleBuilder& builder, const ConvexPiece& fixed,
+             const ConvexPiece& moving, const std::vector<double>& shifts, ContactCounts* counts) {
+        const Ball f = ballOf(fixed, shifts), m = ballOf(moving, shifts);
+        const kernel::Set parts[] = {
+            builder.separationGuard(f.centre, f.radius, m.centre, m.radius),
+            builder.obstacle(fixed, moving, counts)};
+        pieces.push_back(exactIntersection(parts));
+    }
+    void close(const PairObstacleBuilder& builder, const Ball& fixed, const Ball& moving,
+               std::vector<kernel::Set>& into) {
+        if (pieces.empty()) return;
+        const kernel::Set parts[] = {
+            builder.separationGuard(fixed.centre, fixed.radius, moving.centre, moving.radius),
+            exactUnion(pieces)};
+        into.push_back(pieces.size() == 1 ? pieces.front() : exactIntersection(parts));
+        pieces.clear();
+    }
+};
+
 Eigen::AlignedBox3d bounds(const ConvexPiece& p, const std::vector<double>& maxShift) {
     Eigen::AlignedBox3d b;
     for (std::size_t i = 0; i < p.vertices.size(); ++i) {
@@ -75,6 +133,7 @@ struct MovingBody {
     PoseChain chain;
     std::vector<ConvexPiece> pieces;
     std::vector<Eigen::AlignedBox3d> reach;
+    Ball ball; ///< about the frame origin, over every design
 };
 
 std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance, const DesignEnds& ends) {
@@ -97,6 +156,8 @@ std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance, const
             attachDesignRates(
                 scene, ends, [&ref](const Scene& s) { return movingPieces(s, ref); }, b.pieces,
                 b.name);
+        const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+        b.ball = ballOf(b.pieces, shifts, &origin);
         const auto [tLo, tHi] = b.chain.translationBounds();
         for (const ConvexPiece& p : b.pieces) {
             const double r = radius(p, shifts) + 2 * tolerance;
@@ -165,6 +226,7 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
                     RelativeMotion{scene.dims, a.chain, paramDims, paramBase, shifts},
                     options.contact);
             const PairObstacleBuilder& builder = *slot;
+            GuardedPairs group;
             for (const ConvexPiece& op : obstacles[cp.b]) {
                 const Eigen::AlignedBox3d ob = bounds(op, shifts);
                 for (std::size_t k = 0; k < a.pieces.size(); ++k) {
@@ -172,10 +234,11 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
                         ++info.piecePairsCulled;
                         continue;
                     }
-                    pairs.push_back(builder.obstacle(op, a.pieces[k], &info.counts));
+                    group.add(builder, op, a.pieces[k], shifts, &info.counts);
                     ++info.piecePairs;
                 }
             }
+            group.close(builder, ballOf(obstacles[cp.b], shifts), a.ball, pairs);
         } else {
             const MovingBody& b = bodies[cp.b];
             const PairObstacleBuilder builder(RelativeMotion{scene.dims,
@@ -183,15 +246,17 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
                                                              paramDims, paramBase, shifts},
                                               options.contact);
             ++info.bodyPairs;
+            GuardedPairs group;
             for (std::size_t k = 0; k < a.pieces.size(); ++k)
                 for (std::size_t l = 0; l < b.pieces.size(); ++l) {
                     if (!a.reach[k].intersects(b.reach[l])) {
                         ++info.piecePairsCulled;
                         continue;
                     }
-                    pairs.push_back(builder.obstacle(b.pieces[l], a.pieces[k], &info.counts));
+                    group.add(builder, b.pieces[l], a.pieces[k], shifts, &info.counts);
                     ++info.piecePairs;
                 }
+            group.close(builder, b.ball, a.ball, pairs);
         }
         ++done;
         if (options.progress) options.progress(done, collisionList.size());

@@ -150,6 +150,16 @@ class PairObstacleBuilder {
     /// convexPairObstacle(fixed, moving, motion, options, counts).
     kernel::Set obstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
                          ContactCounts* counts = nullptr) const;
+    /// Separation guard (docs/maps.md "Separation guards"): with the fixed body inside the ball
+    /// (c_f, r_f) of its frame and the moving one inside (c_m, r_m) of its own,
+    ///     g = |T + R c_m − c_f| − (r_f + r_m) − margin,   margin = (r_f + r_m) / 20,
+    /// is at most the true separation minus the margin. Intersected with a pair obstacle it
+    /// changes no value where the bodies are nearer than the margin (there g < the pair's own
+    /// potential: g < 0 < it when apart, g ≤ −penetration − margin when overlapping), and it
+    /// only raises values, to a valid lower bound, farther out; so no class changes, while a
+    /// cheap translation-led term now proves far pairs safe, point-wise and over cells.
+    kernel::Set separationGuard(const Eigen::Vector3d& fixedCentre, double fixedRadius,
+                                const Eigen::Vector3d& movingCentre, double movingRadius) const;
 
   private:
     struct Algebras;
