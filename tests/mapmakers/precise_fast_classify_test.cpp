@@ -1,9 +1,9 @@
 // The fast classification paths of PreciseMap (the short circuit with its lazily run shared
-// clauses and learned order, kernel/short_circuit.hpp; the translation index,
-// mapmakers/src/precise/translation_index.hpp; the batch path choosing between them) give exactly
-// the class of the full tape's value, on 10^5 configurations per map: scattered ones and ones
-// about the obstacle's surface (bisected to it, then offset by 10^-4 down to 10^-10 of each DOF
-// range, and the bisection's end points themselves). The reference is the map's whole tape
+// clauses and learned order, kernel/short_circuit.hpp; the cell index with its decided cells and
+// leaf tapes, mapmakers/src/precise/cell_index.hpp; the batch path choosing between them) give
+// exactly the class of the full tape's value, on 10^5 configurations per map: scattered ones and
+// ones about the obstacle's surface (bisected to it, then offset by 10^-4 down to 10^-10 of each
+// DOF range, and the bisection's end points themselves). The reference is the map's whole tape
 // evaluated by the kernel's batch evaluator (every configuration) and by QueryTape (a subset):
 // the two give the same value bit for bit (tests/kernel/query_tape_test.cpp).
 #include "orienteer/mapmakers/precise/precise_map.hpp"
@@ -119,8 +119,8 @@ TEST_P(FastClassify, SingleAndBatchAgreeWithTheFullTapeScatteredAndNearTheSurfac
 INSTANTIATE_TEST_SUITE_P(Precise, FastClassify,
                          ::testing::Values("cuboids.json", "plunger_heads_3d.json",
                                            "housing_catch_3d_6dof.json", "plunger_shaft_3d.json",
-                                           "housing_catch_2d_polygonised.json",
-                                           "six_axis_arm.json"),
+                                           "housing_catch_2d_polygonised.json", "six_axis_arm.json",
+                                           "housing_catch_2d.json", "housing_catch_3d.json"),
                          [](const auto& info) {
                              std::string n = info.param;
                              n = n.substr(0, n.find('.'));

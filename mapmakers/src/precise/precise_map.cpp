@@ -13,8 +13,8 @@
 #include "orienteer/kernel/short_circuit.hpp"
 #include "orienteer/kernel/tape.hpp"
 
+#include "cell_index.hpp"
 #include "prunable_form.hpp"
-#include "translation_index.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -61,11 +61,11 @@ struct PreciseMap::Evaluators {
     // Built at the first classification that needs them (prepareColdQueries), not with the map:
     // a map that is only traced, divided or driven (plan, drive) never pays for them.
     std::once_flag coldOnce;
-    kernel::ShortCircuit cold;      ///< classify without a cached level
-    detail::TranslationIndex index; ///< decided cells over the translation DOFs
-    bool useCold = false;           ///< when it costs less than the whole tape on typical queries
-    bool useColdBatch = false;      ///< when it costs less than the batch evaluator's whole tape
-    std::vector<double> range;      ///< hi − lo per DOF (level k half-width: range / (16 · 4^k))
+    kernel::ShortCircuit cold; ///< classify without a cached level
+    detail::CellIndex index;   ///< decided cells and short leaf tapes (cell_index.hpp)
+    bool useCold = false;      ///< when it costs less than the whole tape on typical queries
+    bool useColdBatch = false; ///< when it costs less than the batch evaluator's whole tape
+    std::vector<double> range; ///< hi − lo per DOF (level k half-width: range / (16 · 4^k))
     std::uint64_t id = 0;
 };
 
@@ -157,31 +157,60 @@ void PreciseMap::prepareColdQueries() const {
             }
             eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_, samples);
         }
-        if (eval_->cold.usable()) {
-            // Deterministic sample of its cost against the whole tape's, in a count model of time
-            // (per clause run, per leaf's bookkeeping; the batch evaluator's clauses are SIMD, some
-            // six times cheaper per configuration than one configuration's).
-            // A query's own bookkeeping (setting up, the index lookup) is some 60 clauses' worth.
-            constexpr double kClause = 1.0, kLeaf = 14.0, kBatchClause = 0.15, kQuery = 60.0;
-            std::mt19937 rng(1);
-            std::vector<double> q(dofs_.size()), slots;
-            double cost = 0;
-            const std::size_t runs = 64;
-            const auto whole = static_cast<double>(eval_->full.size());
+        // A count model of time (per clause run, per leaf's bookkeeping; the batch evaluator's
+        // clauses are SIMD, some six times cheaper per configuration than one configuration's).
+        // A query's own bookkeeping (setting up, the index lookup) is some 60 clauses' worth.
+        constexpr double kClause = 1.0, kLeaf = 14.0, kBatchClause = 0.15, kQuery = 60.0;
+        std::mt19937 rng(1);
+        const std::size_t runs = 256;
+        std::vector<double> samples(runs * dofs_.size()), slots;
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            const Dof& d = dofs_[i % dofs_.size()];
+            samples[i] = std::uniform_real_distribution<double>(d.lo, d.hi)(rng);
+        }
+        const auto whole = static_cast<double>(eval_->full.size());
+        const std::size_t n = dofs_.size();
+        // Per sample, what the short circuit costs (2 × the whole tape when it leaves the root
+        // undecided; the whole tape when it is unusable).
+        std::vector<double> coldCost(runs, kClause * whole);
+        if (eval_->cold.usable())
             for (std::size_t r = 0; r < runs; ++r) {
-                for (std::size_t i = 0; i < q.size(); ++i)
-                    q[i] = std::uniform_real_distribution<double>(dofs_[i].lo, dofs_[i].hi)(rng);
                 std::size_t work = 0, leaves = 0;
-                cost +=
-                    eval_->cold.classify(q.data(), slots, &work, &leaves) < 0
+                coldCost[r] =
+                    eval_->cold.classify(samples.data() + r * n, slots, &work, &leaves) < 0
                         ? 2 * whole * kClause
                         : kClause * static_cast<double>(work) + kLeaf * static_cast<double>(leaves);
             }
-            cost = cost / static_cast<double>(runs) + kQuery;
-            eval_->useCold = cost < kClause * whole;
-            eval_->useColdBatch = cost < kBatchClause * whole;
+        // The short circuit serves the queries that reach it when it costs less on average than
+        // the whole tape there (for a batch: than the SIMD whole tape).
+        auto choose = [&](const std::vector<bool>& reaches) {
+            double cost = 0;
+            std::size_t count = 0;
+            for (std::size_t r = 0; r < runs; ++r)
+                if (reaches[r]) cost += coldCost[r], ++count;
+            cost = count ? cost / static_cast<double>(count) + kQuery : kQuery;
+            eval_->useCold = eval_->cold.usable() && cost < kClause * whole;
+            eval_->useColdBatch = eval_->cold.usable() && cost < kBatchClause * whole;
+        };
+        choose(std::vector<bool>(runs, true));
+        // The cell index (cell_index.hpp) is kept where it answers the sample more cheaply than
+        // those paths; they then serve only the queries it leaves open.
+        eval_->index = detail::CellIndex(dofs_, eval_->dims, eval_->tape, tolerance_);
+        if (eval_->index.cells() > 0) {
+            double with = 0, without = 0;
+            std::vector<bool> open(runs);
+            for (std::size_t r = 0; r < runs; ++r) {
+                const double plain = eval_->useCold ? coldCost[r] : kClause * whole;
+                const long c = eval_->index.cost(samples.data() + r * n);
+                open[r] = c < 0;
+                with += c < 0 ? plain : kClause * static_cast<double>(c);
+                without += plain;
+            }
+            if (with >= 0.9 * without)
+                eval_->index.clear();
+            else
+                choose(open);
         }
-        eval_->index = detail::TranslationIndex(dofs_, eval_->dims, eval_->tape, tolerance_);
     });
 }
 
@@ -313,9 +342,12 @@ Classification PreciseMap::classify(std::span<const double> q) const {
     }
     if (!l) prepareColdQueries();
     if (!l) {
-        // A cell of the translation index decided by its range (translation_index.hpp).
-        const int k = eval_->index.classify(q.data());
-        if (k >= 0) return k == 0 ? Classification::Prohibited : Classification::Safe;
+        // A cell of the index decided by its range, or its leaf's short tape (cell_index.hpp).
+        const int k = eval_->index.classify(q.data(), c.slots);
+        if (k >= 0)
+            return k == 0   ? Classification::Prohibited
+                   : k == 1 ? Classification::Contact
+                            : Classification::Safe;
     }
     if (!l && eval_->useCold) {
         // Cold: evaluate the terms until the min/max skeleton decides (kernel/short_circuit.hpp).
@@ -343,15 +375,17 @@ void PreciseMap::classifyBatch(std::span<const double> configs,
             scratch[i] = wrapValue(dofs_[i % n], scratch[i]);
         configs = scratch;
     }
-    // Rows in cells the translation index decides are answered; the others are evaluated.
+    // Rows the cell index answers are answered; the others are evaluated.
     prepareColdQueries();
     std::vector<std::size_t> open;
     for (std::size_t i = 0; i < out.size(); ++i) {
-        const int k = eval_->index.classify(configs.data() + i * n);
+        const int k = eval_->index.classify(configs.data() + i * n, cache.slots);
         if (k < 0)
             open.push_back(i);
         else
-            out[i] = k == 0 ? Classification::Prohibited : Classification::Safe;
+            out[i] = k == 0   ? Classification::Prohibited
+                     : k == 1 ? Classification::Contact
+                              : Classification::Safe;
     }
     if (eval_->useColdBatch) {
         // Scattered rows: each classified by the short circuit (as a cold classify), which runs
