@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -141,6 +142,31 @@ TEST(DriveCells, TheIndexingStrokeTurnsTheWheelNearTheAnalyticAngle) {
     EXPECT_DOUBLE_EQ(cells.end[1], 4);
     const double angleCell = finestCellSides(*c.cells)[0];
     EXPECT_NEAR(cells.end[0], exact.end[0], 4 * angleCell);
+}
+
+// The wheel started half a turn round is the same mechanism (its pins are four-fold symmetric),
+// so the stroke turns it across the angle's seam at ±π: the normal estimated about a state by
+// the seam must see the cells on the seam's other side (docs/scene-format.md "Periodic DOFs").
+TEST(DriveCells, TheIndexingStrokeTurnsTheWheelAcrossTheSeamAsItDoesAwayFromIt) {
+    const Case c(
+        loadScene(std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/indexing_2d.json"));
+    const double pi = std::acos(-1.0);
+    const DriveResult plain = c.approximate(DriveRequest{{0, -1}, {F, D}, {0, 4}});
+    for (const double start : {pi, -pi + 0.05}) {
+        SCOPED_TRACE("start angle " + std::to_string(start));
+        const DriveRequest r{{start, -1}, {F, D}, {start, 4}};
+        const DriveResult exact = c.exact(r), cells = c.approximate(r);
+        ASSERT_FALSE(exact.jammed);
+        EXPECT_FALSE(cells.jammed) << "jammed at t=" << cells.t;
+        EXPECT_DOUBLE_EQ(cells.end[1], 4);
+        const double angleCell = finestCellSides(*c.cells)[0];
+        // Turned as far as the exact drive turns it, measured the short way round.
+        EXPECT_NEAR(std::remainder(cells.end[0] - exact.end[0], 2 * pi), 0, 4 * angleCell);
+        if (start == pi) {
+            EXPECT_NEAR(std::remainder(cells.end[0] - start - plain.end[0], 2 * pi), 0,
+                        4 * angleCell);
+        }
+    }
 }
 
 TEST(DriveCells, FreeMotionReachesTheTarget) {

@@ -90,47 +90,70 @@ class CellDriver {
 // through p the difference points along the plane's normal in box-scaled coordinates, so each
 // component is divided by the box's half-width squared to give the normal in DOF units.
 std::optional<Vec> CellDriver::normalAt(const Vec& p) const {
-    Vec lo(n_), hi(n_), half(n_);
+    // The box, in pieces: a periodic DOF's part past an end of its range is the other end's
+    // (docs/scene-format.md "Periodic DOFs"), looked up there and shifted back by a turn; any
+    // other DOF's box is clipped to its range.
+    struct Piece {
+        Vec lo, hi, shift;
+    };
+    Vec half(n_);
+    std::vector<Piece> pieces(1, Piece{Vec(n_), Vec(n_), Vec(n_, 0.0)});
     for (std::size_t k = 0; k < n_; ++k) {
         half[k] = kReach * fine_[k];
-        lo[k] = std::max(dofs_[k].lo, p[k] - half[k]);
-        hi[k] = std::min(dofs_[k].hi, p[k] + half[k]);
+        const double lo = p[k] - half[k], hi = p[k] + half[k];
+        const double a = dofs_[k].lo, b = dofs_[k].hi, turn = b - a;
+        const bool wraps = dofs_[k].periodic && 2 * half[k] < turn;
+        for (Piece& piece : pieces)
+            piece.lo[k] = std::max(a, lo), piece.hi[k] = std::min(b, hi);
+        if (!wraps || (lo >= a && hi <= b)) continue;
+        const std::size_t count = pieces.size();
+        for (std::size_t i = 0; i < count; ++i) {
+            Piece other = pieces[i];
+            other.lo[k] = lo < a ? lo + turn : a;
+            other.hi[k] = lo < a ? b : hi - turn;
+            other.shift[k] = lo < a ? -turn : turn;
+            pieces.push_back(std::move(other));
+        }
     }
     Vec sumSafe(n_, 0.0), sumBlocked(n_, 0.0);
     double volSafe = 0, volBlocked = 0;
     Vec cellLo(n_), cellHi(n_);
-    for (std::size_t k = 0; k < n_; ++k)
-        cellLo[k] = dofs_[k].lo, cellHi[k] = dofs_[k].hi;
     const auto& nodes = tree_.nodes();
-    auto visit = [&](auto&& self, std::size_t i) -> void {
+    for (const Piece& piece : pieces) {
+        const Vec &lo = piece.lo, &hi = piece.hi;
         for (std::size_t k = 0; k < n_; ++k)
-            if (cellHi[k] < lo[k] || cellLo[k] > hi[k]) return;
-        const CellTree::Node& node = nodes[i];
-        if (node.kind == Kind::Split) {
-            const double a = cellLo[node.dof], b = cellHi[node.dof];
-            cellHi[node.dof] = node.at;
-            self(self, i + 1);
-            cellHi[node.dof] = b;
-            cellLo[node.dof] = node.at;
-            self(self, node.upper);
-            cellLo[node.dof] = a;
-            return;
-        }
-        double vol = 1;
-        Vec centre(n_);
-        for (std::size_t k = 0; k < n_; ++k) {
-            const double a = std::max(lo[k], cellLo[k]), b = std::min(hi[k], cellHi[k]);
-            if (hi[k] > lo[k]) vol *= (b - a) / (hi[k] - lo[k]);
-            centre[k] = 0.5 * (a + b);
-        }
-        if (vol <= 0) return;
-        const bool blocked = node.kind != Kind::Safe;
-        Vec& sum = blocked ? sumBlocked : sumSafe;
-        for (std::size_t k = 0; k < n_; ++k)
-            sum[k] += vol * centre[k];
-        (blocked ? volBlocked : volSafe) += vol;
-    };
-    visit(visit, 0);
+            cellLo[k] = dofs_[k].lo, cellHi[k] = dofs_[k].hi;
+        auto visit = [&](auto&& self, std::size_t i) -> void {
+            for (std::size_t k = 0; k < n_; ++k)
+                if (cellHi[k] < lo[k] || cellLo[k] > hi[k]) return;
+            const CellTree::Node& node = nodes[i];
+            if (node.kind == Kind::Split) {
+                const double a = cellLo[node.dof], b = cellHi[node.dof];
+                cellHi[node.dof] = node.at;
+                self(self, i + 1);
+                cellHi[node.dof] = b;
+                cellLo[node.dof] = node.at;
+                self(self, node.upper);
+                cellLo[node.dof] = a;
+                return;
+            }
+            // Volume in units of the box (any fixed scale does: only centroids are used).
+            double vol = 1;
+            Vec centre(n_);
+            for (std::size_t k = 0; k < n_; ++k) {
+                const double a = std::max(lo[k], cellLo[k]), b = std::min(hi[k], cellHi[k]);
+                if (half[k] > 0) vol *= (b - a) / (2 * half[k]);
+                centre[k] = 0.5 * (a + b) + piece.shift[k];
+            }
+            if (vol <= 0) return;
+            const bool blocked = node.kind != Kind::Safe;
+            Vec& sum = blocked ? sumBlocked : sumSafe;
+            for (std::size_t k = 0; k < n_; ++k)
+                sum[k] += vol * centre[k];
+            (blocked ? volBlocked : volSafe) += vol;
+        };
+        visit(visit, 0);
+    }
     if (volBlocked <= 0) return std::nullopt;
     Vec normal(n_, 0.0);
     double size = 0;
