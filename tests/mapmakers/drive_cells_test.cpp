@@ -128,6 +128,25 @@ TEST(DriveCells, SquareSlidingUpASlopeJamsNearTheCornerWithAWall) {
     EXPECT_NEAR(cells.end[1], exact.end[1], 4 * c.cell);
 }
 
+// Sliding up the slope into the wall is two contacts, as the analytic drive reports them: the
+// slope's (x and y) and then the wall's (x alone). The cells' normal turns from one face to the
+// other as its box nears the corner; that turn is the second event.
+TEST(DriveCells, SquareSlidingUpASlopeIntoAWallReportsBothContacts) {
+    const Case c(scene(kSlope + "," + kCornerWall));
+    const DriveRequest r{{0, -2}, {D, F}, {8, 0}};
+    const DriveResult exact = c.exact(r), cells = c.approximate(r);
+    ASSERT_EQ(exact.events.size(), 2u);
+    ASSERT_EQ(cells.events.size(), 2u);
+    const double cellT = c.cell / 8; // x is driven 8 over t in [0, 1]
+    for (std::size_t i = 0; i < 2; ++i) {
+        SCOPED_TRACE("event " + std::to_string(i));
+        EXPECT_FALSE(cells.events[i].continuing);
+        EXPECT_EQ(cells.events[i].dofs, exact.events[i].dofs);
+        EXPECT_LE(cells.events[i].t, exact.events[i].t + 1e-9);
+        EXPECT_GE(cells.events[i].t, exact.events[i].t - 3 * cellT);
+    }
+}
+
 // A rotation through the cells: the indexing stroke (resources/scenes/indexing_2d.json), the bar
 // pushed up past the wheel's arm with the wheel free, turns the wheel within a few angle cells of
 // the analytic angle.

@@ -61,7 +61,7 @@ class CellDriver {
             out[k] = std::clamp(q[k] + s * v[k], dofs_[k].lo, dofs_[k].hi);
         return out;
     }
-    std::optional<Vec> normalAt(const Vec& p) const;
+    std::optional<Vec> normalAt(const Vec& p, double reach = kReach) const;
     std::optional<Vec> motion(const std::vector<Vec>& active, const Vec& q) const;
     double stretchLimit(const Vec& q, const Vec& v, double s) const;
     /// The parameter of the stretch's last safe point before `h` (q, at 0, is safe).
@@ -89,7 +89,7 @@ class CellDriver {
 // cells, each leaf clipped to the box; none when the box holds no non-safe cell. For a plane
 // through p the difference points along the plane's normal in box-scaled coordinates, so each
 // component is divided by the box's half-width squared to give the normal in DOF units.
-std::optional<Vec> CellDriver::normalAt(const Vec& p) const {
+std::optional<Vec> CellDriver::normalAt(const Vec& p, double reach) const {
     // The box, in pieces: a periodic DOF's part past an end of its range is the other end's
     // (docs/scene-format.md "Periodic DOFs"), looked up there and shifted back by a turn; any
     // other DOF's box is clipped to its range.
@@ -99,7 +99,7 @@ std::optional<Vec> CellDriver::normalAt(const Vec& p) const {
     Vec half(n_);
     std::vector<Piece> pieces(1, Piece{Vec(n_), Vec(n_), Vec(n_, 0.0)});
     for (std::size_t k = 0; k < n_; ++k) {
-        half[k] = kReach * fine_[k];
+        half[k] = reach * fine_[k];
         const double lo = p[k] - half[k], hi = p[k] + half[k];
         const double a = dofs_[k].lo, b = dofs_[k].hi, turn = b - a;
         const bool wraps = dofs_[k].periodic && 2 * half[k] < turn;
@@ -215,12 +215,21 @@ bool similar(const Vec& a, const Vec& b) {
     return dot > std::cos(std::numbers::pi / 6); // both unit: within 30°
 }
 
+// The DOFs a normal involves (its non-zero components).
+std::vector<std::size_t> support(const Vec& normal) {
+    std::vector<std::size_t> dofs;
+    for (std::size_t k = 0; k < normal.size(); ++k)
+        if (normal[k] != 0) dofs.push_back(k);
+    return dofs;
+}
+
 DriveResult CellDriver::run() {
     DriveResult result;
     Vec q = request_.from;
     double t = 0;
     result.trajectory.push_back(q);
     std::vector<Vec> active; // the estimated normals of the contact being slid along
+    Vec reference;           // the normal of the last event
     Vec lastVelocity;
     std::size_t stalls = 0;
     while (t < 1) {
@@ -244,6 +253,7 @@ DriveResult CellDriver::run() {
         if (lastVelocity != v) result.trajectory.push_back(q);
         lastVelocity = v;
         if (h >= 1) {
+            const Vec from = q;
             q = q1;
             t = std::min(1.0, t + s);
             // Sliding: the contact is estimated again where the stretch ended (gone once no
@@ -251,6 +261,17 @@ DriveResult CellDriver::run() {
             if (!active.empty()) {
                 const auto normal = normalAt(q);
                 active = normal ? std::vector<Vec>{*normal} : std::vector<Vec>{};
+                // Slid into another face (a corner the box's normal turns through as it nears
+                // it, or far round a curved one): an event, continuing when it involves the
+                // same DOFs as the contact's last event.
+                if (normal && !reference.empty() && !similar(reference, *normal)) {
+                    // Its DOFs from the one-cell box, which sees the new face alone.
+                    const Vec face = normalAt(q, 1).value_or(*normal);
+                    DriveEvent e{t, q, support(face), from};
+                    e.continuing = e.dofs == support(reference);
+                    result.events.push_back(std::move(e));
+                    reference = *normal;
+                }
             }
             continue;
         }
@@ -266,17 +287,24 @@ DriveResult CellDriver::run() {
                 c /= std::sqrt(size);
             normal = opposed;
         }
-        const bool isNew = std::none_of(active.begin(), active.end(),
-                                        [&](const Vec& a) { return similar(a, *normal); });
+        auto known = [&](const Vec& n) {
+            return std::any_of(active.begin(), active.end(),
+                               [&](const Vec& a) { return similar(a, n); });
+        };
+        if (known(*normal)) {
+            // A new face met beside the one slid along (a corner) blends into the wide box's
+            // normal; a box of one cell about the hit sees it alone.
+            const std::optional<Vec> near = normalAt(along(q, v, h * s), 1);
+            if (near && !known(*near)) normal = near;
+        }
+        const bool isNew = !known(*normal);
         std::erase_if(active, [&](const Vec& a) { return similar(a, *normal); });
         active.push_back(*normal);
         if (active.size() > 4) active.erase(active.begin());
         const double advance = tau * s;
         if (isNew) {
-            DriveEvent e{t + advance, next, {}, q};
-            for (std::size_t k = 0; k < n_; ++k)
-                if ((*normal)[k] != 0) e.dofs.push_back(k);
-            result.events.push_back(std::move(e));
+            result.events.push_back(DriveEvent{t + advance, next, support(*normal), q});
+            reference = *normal;
         }
         t += advance;
         if (cells(v, advance) < 1e-2) {
