@@ -5,13 +5,15 @@
 #include "interval_clause.hpp"
 #include "tape_builder.hpp"
 
+#include <stdexcept>
 #include <vector>
 
 namespace orienteer::kernel {
 
 namespace {
 // What pruning does with a clause (libfive's KEEP_A / KEEP_B, and §3.2.10's constants).
-enum Choice : std::uint8_t { Keep, KeepA, KeepB, ConstSolid, ConstAir };
+// ConstBand: PruneMode::Band's fold to the constant fold_[k], beyond ±τ.
+enum Choice : std::uint8_t { Keep, KeepA, KeepB, ConstSolid, ConstAir, ConstBand };
 
 bool solid(const Interval& i) {
     return !i.isEmpty() && i.hi() < 0;
@@ -22,7 +24,10 @@ bool air(const Interval& i) {
 } // namespace
 
 std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const Box& b,
-                                                          PruneMode mode) {
+                                                          PruneMode mode, double tolerance) {
+    const bool band = mode == PruneMode::Band;
+    if (band && !(tolerance >= 0.0))
+        throw std::invalid_argument("PruneMode::Band: the tolerance must be >= 0");
     std::span<const Dimension> in = t.inputs();
     inputs_.resize(in.size());
     for (std::size_t r = 0; r < in.size(); ++r)
@@ -34,6 +39,7 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
     Interval* s = slots_.data();
     const Tape::Term* terms = t.terms().data();
     const bool membership = mode == PruneMode::Membership;
+    if (band) fold_.resize(n);
     bool changed = false;
 
     // Forward: ranges and choices. In Membership mode a sign-only clause's slot holds the range
@@ -53,6 +59,13 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
                             ch = KeepB;
                         else if (isMin ? air(y) : solid(y))
                             ch = KeepA;
+                    } else if (band && t.signOnly(k)) {
+                        // prune.hpp's Band: min(a,b) with a > τ is b wherever b ≤ τ, and both
+                        // are > τ elsewhere (max with a < −τ mirrors it). When both operands
+                        // are beyond, the clause folds below, to the bound of its own range.
+                        const bool xOut = isMin ? x.lo() > tolerance : x.hi() < -tolerance;
+                        const bool yOut = isMin ? y.lo() > tolerance : y.hi() < -tolerance;
+                        if (xOut != yOut) ch = xOut ? KeepB : KeepA;
                     }
                     if (ch == Keep) {
                         // libfive KEEP_A / KEEP_B: one operand wins everywhere in the box.
@@ -74,6 +87,18 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
             } else if (air(v)) {
                 ch = ConstAir;
                 v = Interval(1.0);
+            }
+        }
+        if (band && t.signOnly(k) && c.op != Op::Constant && !v.isEmpty()) {
+            // Wholly beyond the band: the bound itself is a constant of the same class.
+            if (v.lo() > tolerance) {
+                ch = ConstBand;
+                fold_[k] = v.lo();
+                v = Interval(fold_[k]);
+            } else if (v.hi() < -tolerance) {
+                ch = ConstBand;
+                fold_[k] = v.hi();
+                v = Interval(fold_[k]);
             }
         }
         choice_[k] = ch;
@@ -98,6 +123,7 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
             break;
         case ConstSolid:
         case ConstAir:
+        case ConstBand:
             break;
         default:
             if (detail::arity(c.op) >= 1) live[c.a] = 1;
@@ -124,6 +150,9 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
             continue;
         case ConstAir:
             map[k] = builder.constant(1.0);
+            continue;
+        case ConstBand:
+            map[k] = builder.constant(fold_[k]);
             continue;
         default:
             break;
@@ -171,9 +200,9 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
     return {result, builder.finish()};
 }
 
-Tape prune(const Tape& t, const Box& b, PruneMode mode) {
+Tape prune(const Tape& t, const Box& b, PruneMode mode, double tolerance) {
     IntervalEvaluator e;
-    return e.evalAndPrune(t, b, mode).second;
+    return e.evalAndPrune(t, b, mode, tolerance).second;
 }
 
 } // namespace orienteer::kernel

@@ -65,7 +65,8 @@ TranslationIndex::TranslationIndex(const std::vector<Dof>& dofs,
     if (cells < kMinCells) return;
     const auto budget = static_cast<std::size_t>(std::min(cells, static_cast<double>(kMaxCells)));
     CellStep step{dims, {}, false};
-    const kernel::Division<CellStep> division(step, {kernel::PruneMode::Exact, 64, nullptr});
+    const kernel::Division<CellStep> division(
+        step, {.mode = kernel::PruneMode::Exact, .pruneMinClauses = 64, .cancel = nullptr});
     std::mt19937 rng(3);
     std::vector<double> q(dofs.size());
     auto decides = [&](const Cell& c) {

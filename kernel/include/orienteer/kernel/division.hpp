@@ -49,8 +49,8 @@ class Examination {
   public:
     /// False when the policy asked Examine::Skip: range() is then everything, tape() the parent's.
     bool examined() const { return examined_; }
-    /// Conservative range of the potential over the box (in PruneMode::Membership that of the
-    /// pruned, sign-equivalent tape).
+    /// Conservative range of the potential over the box (in PruneMode::Membership and ::Band
+    /// that of the pruned, sign- or class-equivalent tape).
     Interval range() const { return examined_ ? range_ : Interval::entire(); }
     /// SOLID / AIR when the range proves it, else SURFACE (thesis §3.2.9).
     Membership membership() const {
@@ -77,13 +77,16 @@ class Examination {
 };
 
 struct DivisionSettings {
-    /// How tapes are pruned (prune.hpp): Exact keeps every value, Membership only every sign.
+    /// How tapes are pruned (prune.hpp): Exact keeps every value, Membership only every sign,
+    /// Band every class at ±tolerance (and every value within it).
     PruneMode mode = PruneMode::Exact;
     /// A parent tape shorter than this is not pruned (Prune then acts as Range): building a
     /// pruned tape costs more than evaluating a short one in every descendant.
     std::size_t pruneMinClauses = 0;
     /// Polled before every examination; once set, descend() throws Cancelled.
     const std::atomic<bool>* cancel = nullptr;
+    /// PruneMode::Band's τ.
+    double tolerance = 0.0;
 };
 
 /// The per-thread evaluator every Division on this thread shares (src/division.cpp).
@@ -110,8 +113,8 @@ template <class Policy> class Division {
             e.examined_ = true;
             IntervalEvaluator& evaluator = divisionEvaluator();
             if (how == Examine::Prune && tape.size() >= settings_.pruneMinClauses) {
-                auto [range, pruned] =
-                    evaluator.evalAndPrune(tape, policy_.box(region), settings_.mode);
+                auto [range, pruned] = evaluator.evalAndPrune(tape, policy_.box(region),
+                                                              settings_.mode, settings_.tolerance);
                 e.range_ = range;
                 e.pruned_.emplace(std::move(pruned));
             } else {

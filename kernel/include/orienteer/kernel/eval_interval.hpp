@@ -21,15 +21,17 @@ class IntervalEvaluator {
     Interval eval(const Box& b) { return eval(tape_, b); }
     Interval eval(const Tape& t, const Box& b); ///< src/eval_interval.cpp
     /// The range over b and a tape valid inside b (see PruneMode), usually much shorter. The
-    /// range is the one eval() gives, except that in PruneMode::Membership it is that of the
-    /// pruned tape. src/prune.cpp.
+    /// range is the one eval() gives, except that in PruneMode::Membership and ::Band it is that
+    /// of the pruned tape. `tolerance`: Band's τ (prune.hpp). src/prune.cpp.
     std::pair<Interval, Tape> evalAndPrune(const Tape& t, const Box& b,
-                                           PruneMode mode = PruneMode::Exact);
+                                           PruneMode mode = PruneMode::Exact,
+                                           double tolerance = 0.0);
 
   private:
     Tape tape_;
     std::vector<Interval> slots_, inputs_;
     std::vector<std::uint8_t> choice_;
+    std::vector<double> fold_; ///< Band: the constant a folded clause becomes
 };
 
 } // namespace orienteer::kernel
