@@ -5,7 +5,7 @@
 // Infeasible queries report the time to prove "no path".
 //
 //   mapmakers_precise_plan_bench [DATA_DIR] [--seeds N] [--problem NAME] [--start-depth D]
-//                                [--max-depth D]
+//                                [--max-depth D] [--clauses D]
 //
 // DATA_DIR: the OMPL.app data (Maze_planar and BugTrap_planar are read from DATA_DIR or
 // DATA_DIR/2D); default $ORIENTEER_OMPLAPP_DIR, else tests/data/omplapp. A problem whose files are
@@ -24,6 +24,10 @@
 // seeds, or the verdict: "no path", "undecided"), plan ms, map+plan ms, length, cells (the final
 // division's), searches (refinements + 1), traced (returned segments the map's trace accepts /
 // all). Medians throughout.
+//
+// --clauses D: after them, per OMPL.app problem, the clause counts of the undecided cells' tapes
+// when every DOF is halved D times (each half pruned from its parent, as the planner's division
+// prunes), PruneMode::Exact against the planner's PruneMode::Band at the map's tolerance.
 #include "bench/bench_timing.hpp"
 #include "bench/omplapp_fcl_check.hpp"
 #include "bench/plan_tally.hpp"
@@ -32,6 +36,9 @@
 #include "orienteer/mapmakers/periodic.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
+
+#include "orienteer/kernel/eval_interval.hpp"
+#include "orienteer/kernel/prune.hpp"
 
 #ifdef ORIENTEER_HAVE_OMPL
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -42,6 +49,7 @@
 #include <ompl/util/RandomNumbers.h>
 #endif
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -66,6 +74,7 @@ struct Problem {
 
 struct Settings {
     int seeds = 30;
+    int clauseDepths = 0; ///< --clauses D: the clause table to depth D (0: none)
     int startDepth = PlanOptions{}.startDepth, maxDepth = PlanOptions{}.maxDepth;
 };
 
@@ -176,6 +185,60 @@ void runOmpl(const fs::path& cfg, int seeds) {
 }
 #endif
 
+/// --clauses: how fast pruning shrinks the map's tape towards the contact (issue #14's diagnosis).
+/// Every cell undecided at ±τ is halved in every DOF, each half pruned from its parent's tape,
+/// PruneMode::Exact (values) against PruneMode::Band(τ) (classes, kernel/prune.hpp): per depth,
+/// the undecided cells and the median and largest clause count of their tapes.
+void clauseTable(const std::string& name, const PreciseMap& map, int depths) {
+    namespace k = orienteer::kernel;
+    std::vector<k::Dimension> dims;
+    for (const Dof& d : map.dofs())
+        dims.push_back(k::Dimension::named(d.fullName));
+    const std::size_t n = dims.size();
+    const double tau = map.tolerance();
+    struct Cell {
+        std::vector<double> lo, hi;
+        k::Tape tape;
+    };
+    std::printf("%-16s %6s %-6s %8s %10s %10s %9s\n", name.c_str(), "depth", "mode", "cells",
+                "median", "max", "prune ms");
+    for (k::PruneMode mode : {k::PruneMode::Exact, k::PruneMode::Band}) {
+        std::vector<Cell> level{{{}, {}, map.tape()}};
+        for (const Dof& d : map.dofs()) {
+            level[0].lo.push_back(d.lo);
+            level[0].hi.push_back(d.hi);
+        }
+        k::IntervalEvaluator ie;
+        k::Box box;
+        for (int depth = 1; depth <= depths && !level.empty(); ++depth) {
+            std::vector<Cell> next;
+            std::vector<double> sizes;
+            const double t0 = now();
+            for (const Cell& c : level)
+                for (std::size_t child = 0; child < (std::size_t{1} << n); ++child) {
+                    Cell h{c.lo, c.hi, {}};
+                    for (std::size_t j = 0; j < n; ++j) {
+                        const double mid = 0.5 * (c.lo[j] + c.hi[j]);
+                        ((child >> j) & 1 ? h.lo[j] : h.hi[j]) = mid;
+                        box.set(dims[j], k::Interval(h.lo[j], h.hi[j]));
+                    }
+                    auto [range, tape] = ie.evalAndPrune(c.tape, box, mode, tau);
+                    if (range.lo() > tau || range.hi() < -tau) continue; // decided
+                    h.tape = std::move(tape);
+                    sizes.push_back(static_cast<double>(h.tape.size()));
+                    next.push_back(std::move(h));
+                }
+            const double ms = 1e3 * (now() - t0);
+            const double largest =
+                sizes.empty() ? 0 : *std::max_element(sizes.begin(), sizes.end());
+            std::printf("%-16s %6d %-6s %8zu %10.0f %10.0f %9.1f\n", "", depth,
+                        mode == k::PruneMode::Exact ? "exact" : "band", next.size(),
+                        sizes.empty() ? 0.0 : median(sizes), largest, ms);
+            level = std::move(next);
+        }
+    }
+}
+
 /// The .cfg of an OMPL.app problem in data or data/2D; empty when absent.
 fs::path findCfg(const fs::path& data, const std::string& name) {
     for (const fs::path& d : {data, data / "2D"})
@@ -202,6 +265,8 @@ int main(int argc, char** argv) {
             s.startDepth = std::atoi(argv[++i]);
         else if (a == "--max-depth" && hasValue)
             s.maxDepth = std::atoi(argv[++i]);
+        else if (a == "--clauses" && hasValue)
+            s.clauseDepths = std::max(1, std::atoi(argv[++i]));
         else if (a.rfind("--benchmark_", 0) == 0)
             continue;
         else if (a.rfind("--", 0) != 0)
@@ -209,7 +274,7 @@ int main(int argc, char** argv) {
         else {
             std::fprintf(stderr,
                          "usage: %s [DATA_DIR] [--seeds N] [--problem NAME] [--start-depth D] "
-                         "[--max-depth D]\n",
+                         "[--max-depth D] [--clauses D]\n",
                          argv[0]);
             return 2;
         }
@@ -245,6 +310,18 @@ int main(int argc, char** argv) {
                 "total ms", "length", "cells", "searches", "traced");
     for (const Problem& p : problems)
         if (only.empty() || p.name.find(only) != std::string::npos) run(p, s);
+    if (s.clauseDepths > 0) {
+        std::printf("\nclauses of the undecided cells' tapes, every DOF halved per depth\n");
+        for (const char* name : {"BugTrap_planar", "Maze_planar"}) {
+            const fs::path cfg = findCfg(data, name);
+            if (cfg.empty() || !(only.empty() || std::string(name).find(only) != std::string::npos))
+                continue;
+            const PreciseMap map = PreciseMap::build(loadOmplProblem(cfg.string()));
+            std::printf("%s: %zu clauses, tolerance %g\n", name, map.tape().size(),
+                        map.tolerance());
+            clauseTable(name, map, s.clauseDepths);
+        }
+    }
 #ifdef ORIENTEER_HAVE_OMPL
     std::printf("\nOMPL.app: FCL on the raw meshes, discrete motion checks, the .cfg time limit\n");
     std::printf("%-26s %-10s %10s %10s %14s\n", "problem", "planner", "ok", "median s",

@@ -13,10 +13,17 @@ constexpr std::size_t kClockEvery = 256;
 /// omnimodel projections' threshold.
 constexpr std::size_t kPruneMinClauses = 32;
 
-kernel::DivisionSettings settingsOf(const PlanBudget& budget) {
+/// A cell is examined for its class only (Safe, Prohibited or Contact at ±tolerance; its tape
+/// serves refine() and its children's classes), so its tape is pruned with PruneMode::Band
+/// (kernel/prune.hpp): every class and every value within the tolerance is the map's at every
+/// configuration of the cell, so a Prohibited cell is still a proof, yet pairs far from the
+/// cell (a separation guard above the tolerance) drop out of the tape.
+kernel::DivisionSettings settingsOf(const PlanBudget& budget, double tolerance) {
     kernel::DivisionSettings s;
     s.cancel = budget.cancel();
     s.pruneMinClauses = kPruneMinClauses;
+    s.mode = kernel::PruneMode::Band;
+    s.tolerance = tolerance;
     return s;
 }
 } // namespace
@@ -38,7 +45,8 @@ PreciseDivision::PreciseDivision(const PreciseMap& map, int startDepth, int maxD
     add(lo, hi, depth);
     target_.assign(dofs_, std::clamp(startDepth, 0, maxDepth));
     Node root = 0;
-    kernel::Division<PreciseDivision>(*this, settingsOf(budget)).descend(map.tape(), root);
+    kernel::Division<PreciseDivision>(*this, settingsOf(budget, tolerance_))
+        .descend(map.tape(), root);
 }
 
 PreciseDivision::Node PreciseDivision::add(std::span<const double> lo, std::span<const double> hi,
@@ -120,7 +128,7 @@ void PreciseDivision::refine(Node n) {
     for (std::size_t k = 0; k < dofs_; ++k)
         target_[k] = std::min(maxDepth_, depth(n, k) + 1);
     const kernel::Tape tape = nodes_[n].tape;
-    split(kernel::Division<PreciseDivision>(*this, settingsOf(budget_)), n, tape);
+    split(kernel::Division<PreciseDivision>(*this, settingsOf(budget_, tolerance_)), n, tape);
 }
 
 std::vector<PreciseDivision::Node> PreciseDivision::leavesAt(std::span<const double> q) const {

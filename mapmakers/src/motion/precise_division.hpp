@@ -5,7 +5,8 @@
 // tolerance over the whole closed box, Prohibited when it bounds it below −tolerance (so every
 // configuration in it is prohibited, boundary included: the cells are conservative), Contact
 // (undecided) otherwise. Undecided cells are halved in every DOF in turn down to a start depth;
-// refine() halves one further on demand, from the tape pruned to it (kernel/division.hpp).
+// refine() halves one further on demand, from the tape pruned to it (kernel/division.hpp) with
+// PruneMode::Band at the tolerance: classes exact, values beyond the tolerance not kept.
 #include "cell_planner.hpp"
 #include "fixed_dofs.hpp"
 
@@ -77,7 +78,7 @@ class PreciseDivision {
         std::uint32_t dof = 0; ///< Split: the DOF halved
         double at = 0;         ///< Split: where
         Node lower = 0, upper = 0;
-        kernel::Tape tape; ///< Contact: the tape pruned to the cell, for refine()
+        kernel::Tape tape; ///< Contact: the tape Band-pruned to the cell, for refine()
     };
     int depth(Node n, std::size_t k) const { return depth_[n * dofs_ + k]; }
     /// Splits leaf n in half across the shallowest DOF below target_ and descends into both.
