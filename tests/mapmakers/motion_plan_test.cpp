@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 using namespace orienteer::mapmakers;
@@ -514,6 +515,43 @@ TEST(PlanOnPreciseMap, ProvesThatAnOctagonCannotLeaveARing) {
     EXPECT_EQ(r.status, PlanStatus::NoPath) << r.why;
     // Outside the ring it moves freely.
     expectPathSafe(scene, map, scene.dofs, planOnPreciseMap(map, {6, 0}, {-6, 1}));
+}
+
+TEST(PlanOnPreciseMap, EveryWallCellOfANoPathProofIsProhibitedByFclAndTheMap) {
+    // The division prunes its cells' tapes to classes only (PruneMode::Band at the map's
+    // tolerance, precise_division.cpp): a wall cell must still be prohibited everywhere. FCL
+    // checks each near its corners and at its centre, the map's own classify at random points
+    // and at the very corners (its closed box).
+    for (const char* file : {"square_room_narrow_doors.json", "octagon_in_ring.json"}) {
+        SCOPED_TRACE(file);
+        const Scene scene = planScene(file);
+        const PreciseMap map = PreciseMap::build(scene);
+        const PlanResult r = planOnPreciseMap(map, {0, 0}, {6, 0});
+        ASSERT_EQ(r.status, PlanStatus::NoPath) << r.why;
+        ASSERT_FALSE(r.wall.empty());
+        const InterferenceChecker truth(scene);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> unit(0, 1);
+        for (const CellBox& box : r.wall) {
+            const std::size_t n = box.lo.size();
+            ASSERT_EQ(n, scene.dofs.size());
+            for (int sample = 0; sample < 12; ++sample) {
+                Configuration q{std::vector<double>(n)};
+                for (std::size_t k = 0; k < n; ++k) {
+                    const double f = sample < 4    ? ((sample >> (k % 2)) & 1 ? 0.99 : 0.01)
+                                     : sample == 4 ? 0.5
+                                     : sample < 8  ? ((sample >> (k % 2)) & 1 ? 1.0 : 0.0)
+                                                   : unit(rng);
+                    q[k] = box.lo[k] + f * (box.hi[k] - box.lo[k]);
+                }
+                if (sample <= 4)
+                    EXPECT_EQ(truth.classify(q), Classification::Prohibited)
+                        << formatConfiguration(scene, q);
+                EXPECT_EQ(map.classify(q.values), Classification::Prohibited)
+                    << formatConfiguration(scene, q);
+            }
+        }
+    }
 }
 
 TEST(PlanOnPreciseMap, ABarTurnsThroughTheSeamWhenZeroIsBlocked) {
