@@ -65,8 +65,12 @@ TranslationIndex::TranslationIndex(const std::vector<Dof>& dofs,
     if (cells < kMinCells) return;
     const auto budget = static_cast<std::size_t>(std::min(cells, static_cast<double>(kMaxCells)));
     CellStep step{dims, {}, false};
-    const kernel::Division<CellStep> division(
-        step, {.mode = kernel::PruneMode::Exact, .pruneMinClauses = 64, .cancel = nullptr});
+    // A cell serves only its class (decided or not at ±tolerance), so its tape is Band-pruned
+    // (kernel/prune.hpp): every class inside the cell is the map's, far pairs drop out.
+    const kernel::Division<CellStep> division(step, {.mode = kernel::PruneMode::Band,
+                                                     .pruneMinClauses = 64,
+                                                     .cancel = nullptr,
+                                                     .tolerance = tolerance});
     std::mt19937 rng(3);
     std::vector<double> q(dofs.size());
     auto decides = [&](const Cell& c) {

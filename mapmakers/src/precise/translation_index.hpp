@@ -2,9 +2,10 @@
 // A cell index over a precise map's translation DOFs (issue #16 item 4, query speed): a k-d tree
 // that halves the widest translation DOF of a cell (widths relative to the DOF ranges), every
 // other DOF spanning its whole range. Each cell's potential range is the interval evaluation of
-// the map's tape over the cell (thesis §3.2.9; pruned to the parent cell, PruneMode::Exact, so
-// values are unchanged inside it); a cell whose whole range is beyond the tolerance has that one
-// class everywhere — rounding included, the range encloses every point value — and is a leaf.
+// the map's tape over the cell (thesis §3.2.9; pruned to the parent cell, PruneMode::Band at the
+// tolerance, so every class inside it is the map's); a cell whose whole range is beyond the
+// tolerance has that one class everywhere — rounding included, the range encloses every point
+// value of the pruned tape, whose classes are the map's — and is a leaf.
 // A scattered query far from the obstacle thus ends in a decided leaf; one in an undecided leaf
 // is the caller's to classify point by point. The tree is built depth first, within a budget of
 // interval evaluations scaled to the tape's length and a depth that budget allows, and kept only
