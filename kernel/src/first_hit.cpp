@@ -119,9 +119,11 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b,
                                                 const FirstHitOptions& options) {
     detail::checkFirstHitOptions(options);
     const double surface = options.surfaceTolerance;
-    // Membership pruning keeps the sign at every point of the box, which is all a zero surface
-    // tolerance asks; a positive one compares values, so it needs exact pruning.
-    const PruneMode mode = surface == 0.0 ? PruneMode::Membership : PruneMode::Exact;
+    // The search asks only classes at ±surface (AIR: > surface; a hit: ≤ surface; SOLID:
+    // < −surface), of ranges and of points on pruned tapes. Membership pruning keeps every sign,
+    // which is all a zero surface tolerance asks; Band pruning keeps every class at ±surface
+    // (prune.hpp), and unlike Exact it drops pieces whose values are all beyond it.
+    const PruneMode mode = surface == 0.0 ? PruneMode::Membership : PruneMode::Band;
     const Segment segment{a, b, namedBy(a, b)};
     for (Dimension d : segment.dims)
         if (!std::isfinite(a[d]) || !std::isfinite(b[d]))
@@ -147,6 +149,7 @@ std::optional<FirstHit> SegmentTracer::firstHit(const Point& a, const Point& b,
     search.hitAt = hitAt;
     DivisionSettings settings;
     settings.mode = mode;
+    settings.tolerance = surface;
     settings.pruneMinClauses = kFirstHitPruneAbove + 1;
     Piece root{0.0, 1.0};
     Division<HitSearch>(search, settings).descend(tape_, root);
