@@ -47,19 +47,21 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
     for (std::size_t k = 0; k < n; ++k) {
         const Tape::Clause& c = clauses[k];
         std::uint8_t ch = Keep;
+        // Only the sign-aware modes ask (Exact never reads the flags).
+        const bool sign = (membership || band) && t.signOnly(k);
         Interval v = detail::visitOp(c.op, [&](auto tag) -> Interval {
             constexpr Op op = decltype(tag)::value;
             if constexpr (op == Op::Min || op == Op::Max) {
                 constexpr bool isMin = op == Op::Min;
                 const Interval &x = s[c.sa], &y = s[c.sb];
                 if (!x.isEmpty() && !y.isEmpty()) {
-                    if (membership && t.signOnly(k)) {
+                    if (membership && sign) {
                         // §3.2.10: anything ∩ SOLID and anything ∪ AIR is itself.
                         if (isMin ? air(x) : solid(x))
                             ch = KeepB;
                         else if (isMin ? air(y) : solid(y))
                             ch = KeepA;
-                    } else if (band && t.signOnly(k)) {
+                    } else if (band && sign) {
                         // prune.hpp's Band: min(a,b) with a > τ is b wherever b ≤ τ, and both
                         // are > τ elsewhere (max with a < −τ mirrors it). When both operands
                         // are beyond, the clause folds below, to the bound of its own range.
@@ -80,7 +82,7 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
                 return detail::clauseRange<op>(c, terms, inputs_.data(), s);
             }
         });
-        if (membership && t.signOnly(k) && c.op != Op::Constant) {
+        if (membership && sign && c.op != Op::Constant) {
             if (solid(v)) {
                 ch = ConstSolid;
                 v = Interval(-1.0);
@@ -89,7 +91,7 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
                 v = Interval(1.0);
             }
         }
-        if (band && t.signOnly(k) && c.op != Op::Constant && !v.isEmpty()) {
+        if (band && sign && c.op != Op::Constant && !v.isEmpty()) {
             // Wholly beyond the band: the bound itself is a constant of the same class.
             if (v.lo() > tolerance) {
                 ch = ConstBand;
@@ -111,8 +113,10 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
     // Backward: liveness from the root through the chosen operands.
     std::vector<std::uint8_t> live(n, 0);
     live[n - 1] = 1;
+    std::size_t liveCount = 0;
     for (std::size_t k = n; k-- > 0;) {
         if (!live[k]) continue;
+        ++liveCount;
         const Tape::Clause& c = clauses[k];
         switch (choice_[k]) {
         case KeepA:
@@ -133,6 +137,7 @@ std::pair<Interval, Tape> IntervalEvaluator::evalAndPrune(const Tape& t, const B
 
     // Rebuild the live clauses, aliasing chosen operands and folding constant operands.
     TapeBuilder builder;
+    builder.clauses.reserve(liveCount + 1); // at most one clause a live one, and the root's copy
     std::vector<std::uint32_t> map(n, detail::kNone);
     const std::span<const Dimension> inputs = t.inputs();
     for (std::size_t k = 0; k < n; ++k) {
