@@ -84,7 +84,13 @@ CellIndex::CellIndex(const std::vector<Dof>& dofs, const std::vector<kernel::Dim
         kMinCells * static_cast<double>(tape.size()) > kWorkBudget)
         return;
     CellStep step{dims, {}};
-    const kernel::Division<CellStep> division(step, {kernel::PruneMode::Exact, 64, nullptr});
+    // A cell serves only classes (decided at ±tolerance, or its leaf tape's), so its tape is
+    // Band-pruned (kernel/prune.hpp): every class inside the cell is the map's, and the pairs far
+    // from it drop out.
+    const kernel::Division<CellStep> division(step, {.mode = kernel::PruneMode::Band,
+                                                     .pruneMinClauses = 64,
+                                                     .cancel = nullptr,
+                                                     .tolerance = tolerance});
     const std::size_t shortTape = std::max<std::size_t>(1, tape.size() / kLeafShare);
     auto decides = [&](const Cell& c) {
         return !c.range.isEmpty() && (c.range.lo() > tolerance || c.range.hi() < -tolerance);

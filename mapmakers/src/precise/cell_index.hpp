@@ -4,12 +4,13 @@
 // DOF on maps of up to four, the translation DOFs on larger ones, whose rotation ranges make
 // interval bounds too loose to split profitably — every other DOF spanning its whole range.
 // Each cell's potential range is the interval evaluation of the map's tape over the cell (thesis
-// §3.2.9), pruned to the parent cell (PruneMode::Exact, so values are unchanged inside it):
+// §3.2.9), pruned to the parent cell with PruneMode::Band at the map's tolerance (kernel/prune.hpp:
+// every class inside the cell is the map's, and every value within the contact band):
 //   - a cell whose whole range is beyond the tolerance has that one class everywhere — rounding
-//     included, the range encloses every point value — and is a decided leaf;
+//     included, the range encloses every point value of the pruned tape — and is a decided leaf;
 //   - an undecided leaf keeps its pruned tape when that is much shorter than the map's, so a
-//     query there evaluates a few clauses instead of the whole potential, and gets the very value
-//     the whole tape gives (exact pruning);
+//     query there evaluates a few clauses instead of the whole potential, and gets the class the
+//     whole tape gives;
 //   - any other leaf is the caller's to classify point by point.
 // The tree grows largest cell first, within a budget of interval work (clauses evaluated) and of
 // cells, so that it is even over the space; the caller keeps it only when its cost model says it
