@@ -544,9 +544,10 @@ TEST(PlanOnPreciseMap, EveryWallCellOfANoPathProofIsProhibitedByFclAndTheMap) {
                                                    : unit(rng);
                     q[k] = box.lo[k] + f * (box.hi[k] - box.lo[k]);
                 }
-                if (sample <= 4)
+                if (sample <= 4) {
                     EXPECT_EQ(truth.classify(q), Classification::Prohibited)
                         << formatConfiguration(scene, q);
+                }
                 EXPECT_EQ(map.classify(q.values), Classification::Prohibited)
                     << formatConfiguration(scene, q);
             }
