@@ -1,8 +1,9 @@
 // Issue #15: `cspace drive` (motion/drive.hpp, thesis §9.6.1) on precise maps: the time per
 // contact event (target: under 1 ms). Two paths, each run --reps times (default 5), medians:
 //   indexing cycle — resources/scenes/indexing_cycles_2d.json, one cycle of the bar (in, up,
-//     out, down; 4 drives), the wheel free: one contact followed along a curved surface, chord
-//     by chord (each chord meeting it again is an event, `continuing`);
+//     out, down; 4 drives), the wheel free: one contact followed along a curved surface, in
+//     long stretches where it is proven alone, else chord by chord (a chord meeting it again
+//     is an event, `continuing`);
 //   6-DOF bounce — resources/scenes/housing_catch_3d_6dof.json, the catch (x y z phi theta psi)
 //     100 times across (y to ±3.5, outside), into the housing's outer face (x, y free) and back
 //     out: 300 drives, 100 new contacts, each a jam (the face's normal has no y).

@@ -212,3 +212,41 @@ TEST(DriveChord, TheStrokeAlongTheWheelsCurvedArmIsOneContactNotAnEventPerChord)
     for (const auto& q : r.trajectory)
         EXPECT_NE(truth.classify(Configuration{q}), Classification::Prohibited);
 }
+
+TEST(DriveChord, TheStrokeFollowsTheCurvedArmInLongStretchesOnTheContactCurve) {
+    // The same stroke, checked against the contact's closed form. Where nothing but the one
+    // curved contact is near (proven over boxes round each curved piece), a stretch along it is
+    // not held to the chord rule (a dip of curveTolerance, some 800 chords along the arm): a
+    // few dozen stretches follow it. Ground truth for every state of the slide: the arm's end
+    // (3, −0.3) on the bar's top face, y = 3 sin θ − 0.3 cos θ, while θ < 0; then the bar's
+    // corner (2, y) on the arm's lower face, −2 sin θ + y cos θ = −0.3, until the end slides
+    // off the corner at kRelease (y = √5.09). The hand-off at θ = 0 (y = −0.3, t = 2.7/7) is
+    // a new constraint, met where it is: a box holding it is not proven.
+    const std::string file =
+        std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + "indexing_cycles_2d.json";
+    const Scene scene = loadScene(file);
+    const PreciseMap map = PreciseMap::build(scene);
+    const InterferenceChecker truth(scene, 1e-6);
+    const double release = std::atan2(std::sqrt(5.09), 2) + std::atan2(0.3, 3);
+    constexpr auto D = DriveRole::Driven, F = DriveRole::Free, X = DriveRole::Fixed;
+    const DriveResult r =
+        drive(map, {{release - std::numbers::pi / 2, 0, -3}, {F, X, D}, {0, 0, 4}});
+    ASSERT_FALSE(r.jammed);
+    EXPECT_NEAR(r.end[0], release, 1e-6);
+    EXPECT_LE(r.steps, 100u) << "the stretches along the arm held to the chord rule";
+    bool handOff = false;
+    for (const DriveEvent& e : r.events)
+        handOff = handOff || std::abs(e.t - 2.7 / 7) < 1e-6;
+    EXPECT_TRUE(handOff) << "the bar's corner meeting the arm's face at θ = 0";
+    int onCurve = 0;
+    for (const auto& q : r.trajectory) {
+        EXPECT_NE(truth.classify(Configuration{q}), Classification::Prohibited);
+        const double a = q[0], y = q[2];
+        if (!(y > -2 + 1e-9 && y < std::sqrt(5.09) - 1e-6)) continue; // the slide only
+        const double contact =
+            a < 0 ? 3 * std::sin(a) - 0.3 * std::cos(a) : (2 * std::sin(a) - 0.3) / std::cos(a);
+        EXPECT_NEAR(y, contact, 1e-6) << "θ = " << a;
+        ++onCurve;
+    }
+    EXPECT_GT(onCurve, 10);
+}

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 
@@ -37,6 +38,11 @@ using detail::ActiveConstraint;
 using detail::Cone;
 
 constexpr double kLocalPad = 0.01;
+/// Along one curved term alone (Driver::provenPart): the greatest dip of a stretch's
+/// tangent from the term, as a part of the stretch's length, and how many lengths are tried
+/// (halving) before the chord rule is taken.
+constexpr double kLongDip = 0.03;
+constexpr int kLongTries = 8;
 
 std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
     std::vector<kernel::Dimension> dims;
@@ -67,7 +73,8 @@ class Driver {
           curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
           options_(options), local_(detail::LocalTape::forMap(map.tape(), dimensions(map.dofs()),
                                                               localPad(map.dofs()))),
-          analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
+          analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()),
+          piece_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
         n_ = dofs_.size();
         for (std::size_t k = 0; k < n_; ++k) {
             dims_.push_back(kernel::Dimension::named(dofs_[k].fullName));
@@ -109,8 +116,10 @@ class Driver {
         return true;
     }
     std::optional<Motion> motion(const std::vector<Cone>& cones, std::span<const double> q) const;
-    void correct(std::vector<double>& q, Cone cone, double limit,
+    bool correct(std::vector<double>& q, Cone cone, double limit,
                  const std::vector<double>& predicted);
+    double provenPart(const std::vector<double>& q, const std::vector<double>& v, double s,
+                      const Cone& cone);
     double firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                            bool curved);
     std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
@@ -136,6 +145,7 @@ class Driver {
     DriveOptions options_;
     detail::LocalTape& local_; ///< this thread's (kept across drives); before analyser_
     detail::ContactAnalyser analyser_;
+    detail::ContactAnalyser piece_; ///< for the boxes round a curved piece (provenPart)
     /// The tape pruned to the box of the last band bisection (its points: makeBand).
     std::vector<kernel::Interval> bandBox_;
     kernel::QueryTape bandCode_;
@@ -177,10 +187,11 @@ std::optional<Motion> Driver::motion(const std::vector<Cone>& cones,
 // `limit` (the stretch's own length) is no correction: it is a term past the end of its face
 // (a release), whose linearisation sends the free DOFs far round (a wheel swung back through
 // the bar that pushed it); such a step is not taken. `predicted`: per cone term, its value
-// linearised along the stretch to q.
-void Driver::correct(std::vector<double>& q, Cone cone, double limit,
+// linearised along the stretch to q. True when it ends with no term left off (within a tenth
+// of the tolerance).
+bool Driver::correct(std::vector<double>& q, Cone cone, double limit,
                      const std::vector<double>& predicted) {
-    if (free_.empty() || cone.empty()) return;
+    if (free_.empty() || cone.empty()) return true;
     for (int iteration = 0; iteration < 6; ++iteration) {
         analyser_.refresh(q, cone);
         std::vector<const ActiveConstraint*> low;
@@ -189,7 +200,7 @@ void Driver::correct(std::vector<double>& q, Cone cone, double limit,
             if (c.value < -0.1 * tol_ || (predicted[i] < 0.1 * tol_ && c.value > 0.1 * tol_))
                 low.push_back(&c);
         }
-        if (low.empty()) return;
+        if (low.empty()) return true;
         Eigen::MatrixXd J(low.size(), free_.size());
         Eigen::VectorXd r(low.size());
         for (std::size_t i = 0; i < low.size(); ++i) {
@@ -198,13 +209,76 @@ void Driver::correct(std::vector<double>& q, Cone cone, double limit,
             r(i) = -low[i]->value;
         }
         const Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(r);
-        if (!(dq.norm() <= limit)) return;
+        if (!(dq.norm() <= limit)) return false;
         for (std::size_t j = 0; j < free_.size(); ++j) {
             const Dof& d = dofs_[free_[j]];
             q[free_[j]] += dq(j);
             if (!wraps(d)) q[free_[j]] = std::clamp(q[free_[j]], d.lo, d.hi);
         }
     }
+    return false;
+}
+
+// A stretch along one curved term, put back on it, need not follow the chord rule (the chord's
+// trace stands for the curved piece only within curveTolerance of it) where the curved piece is
+// proven to meet nothing but that term: boxes covering it hold the term alone
+// (ContactAnalyser::alone). The box of a piece from τa to τb of the stretch: its driven DOFs'
+// chord; its free DOFs' corrected values at both ends, widened on both sides by the
+// correction at the stretch's end (the dip of its tangent, which over a part of the stretch is
+// at most that part of it) and a few tolerances. A piece not proven is halved (to a sixteenth
+// of the stretch). The part of the stretch (from its start) proven so; 0: none. Every
+// correction must converge.
+double Driver::provenPart(const std::vector<double>& q, const std::vector<double>& v, double s,
+                          const Cone& cone) {
+    double length = 0;
+    for (std::size_t k = 0; k < n_; ++k)
+        length += v[k] * v[k];
+    length = s * std::sqrt(length);
+    auto corrected = [&](double tau, std::vector<double>& p) {
+        p = along(q, v, tau * s); // unwrapped: the boxes span the piece without a jump
+        std::vector<double> predicted;
+        for (const ActiveConstraint& c : cone) {
+            double value = c.value;
+            for (std::size_t k = 0; k < n_; ++k)
+                value += c.normal[k] * tau * s * v[k];
+            predicted.push_back(value);
+        }
+        return correct(p, cone, length, predicted);
+    };
+    std::vector<double> end;
+    if (!corrected(1, end)) return 0;
+    const std::vector<double> q1 = along(q, v, s);
+    double dip = 0;
+    for (std::size_t j : free_)
+        dip = std::max(dip, std::abs(end[j] - q1[j]));
+    auto box = [&](double ta, const std::vector<double>& pa, double tb,
+                   const std::vector<double>& pb) {
+        std::vector<kernel::Interval> b(n_);
+        for (std::size_t k = 0; k < n_; ++k) {
+            double lo = std::min(pa[k], pb[k]), hi = std::max(pa[k], pb[k]);
+            if (request_.roles[k] == DriveRole::Free) {
+                const double widen = dip * (tb - ta) + 4 * tol_;
+                lo -= widen, hi += widen;
+            }
+            b[k] = kernel::Interval(lo, hi);
+        }
+        return b;
+    };
+    const std::vector<double> start = along(q, v, 0);
+    if (!piece_.prepareAlone(box(0, start, 1, end), q, cone.front())) return 0;
+    // How far from ta the piece ta → tb is proven.
+    std::function<double(double, const std::vector<double>&, double, const std::vector<double>&,
+                         int)>
+        reach = [&](double ta, const std::vector<double>& pa, double tb,
+                    const std::vector<double>& pb, int depth) -> double {
+        if (piece_.alone(box(ta, pa, tb, pb))) return tb;
+        std::vector<double> pm;
+        const double tm = 0.5 * (ta + tb);
+        if (depth == 0 || !corrected(tm, pm)) return ta;
+        const double r = reach(ta, pa, tm, pm, depth - 1);
+        return r < tm ? r : reach(tm, pm, tb, pb, depth - 1);
+    };
+    return reach(0, start, 1, end, 4);
 }
 
 // The parameter on the chord q → q1 of its first point of potential ≤ −tolerance (1: none),
@@ -335,9 +409,15 @@ DriveResult Driver::run() {
         const std::vector<double>& v = m->velocity;
         double s = stretchLimit(q, v, 1 - t);
         // Along a curved active term the stretch is shortened until its linearisation error
-        // (the chord's dip) is within a quarter of the curve tolerance.
-        bool curved = false;
+        // (the chord's dip) is within a quarter of the curve tolerance; along one curved term
+        // alone (curvedPieceAlone) only until the dip is a small part of the stretch's length.
+        bool curved = false, alone = false;
         Cone probe = m->cone;
+        double speed = 0;
+        for (std::size_t k = 0; k < n_; ++k)
+            speed += v[k] * v[k];
+        speed = std::sqrt(speed);
+        int longTries = m->cone.size() == 1 && !free_.empty() ? kLongTries : 0;
         for (int halvings = 0; halvings < 60 && !probe.empty(); ++halvings) {
             analyser_.refresh(along(q, v, s), probe);
             double error = 0;
@@ -350,10 +430,26 @@ DriveResult Driver::run() {
             if (error <= 0.1 * tol_) break;
             curved = true;
             if (error <= 0.25 * curveTol_) break;
+            if (longTries > 0) {
+                // The dip grows as the square of the stretch, the allowance as the stretch.
+                const double allowed = kLongDip * speed * s;
+                if (error <= allowed) {
+                    --longTries;
+                    if (const double part = provenPart(q, v, s, m->cone); part > 0) {
+                        s *= part;
+                        alone = true;
+                        break;
+                    }
+                    s *= 0.5;
+                } else {
+                    s *= std::clamp(0.9 * allowed / error, 0.1, 0.5);
+                }
+                continue;
+            }
             s *= std::clamp(std::sqrt(0.25 * curveTol_ / error), 0.1, 0.5);
         }
         const std::vector<double> q1 = along(q, v, s); // unwrapped: the terms' sin/cos wrap
-        const double h = firstProhibited(q, q1, curved);
+        const double h = alone ? 1.0 : firstProhibited(q, q1, curved);
         double length = 0;
         for (std::size_t k = 0; k < n_; ++k)
             length += v[k] * v[k];

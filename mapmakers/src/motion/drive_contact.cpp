@@ -198,7 +198,13 @@ std::vector<Cone> ContactAnalyser::at(std::span<const double> q, std::size_t max
     box_.resize(dims_.size());
     for (std::size_t k = 0; k < dims_.size(); ++k)
         box_[k] = kernel::Interval(q[k] - halfWidth_[k], q[k] + halfWidth_[k]);
-    auto [range, tape] = local_.prune(box_);
+    return over(q, box_, maxCones);
+}
+
+std::vector<Cone> ContactAnalyser::over(std::span<const double> q,
+                                        const std::vector<kernel::Interval>& box,
+                                        std::size_t maxCones) {
+    auto [range, tape] = local_.prune(box);
     if (!range.isEmpty() && range.lo() > above_) return {Cone{}};
     pruned_ = std::move(tape);
     rowDof_.assign(pruned_.inputs().size(), -1);
@@ -207,6 +213,117 @@ std::vector<Cone> ContactAnalyser::at(std::span<const double> q, std::size_t max
             if (pruned_.inputs()[r] == dims_[k]) rowDof_[r] = static_cast<int>(k);
     forward(q);
     return formula(static_cast<std::uint32_t>(pruned_.clauses().size() - 1), 1, 0, maxCones);
+}
+
+kernel::Interval ContactAnalyser::rangeHolding(const std::vector<kernel::Interval>& box,
+                                               std::uint32_t held, double value) {
+    using kernel::Interval;
+    const auto clauses = pruned_.clauses();
+    const auto terms = pruned_.terms();
+    range_.assign(clauses.size(), Interval());
+    for (std::size_t i = 0; i < clauses.size(); ++i) {
+        const auto& c = clauses[i];
+        Interval& r = range_[i];
+        const Interval a = c.op >= Op::Neg ? range_[c.a] : Interval();
+        const Interval b = c.op >= Op::Add ? range_[c.b] : Interval();
+        switch (c.op) {
+        case Op::Constant:
+            r = Interval(c.imm, c.imm);
+            break;
+        case Op::Var: // an input that is no DOF reads 0, as in forward()
+            r = rowDof_[c.a] >= 0 ? box[static_cast<std::size_t>(rowDof_[c.a])] : Interval();
+            break;
+        case Op::Flat:
+            r = Interval(c.imm, c.imm);
+            for (std::uint32_t k = c.a; k < c.a + c.b; ++k)
+                if (const int d = rowDof_[terms[k].row]; d >= 0)
+                    r = r + Interval(terms[k].coefficient, terms[k].coefficient) *
+                                box[static_cast<std::size_t>(d)];
+            break;
+        case Op::Neg:
+            r = -a;
+            break;
+        case Op::Abs:
+            r = abs(a);
+            break;
+        case Op::Sin:
+            r = sin(a);
+            break;
+        case Op::Cos:
+            r = cos(a);
+            break;
+        case Op::Sqrt:
+            r = sqrt(a);
+            break;
+        case Op::Ssqrt:
+            r = ssqrt(a);
+            break;
+        case Op::Pow:
+            r = pow(a, c.b);
+            break;
+        case Op::Add:
+            r = a + b;
+            break;
+        case Op::Sub:
+            r = a - b;
+            break;
+        case Op::Mul:
+            r = a * b;
+            break;
+        case Op::Div:
+            r = a / b;
+            break;
+        case Op::Min:
+            r = min(a, b);
+            break;
+        case Op::Max:
+            r = max(a, b);
+            break;
+        }
+        if (i == held) r = Interval(value, value);
+    }
+    return range_.back();
+}
+
+bool ContactAnalyser::prepareAlone(const std::vector<kernel::Interval>& box,
+                                   std::span<const double> q, const ActiveConstraint& c) {
+    held_.reset();
+    const std::vector<Cone> cones = over(q, box, 2);
+    if (cones.size() != 1 || cones[0].size() != 1) return false;
+    const ActiveConstraint& t = cones[0][0];
+    // The same term as at() found in its small box: the same value and gradient at q.
+    if (t.sign != c.sign || !(std::abs(t.value - c.value) <= 1e-6 * above_)) return false;
+    double d2 = 0, n2 = 0;
+    for (std::size_t k = 0; k < c.normal.size(); ++k)
+        d2 += (t.normal[k] - c.normal[k]) * (t.normal[k] - c.normal[k]),
+            n2 += c.normal[k] * c.normal[k];
+    if (!(d2 <= 1e-18 * n2)) return false;
+    // Held at one value the term must be read once only (a DAG may share a clause), by the
+    // monotone chain the formula descended through (neg, min/max, a constant added or scaled).
+    int uses = 0;
+    for (const auto& k : pruned_.clauses()) {
+        if (k.op >= Op::Neg && k.op <= Op::Pow) uses += k.a == t.clause;
+        if (k.op >= Op::Add) uses += (k.a == t.clause) + (k.b == t.clause);
+    }
+    if (uses > 1) return false;
+    held_ = t;
+    heldBox_ = box;
+    return true;
+}
+
+bool ContactAnalyser::alone(const std::vector<kernel::Interval>& box) {
+    if (!held_) return false;
+    for (std::size_t k = 0; k < box.size(); ++k)
+        if (box[k].lo() < heldBox_[k].lo() || box[k].hi() > heldBox_[k].hi()) return false;
+    // Far past any value of the potential in scene units (terms are distances), yet finite, so
+    // that no interval operation above it meets ∞ − ∞.
+    constexpr double kFar = 1e9;
+    const ActiveConstraint& t = *held_;
+    const kernel::Interval others = rangeHolding(box, t.clause, t.sign * (t.threshold + kFar));
+    if (others.isEmpty() || !(others.lo() > above_)) return false;
+    const kernel::Interval alternatives =
+        rangeHolding(box, t.clause, t.sign * (t.threshold - kFar));
+    return !alternatives.isEmpty() && alternatives.hi() < -above_;
 }
 
 void ContactAnalyser::refresh(std::span<const double> q, Cone& cone) {

@@ -22,6 +22,7 @@
 #include "local_tape.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -51,9 +52,26 @@ class ContactAnalyser {
     /// The values and normals of the cone's terms at q (a term is the same expression anywhere;
     /// the tape at() last pruned is evaluated).
     void refresh(std::span<const double> q, Cone& cone);
+    /// Prepares alone() over boxes inside `box` (per DOF; q inside it) for the term of `c`
+    /// (active at q, as at() found it): prunes the tape to the box (as at() does, replacing
+    /// what refresh() reads) and analyses it at q. False when the term is not there the only
+    /// alternative, or is read more than once (it is held at one value below).
+    bool prepareAlone(const std::vector<kernel::Interval>& box, std::span<const double> q,
+                      const ActiveConstraint& c);
+    /// Whether over all of `box` (inside prepareAlone's) the map is the prepared term and
+    /// nothing else: by interval arithmetic over the box, with the term held satisfied the
+    /// potential is above the active band (no other constraint reaches it) and with the term
+    /// held violated below it (no alternative opens: no release). Inside such a box a state is
+    /// admissible exactly when the term is, so a path kept on the term meets nothing else there.
+    bool alone(const std::vector<kernel::Interval>& box);
 
   private:
+    std::vector<Cone> over(std::span<const double> q, const std::vector<kernel::Interval>& box,
+                           std::size_t maxCones);
     void forward(std::span<const double> q);
+    /// The pruned tape's range over `box` with clause `held`'s value replaced by `value`.
+    kernel::Interval rangeHolding(const std::vector<kernel::Interval>& box, std::uint32_t held,
+                                  double value);
     std::vector<Cone> formula(std::uint32_t clause, double sign, double threshold,
                               std::size_t maxCones);
     ActiveConstraint term(std::uint32_t clause, double sign, double threshold) const;
@@ -64,10 +82,13 @@ class ContactAnalyser {
     std::vector<double> halfWidth_;       ///< of the pruning box, per DOF
     std::vector<kernel::Interval> box_;   ///< the pruning box (scratch)
     double above_, below_;
-    std::vector<int> rowDof_;          ///< pruned tape input row → DOF index (−1: not a DOF)
-    std::vector<double> value_;        ///< per clause
-    std::vector<double> gradient_;     ///< per clause × DOF
-    std::vector<std::uint8_t> smooth_; ///< per clause: no min/max below it
+    std::vector<int> rowDof_;             ///< pruned tape input row → DOF index (−1: not a DOF)
+    std::vector<double> value_;           ///< per clause
+    std::vector<double> gradient_;        ///< per clause × DOF
+    std::vector<std::uint8_t> smooth_;    ///< per clause: no min/max below it
+    std::vector<kernel::Interval> range_; ///< per clause (rangeHolding's scratch)
+    std::optional<ActiveConstraint> held_;  ///< prepareAlone's term, in pruned_
+    std::vector<kernel::Interval> heldBox_; ///< prepareAlone's box
 };
 
 } // namespace orienteer::mapmakers::detail
