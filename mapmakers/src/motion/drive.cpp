@@ -42,7 +42,10 @@ constexpr double kLocalPad = 0.01;
 /// tangent from the term, as a part of the stretch's length, and how many lengths are tried
 /// (halving) before the chord rule is taken.
 constexpr double kLongDip = 0.03;
-constexpr int kLongTries = 8;
+constexpr int kLongTries = 4;
+/// Halvings of a piece of such a stretch not proven (to 1/256 of it), before only the part
+/// proven is taken.
+constexpr int kProofDepth = 8;
 
 std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
     std::vector<kernel::Dimension> dims;
@@ -225,8 +228,8 @@ bool Driver::correct(std::vector<double>& q, Cone cone, double limit,
 // (ContactAnalyser::alone). The box of a piece from τa to τb of the stretch: its driven DOFs'
 // chord; its free DOFs' corrected values at both ends, widened on both sides by the
 // correction at the stretch's end (the dip of its tangent, which over a part of the stretch is
-// at most that part of it) and a few tolerances. A piece not proven is halved (to a sixteenth
-// of the stretch). The part of the stretch (from its start) proven so; 0: none. Every
+// at most that part of it) and a few tolerances. A piece not proven is halved (kProofDepth
+// times). The part of the stretch (from its start) proven so; 0: none. Every
 // correction must converge.
 double Driver::provenPart(const std::vector<double>& q, const std::vector<double>& v, double s,
                           const Cone& cone) {
@@ -278,7 +281,7 @@ double Driver::provenPart(const std::vector<double>& q, const std::vector<double
         const double r = reach(ta, pa, tm, pm, depth - 1);
         return r < tm ? r : reach(tm, pm, tb, pb, depth - 1);
     };
-    return reach(0, start, 1, end, 4);
+    return reach(0, start, 1, end, kProofDepth);
 }
 
 // The parameter on the chord q → q1 of its first point of potential ≤ −tolerance (1: none),
@@ -429,24 +432,25 @@ DriveResult Driver::run() {
             }
             if (error <= 0.1 * tol_) break;
             curved = true;
-            if (error <= 0.25 * curveTol_) break;
-            if (longTries > 0) {
-                // The dip grows as the square of the stretch, the allowance as the stretch.
-                const double allowed = kLongDip * speed * s;
-                if (error <= allowed) {
-                    --longTries;
-                    if (const double part = provenPart(q, v, s, m->cone); part > 0) {
-                        s *= part;
-                        alone = true;
-                        break;
-                    }
-                    s *= 0.5;
-                } else {
-                    s *= std::clamp(0.9 * allowed / error, 0.1, 0.5);
+            const bool chord = error <= 0.25 * curveTol_; // the chord rule holds
+            // The dip grows as the square of the stretch, the allowance as the stretch. At the
+            // chord rule's length too a proof is tried: a part of it proven (approaching a
+            // constraint the box finds) leaves the chord's trace less of the way to that.
+            const double allowed = kLongDip * speed * s;
+            if (longTries > 0 && error <= allowed) {
+                --longTries;
+                if (const double part = provenPart(q, v, s, m->cone); part > 0) {
+                    s *= part;
+                    alone = true;
+                    break;
                 }
+                if (chord) break;
+                s *= 0.5;
                 continue;
             }
-            s *= std::clamp(std::sqrt(0.25 * curveTol_ / error), 0.1, 0.5);
+            if (chord) break;
+            s *= longTries > 0 ? std::clamp(0.9 * allowed / error, 0.1, 0.5)
+                               : std::clamp(std::sqrt(0.25 * curveTol_ / error), 0.1, 0.5);
         }
         const std::vector<double> q1 = along(q, v, s); // unwrapped: the terms' sin/cos wrap
         const double h = alone ? 1.0 : firstProhibited(q, q1, curved);

@@ -215,89 +215,125 @@ std::vector<Cone> ContactAnalyser::over(std::span<const double> q,
     return formula(static_cast<std::uint32_t>(pruned_.clauses().size() - 1), 1, 0, maxCones);
 }
 
-kernel::Interval ContactAnalyser::rangeHolding(const std::vector<kernel::Interval>& box,
-                                               std::uint32_t held, double value) {
-    using kernel::Interval;
-    const auto clauses = pruned_.clauses();
-    const auto terms = pruned_.terms();
-    range_.assign(clauses.size(), Interval());
-    for (std::size_t i = 0; i < clauses.size(); ++i) {
-        const auto& c = clauses[i];
-        Interval& r = range_[i];
-        const Interval a = c.op >= Op::Neg ? range_[c.a] : Interval();
-        const Interval b = c.op >= Op::Add ? range_[c.b] : Interval();
-        switch (c.op) {
-        case Op::Constant:
-            r = Interval(c.imm, c.imm);
-            break;
-        case Op::Var: // an input that is no DOF reads 0, as in forward()
-            r = rowDof_[c.a] >= 0 ? box[static_cast<std::size_t>(rowDof_[c.a])] : Interval();
-            break;
-        case Op::Flat:
-            r = Interval(c.imm, c.imm);
-            for (std::uint32_t k = c.a; k < c.a + c.b; ++k)
-                if (const int d = rowDof_[terms[k].row]; d >= 0)
-                    r = r + Interval(terms[k].coefficient, terms[k].coefficient) *
-                                box[static_cast<std::size_t>(d)];
-            break;
-        case Op::Neg:
-            r = -a;
-            break;
-        case Op::Abs:
-            r = abs(a);
-            break;
-        case Op::Sin:
-            r = sin(a);
-            break;
-        case Op::Cos:
-            r = cos(a);
-            break;
-        case Op::Sqrt:
-            r = sqrt(a);
-            break;
-        case Op::Ssqrt:
-            r = ssqrt(a);
-            break;
-        case Op::Pow:
-            r = pow(a, c.b);
-            break;
-        case Op::Add:
-            r = a + b;
-            break;
-        case Op::Sub:
-            r = a - b;
-            break;
-        case Op::Mul:
-            r = a * b;
-            break;
-        case Op::Div:
-            r = a / b;
-            break;
-        case Op::Min:
-            r = min(a, b);
-            break;
-        case Op::Max:
-            r = max(a, b);
-            break;
-        }
-        if (i == held) r = Interval(value, value);
-    }
-    return range_.back();
+namespace {
+bool inside(const std::vector<kernel::Interval>& box, const std::vector<kernel::Interval>& outer) {
+    for (std::size_t k = 0; k < box.size(); ++k)
+        if (box[k].lo() < outer[k].lo() || box[k].hi() > outer[k].hi()) return false;
+    return true;
 }
 
-bool ContactAnalyser::prepareAlone(const std::vector<kernel::Interval>& box,
-                                   std::span<const double> q, const ActiveConstraint& c) {
-    held_.reset();
-    const std::vector<Cone> cones = over(q, box, 2);
-    if (cones.size() != 1 || cones[0].size() != 1) return false;
-    const ActiveConstraint& t = cones[0][0];
-    // The same term as at() found in its small box: the same value and gradient at q.
-    if (t.sign != c.sign || !(std::abs(t.value - c.value) <= 1e-6 * above_)) return false;
+/// The same term at the same q: the same value and gradient (from tapes pruned to different
+/// boxes the term's clauses are the same, so the same to rounding).
+bool sameTerm(const ActiveConstraint& t, const ActiveConstraint& c, double above) {
+    if (t.sign != c.sign || !(std::abs(t.value - c.value) <= 1e-6 * above)) return false;
     double d2 = 0, n2 = 0;
     for (std::size_t k = 0; k < c.normal.size(); ++k)
         d2 += (t.normal[k] - c.normal[k]) * (t.normal[k] - c.normal[k]),
             n2 += c.normal[k] * c.normal[k];
-    if (!(d2 <= 1e-18 * n2)) return false;
+    return d2 <= 1e-18 * n2;
+}
+
+kernel::Interval applyRange(const kernel::Tape::Clause& c, const kernel::Interval& a,
+                            const kernel::Interval& b) {
+    switch (c.op) {
+    case Op::Neg:
+        return -a;
+    case Op::Abs:
+        return abs(a);
+    case Op::Sin:
+        return sin(a);
+    case Op::Cos:
+        return cos(a);
+    case Op::Sqrt:
+        return sqrt(a);
+    case Op::Ssqrt:
+        return ssqrt(a);
+    case Op::Pow:
+        return pow(a, c.b);
+    case Op::Add:
+        return a + b;
+    case Op::Sub:
+        return a - b;
+    case Op::Mul:
+        return a * b;
+    case Op::Div:
+        return a / b;
+    case Op::Min:
+        return min(a, b);
+    case Op::Max:
+        return max(a, b);
+    default: // leaves: read by the caller
+        return kernel::Interval::entire();
+    }
+}
+} // namespace
+
+std::pair<kernel::Interval, kernel::Interval>
+ContactAnalyser::rangesHolding(const std::vector<kernel::Interval>& box, std::uint32_t held,
+                               double first, double second) {
+    using kernel::Interval;
+    const auto clauses = pruned_.clauses();
+    const auto terms = pruned_.terms();
+    // range_: with the held clause at `first`; second_: at `second`, for the clauses that read
+    // it (held_ is read once, so those are its chain up to the root), else unused.
+    range_.resize(clauses.size());
+    second_.resize(clauses.size());
+    reads_.assign(clauses.size(), 0);
+    for (std::size_t i = 0; i < clauses.size(); ++i) {
+        const auto& c = clauses[i];
+        if (i == held) {
+            range_[i] = Interval(first, first);
+            second_[i] = Interval(second, second);
+            reads_[i] = 1;
+            continue;
+        }
+        switch (c.op) {
+        case Op::Constant:
+            range_[i] = Interval(c.imm, c.imm);
+            continue;
+        case Op::Var: // an input that is no DOF reads 0, as in forward()
+            range_[i] =
+                rowDof_[c.a] >= 0 ? box[static_cast<std::size_t>(rowDof_[c.a])] : Interval();
+            continue;
+        case Op::Flat: {
+            Interval r(c.imm, c.imm);
+            for (std::uint32_t k = c.a; k < c.a + c.b; ++k)
+                if (const int d = rowDof_[terms[k].row]; d >= 0)
+                    r = r + Interval(terms[k].coefficient, terms[k].coefficient) *
+                                box[static_cast<std::size_t>(d)];
+            range_[i] = r;
+            continue;
+        }
+        default:
+            break;
+        }
+        const bool binary = c.op >= Op::Add;
+        const Interval& a = range_[c.a];
+        const Interval& b = binary ? range_[c.b] : a;
+        range_[i] = applyRange(c, a, b);
+        const bool readsA = reads_[c.a], readsB = binary && reads_[c.b];
+        if (readsA || readsB) {
+            reads_[i] = 1;
+            second_[i] = applyRange(c, readsA ? second_[c.a] : a, readsB ? second_[c.b] : b);
+        }
+    }
+    const std::size_t root = clauses.size() - 1;
+    return {range_[root], reads_[root] ? second_[root] : range_[root]};
+}
+
+bool ContactAnalyser::prepareAlone(const std::vector<kernel::Interval>& box,
+                                   std::span<const double> q, const ActiveConstraint& c) {
+    // A box inside the last one prepared, from the same q: its tape holds there (exact pruning),
+    // and analysed at the same q it gives the same term.
+    if (held_ && heldQ_.size() == q.size() && std::equal(q.begin(), q.end(), heldQ_.begin()) &&
+        inside(box, heldBox_) && sameTerm(*held_, c, above_))
+        return true;
+    held_.reset();
+    const std::vector<Cone> cones = over(q, box, 2);
+    if (cones.size() != 1 || cones[0].size() != 1) return false;
+    const ActiveConstraint& t = cones[0][0];
+    // The same term as at() found in its small box.
+    if (!sameTerm(t, c, above_)) return false;
     // Held at one value the term must be read once only (a DAG may share a clause), by the
     // monotone chain the formula descended through (neg, min/max, a constant added or scaled).
     int uses = 0;
@@ -308,22 +344,20 @@ bool ContactAnalyser::prepareAlone(const std::vector<kernel::Interval>& box,
     if (uses > 1) return false;
     held_ = t;
     heldBox_ = box;
+    heldQ_.assign(q.begin(), q.end());
     return true;
 }
 
 bool ContactAnalyser::alone(const std::vector<kernel::Interval>& box) {
-    if (!held_) return false;
-    for (std::size_t k = 0; k < box.size(); ++k)
-        if (box[k].lo() < heldBox_[k].lo() || box[k].hi() > heldBox_[k].hi()) return false;
+    if (!held_ || !inside(box, heldBox_)) return false;
     // Far past any value of the potential in scene units (terms are distances), yet finite, so
     // that no interval operation above it meets ∞ − ∞.
     constexpr double kFar = 1e9;
     const ActiveConstraint& t = *held_;
-    const kernel::Interval others = rangeHolding(box, t.clause, t.sign * (t.threshold + kFar));
-    if (others.isEmpty() || !(others.lo() > above_)) return false;
-    const kernel::Interval alternatives =
-        rangeHolding(box, t.clause, t.sign * (t.threshold - kFar));
-    return !alternatives.isEmpty() && alternatives.hi() < -above_;
+    const auto [others, alternatives] =
+        rangesHolding(box, t.clause, t.sign * (t.threshold + kFar), t.sign * (t.threshold - kFar));
+    return !others.isEmpty() && others.lo() > above_ && !alternatives.isEmpty() &&
+           alternatives.hi() < -above_;
 }
 
 void ContactAnalyser::refresh(std::span<const double> q, Cone& cone) {

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace orienteer::mapmakers::detail {
@@ -69,9 +70,11 @@ class ContactAnalyser {
     std::vector<Cone> over(std::span<const double> q, const std::vector<kernel::Interval>& box,
                            std::size_t maxCones);
     void forward(std::span<const double> q);
-    /// The pruned tape's range over `box` with clause `held`'s value replaced by `value`.
-    kernel::Interval rangeHolding(const std::vector<kernel::Interval>& box, std::uint32_t held,
-                                  double value);
+    /// The pruned tape's range over `box` with clause `held`'s value replaced by `first`, and
+    /// by `second` (one pass: only the clauses that read it differ).
+    std::pair<kernel::Interval, kernel::Interval>
+    rangesHolding(const std::vector<kernel::Interval>& box, std::uint32_t held, double first,
+                  double second);
     std::vector<Cone> formula(std::uint32_t clause, double sign, double threshold,
                               std::size_t maxCones);
     ActiveConstraint term(std::uint32_t clause, double sign, double threshold) const;
@@ -86,9 +89,12 @@ class ContactAnalyser {
     std::vector<double> value_;           ///< per clause
     std::vector<double> gradient_;        ///< per clause × DOF
     std::vector<std::uint8_t> smooth_;    ///< per clause: no min/max below it
-    std::vector<kernel::Interval> range_; ///< per clause (rangeHolding's scratch)
+    std::vector<kernel::Interval> range_; ///< per clause (rangesHolding's scratch)
+    std::vector<kernel::Interval> second_;  ///< per clause (rangesHolding's scratch)
+    std::vector<std::uint8_t> reads_;       ///< per clause: reads the held one (scratch)
     std::optional<ActiveConstraint> held_;  ///< prepareAlone's term, in pruned_
     std::vector<kernel::Interval> heldBox_; ///< prepareAlone's box
+    std::vector<double> heldQ_;             ///< prepareAlone's q
 };
 
 } // namespace orienteer::mapmakers::detail
