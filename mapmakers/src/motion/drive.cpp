@@ -4,6 +4,9 @@
 // change of the free DOFs that keeps every active constraint from closing (a small quadratic
 // programme, below); the least over the cones; then the straight stretch along that velocity to
 // the map's exact first prohibited point (traceProhibited, PreciseMap), which is the next event.
+// Along one curved contact the stretch is put back on it; where boxes covering its curved piece
+// are proven to hold that contact alone (provenPart), nothing else can be met on it, so it is
+// not traced and need not keep to the chord rule (docs/cspace.md "Exact on analytic maps").
 // Invariant: every state kept has potential ≥ −tolerance/4 (docs/maps.md: within the contact band,
 // never inside the obstacle by more than its tolerance).
 #include "orienteer/mapmakers/motion/drive.hpp"
@@ -366,11 +369,20 @@ DriveResult Driver::run() {
     bool eventPending = false;
     std::vector<double> lastVelocity;
     std::size_t stalls = 0;
+    // The analysis needsLess made last, where: at the end of a stretch with no release it is
+    // where the next stretch starts (the same tape pruned round the same q: the same answer).
+    std::vector<double> analysedAt;
+    std::vector<Cone> analysed;
+    std::optional<Motion> analysedMotion;
     while (t < 1) {
         if (options_.cancel && options_.cancel->load()) throw kernel::Cancelled();
         if (++result.steps > options_.maxSteps) break;
-        const std::vector<Cone> cones = analyser_.at(q);
-        const std::optional<Motion> m = cones.empty() ? std::nullopt : motion(cones, q);
+        const bool known = !analysedAt.empty() && analysedAt == q;
+        analysedAt.clear();
+        const std::vector<Cone> cones = known ? std::move(analysed) : analyser_.at(q);
+        const std::optional<Motion> m = known           ? std::move(analysedMotion)
+                                        : cones.empty() ? std::nullopt
+                                                        : motion(cones, q);
         if (eventPending) {
             // The DOFs of the constraints that are new since the stretch that met them.
             DriveEvent& e = result.events.back();
@@ -513,10 +525,12 @@ DriveResult Driver::run() {
             // they would keep moving on their own. The least change is found again at `next`;
             // if it needs less, the point where it starts to is found by bisection.
             auto needsLess = [&](const std::vector<double>& p) {
-                const auto cp = analyser_.at(p);
-                const auto mp = cp.empty() ? std::nullopt : motion(cp, p);
+                analysed = analyser_.at(p);
+                analysedMotion = analysed.empty() ? std::nullopt : motion(analysed, p);
+                analysedAt = p;
                 // Along a curved contact the need changes continuously; a release is a drop.
-                return mp && mp->change < m->change * (curved ? 0.5 : 1 - 1e-9);
+                return analysedMotion &&
+                       analysedMotion->change < m->change * (curved ? 0.5 : 1 - 1e-9);
             };
             if (needsLess(next)) {
                 double lo = 0, hi = tau;

@@ -7,7 +7,8 @@
 // (least Euclidean change in DOF units: scene units and radians). Motion advances by the map's
 // exact first hit along each straight stretch to the next event, never by fixed steps; only where
 // an active constraint curves (a rotation) is a stretch shortened so that its chord stays within
-// DriveOptions::curveTolerance of the curved surface, and then put back on it.
+// DriveOptions::curveTolerance of the curved surface, and then put back on it; a stretch along
+// one curved constraint proven by interval arithmetic to be alone near it is not held to that.
 #include "orienteer/mapmakers/scene/scene.hpp"
 
 #include <atomic>
