@@ -5,6 +5,7 @@
 // did before the line tracer. The two must find the same first hit within the tolerance, and a
 // confirmed hit must be where the map's own point potential says the obstacle is.
 #include "orienteer/mapmakers/motion/drive.hpp"
+#include "orienteer/mapmakers/motion/drive_contacts.hpp"
 #include "orienteer/mapmakers/precise/contact_constraint.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
@@ -22,6 +23,7 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -249,4 +251,27 @@ TEST(DriveChord, TheStrokeFollowsTheCurvedArmInLongStretchesOnTheContactCurve) {
         ++onCurve;
     }
     EXPECT_GT(onCurve, 10);
+}
+
+TEST(DriveChord, AStretchAlongACurvedContactEndsClearOfTheNextContactSoItsPairIsNew) {
+    // resources/scenes/hammers_pivots_2d.json: the right hammer driven down turns the left one
+    // up (a curved contact, followed in long stretches where it is alone) until the left one
+    // meets the stop above it and jams. The FCL route names an event by the pairs touching at
+    // it and not where its stretch began (contact within 1e-6 of the scene's size): a long
+    // stretch ending nearer the stop than that would hide the stop's contact. Each event's
+    // pair must be the one that begins to touch there.
+    const std::string file =
+        std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + "hammers_pivots_2d.json";
+    const Scene scene = loadScene(file);
+    const PreciseMap map = PreciseMap::build(scene);
+    const InterferenceChecker truth(scene, 1e-6 * scene.size());
+    constexpr auto D = DriveRole::Driven, F = DriveRole::Free;
+    const DriveResult r = drive(map, {{0.3, 0.3}, {F, D}, {0, -1.2}});
+    EXPECT_TRUE(r.jammed);
+    const std::vector<DriveContact> contacts = driveContacts(r.events, scene, &truth);
+    ASSERT_EQ(contacts.size(), 2u);
+    auto pair = [](const DriveContact& c) { return std::set<std::string>{c.a, c.b}; };
+    EXPECT_EQ(pair(contacts[0]), (std::set<std::string>{"left", "right"}));
+    EXPECT_EQ(pair(contacts[1]), (std::set<std::string>{"left", "stop"}));
+    EXPECT_EQ(truth.classify(Configuration{r.end}), Classification::Contact);
 }

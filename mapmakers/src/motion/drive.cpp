@@ -46,6 +46,11 @@ constexpr double kLocalPad = 0.01;
 /// (halving) before the chord rule is taken.
 constexpr double kLongDip = 0.03;
 constexpr int kLongTries = 4;
+/// How far every other constraint must be from such a stretch, in curve tolerances: a stretch
+/// proven alone ends no nearer another contact than that, so the last way to it is traced as
+/// before, from where the FCL route (`cspace drive --scene`, contact within 1e-6 × the scene's
+/// size, 1000 × the map's tolerance) does not yet see the bodies touch: the event's pair is new.
+constexpr double kClearance = 4;
 /// Halvings of a piece of such a stretch not proven (to 1/256 of it), before only the part
 /// proven is taken.
 constexpr int kProofDepth = 8;
@@ -271,7 +276,8 @@ double Driver::provenPart(const std::vector<double>& q, const std::vector<double
         return b;
     };
     const std::vector<double> start = along(q, v, 0);
-    if (!piece_.prepareAlone(box(0, start, 1, end), q, cone.front())) return 0;
+    if (!piece_.prepareAlone(box(0, start, 1, end), q, cone.front(), kClearance * curveTol_))
+        return 0;
     // How far from ta the piece ta → tb is proven.
     std::function<double(double, const std::vector<double>&, double, const std::vector<double>&,
                          int)>

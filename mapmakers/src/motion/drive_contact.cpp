@@ -322,7 +322,9 @@ ContactAnalyser::rangesHolding(const std::vector<kernel::Interval>& box, std::ui
 }
 
 bool ContactAnalyser::prepareAlone(const std::vector<kernel::Interval>& box,
-                                   std::span<const double> q, const ActiveConstraint& c) {
+                                   std::span<const double> q, const ActiveConstraint& c,
+                                   double clearance) {
+    clearance_ = std::max(clearance, above_);
     // A box inside the last one prepared, from the same q: its tape holds there (exact pruning),
     // and analysed at the same q it gives the same term.
     if (held_ && heldQ_.size() == q.size() && std::equal(q.begin(), q.end(), heldQ_.begin()) &&
@@ -356,7 +358,7 @@ bool ContactAnalyser::alone(const std::vector<kernel::Interval>& box) {
     const ActiveConstraint& t = *held_;
     const auto [others, alternatives] =
         rangesHolding(box, t.clause, t.sign * (t.threshold + kFar), t.sign * (t.threshold - kFar));
-    return !others.isEmpty() && others.lo() > above_ && !alternatives.isEmpty() &&
+    return !others.isEmpty() && others.lo() > clearance_ && !alternatives.isEmpty() &&
            alternatives.hi() < -above_;
 }
 

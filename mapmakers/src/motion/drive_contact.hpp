@@ -56,12 +56,14 @@ class ContactAnalyser {
     /// Prepares alone() over boxes inside `box` (per DOF; q inside it) for the term of `c`
     /// (active at q, as at() found it): prunes the tape to the box (as at() does, replacing
     /// what refresh() reads) and analyses it at q. False when the term is not there the only
-    /// alternative, or is read more than once (it is held at one value below).
+    /// alternative, or is read more than once (it is held at one value below). `clearance`:
+    /// how far above its threshold every other constraint must be in alone()'s boxes (at least
+    /// the active band).
     bool prepareAlone(const std::vector<kernel::Interval>& box, std::span<const double> q,
-                      const ActiveConstraint& c);
+                      const ActiveConstraint& c, double clearance);
     /// Whether over all of `box` (inside prepareAlone's) the map is the prepared term and
     /// nothing else: by interval arithmetic over the box, with the term held satisfied the
-    /// potential is above the active band (no other constraint reaches it) and with the term
+    /// potential is above the clearance (no other constraint comes near) and with the term
     /// held violated below it (no alternative opens: no release). Inside such a box a state is
     /// admissible exactly when the term is, so a path kept on the term meets nothing else there.
     bool alone(const std::vector<kernel::Interval>& box);
@@ -95,6 +97,7 @@ class ContactAnalyser {
     std::optional<ActiveConstraint> held_;  ///< prepareAlone's term, in pruned_
     std::vector<kernel::Interval> heldBox_; ///< prepareAlone's box
     std::vector<double> heldQ_;             ///< prepareAlone's q
+    double clearance_ = 0;                  ///< prepareAlone's
 };
 
 } // namespace orienteer::mapmakers::detail
