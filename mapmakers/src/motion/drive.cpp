@@ -234,9 +234,10 @@ bool Driver::correct(std::vector<double>& q, Cone cone, double limit,
 // trace stands for the curved piece only within curveTolerance of it) where the curved piece is
 // proven to meet nothing but that term: boxes covering it hold the term alone
 // (ContactAnalyser::alone). The box of a piece from τa to τb of the stretch: its driven DOFs'
-// chord; its free DOFs' corrected values at both ends, widened on both sides by the
-// correction at the stretch's end (the dip of its tangent, which over a part of the stretch is
-// at most that part of it) and a few tolerances. A piece not proven is halved (kProofDepth
+// chord; its free DOFs' corrected values at both ends, widened on both sides by that part of
+// the correction at the stretch's end (the dip of its tangent) and a few tolerances: an arc of
+// even curvature leaves the chord of a part p of it by p²/4 of that dip, so the margin is 4/p
+// at least. A piece not proven is halved (kProofDepth
 // times). The part of the stretch (from its start) proven so; 0: none. Every
 // correction must converge.
 double Driver::provenPart(const std::vector<double>& q, const std::vector<double>& v, double s,
@@ -431,7 +432,7 @@ DriveResult Driver::run() {
         double s = stretchLimit(q, v, 1 - t);
         // Along a curved active term the stretch is shortened until its linearisation error
         // (the chord's dip) is within a quarter of the curve tolerance; along one curved term
-        // alone (curvedPieceAlone) only until the dip is a small part of the stretch's length.
+        // alone (provenPart) only until the dip is a small part of the stretch's length.
         bool curved = false, alone = false;
         Cone probe = m->cone;
         double speed = 0;
