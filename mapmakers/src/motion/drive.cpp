@@ -4,6 +4,9 @@
 // change of the free DOFs that keeps every active constraint from closing (a small quadratic
 // programme, below); the least over the cones; then the straight stretch along that velocity to
 // the map's exact first prohibited point (traceProhibited, PreciseMap), which is the next event.
+// Along one curved contact the stretch is put back on it; where boxes covering its curved piece
+// are proven to hold that contact alone (provenPart), nothing else can be met on it, so it is
+// not traced and need not keep to the chord rule (docs/cspace.md "Exact on analytic maps").
 // Invariant: every state kept has potential ≥ −tolerance/4 (docs/maps.md: within the contact band,
 // never inside the obstacle by more than its tolerance).
 #include "orienteer/mapmakers/motion/drive.hpp"
@@ -26,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <optional>
 
@@ -37,6 +41,19 @@ using detail::ActiveConstraint;
 using detail::Cone;
 
 constexpr double kLocalPad = 0.01;
+/// Along one curved term alone (Driver::provenPart): the greatest dip of a stretch's
+/// tangent from the term, as a part of the stretch's length, and how many lengths are tried
+/// (halving) before the chord rule is taken.
+constexpr double kLongDip = 0.03;
+constexpr int kLongTries = 4;
+/// How far every other constraint must be from such a stretch, in curve tolerances: a stretch
+/// proven alone ends no nearer another contact than that, so the last way to it is traced as
+/// before, from where the FCL route (`cspace drive --scene`, contact within 1e-6 × the scene's
+/// size, 1000 × the map's tolerance) does not yet see the bodies touch: the event's pair is new.
+constexpr double kClearance = 4;
+/// Halvings of a piece of such a stretch not proven (to 1/256 of it), before only the part
+/// proven is taken.
+constexpr int kProofDepth = 8;
 
 std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
     std::vector<kernel::Dimension> dims;
@@ -67,7 +84,8 @@ class Driver {
           curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
           options_(options), local_(detail::LocalTape::forMap(map.tape(), dimensions(map.dofs()),
                                                               localPad(map.dofs()))),
-          analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
+          analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()),
+          piece_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
         n_ = dofs_.size();
         for (std::size_t k = 0; k < n_; ++k) {
             dims_.push_back(kernel::Dimension::named(dofs_[k].fullName));
@@ -109,8 +127,10 @@ class Driver {
         return true;
     }
     std::optional<Motion> motion(const std::vector<Cone>& cones, std::span<const double> q) const;
-    void correct(std::vector<double>& q, Cone cone, double limit,
+    bool correct(std::vector<double>& q, Cone cone, double limit,
                  const std::vector<double>& predicted);
+    double provenPart(const std::vector<double>& q, const std::vector<double>& v, double s,
+                      const Cone& cone);
     double firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                            bool curved);
     std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
@@ -136,6 +156,7 @@ class Driver {
     DriveOptions options_;
     detail::LocalTape& local_; ///< this thread's (kept across drives); before analyser_
     detail::ContactAnalyser analyser_;
+    detail::ContactAnalyser piece_; ///< for the boxes round a curved piece (provenPart)
     /// The tape pruned to the box of the last band bisection (its points: makeBand).
     std::vector<kernel::Interval> bandBox_;
     kernel::QueryTape bandCode_;
@@ -177,10 +198,11 @@ std::optional<Motion> Driver::motion(const std::vector<Cone>& cones,
 // `limit` (the stretch's own length) is no correction: it is a term past the end of its face
 // (a release), whose linearisation sends the free DOFs far round (a wheel swung back through
 // the bar that pushed it); such a step is not taken. `predicted`: per cone term, its value
-// linearised along the stretch to q.
-void Driver::correct(std::vector<double>& q, Cone cone, double limit,
+// linearised along the stretch to q. True when it ends with no term left off (within a tenth
+// of the tolerance).
+bool Driver::correct(std::vector<double>& q, Cone cone, double limit,
                      const std::vector<double>& predicted) {
-    if (free_.empty() || cone.empty()) return;
+    if (free_.empty() || cone.empty()) return true;
     for (int iteration = 0; iteration < 6; ++iteration) {
         analyser_.refresh(q, cone);
         std::vector<const ActiveConstraint*> low;
@@ -189,7 +211,7 @@ void Driver::correct(std::vector<double>& q, Cone cone, double limit,
             if (c.value < -0.1 * tol_ || (predicted[i] < 0.1 * tol_ && c.value > 0.1 * tol_))
                 low.push_back(&c);
         }
-        if (low.empty()) return;
+        if (low.empty()) return true;
         Eigen::MatrixXd J(low.size(), free_.size());
         Eigen::VectorXd r(low.size());
         for (std::size_t i = 0; i < low.size(); ++i) {
@@ -198,13 +220,78 @@ void Driver::correct(std::vector<double>& q, Cone cone, double limit,
             r(i) = -low[i]->value;
         }
         const Eigen::VectorXd dq = J.completeOrthogonalDecomposition().solve(r);
-        if (!(dq.norm() <= limit)) return;
+        if (!(dq.norm() <= limit)) return false;
         for (std::size_t j = 0; j < free_.size(); ++j) {
             const Dof& d = dofs_[free_[j]];
             q[free_[j]] += dq(j);
             if (!wraps(d)) q[free_[j]] = std::clamp(q[free_[j]], d.lo, d.hi);
         }
     }
+    return false;
+}
+
+// A stretch along one curved term, put back on it, need not follow the chord rule (the chord's
+// trace stands for the curved piece only within curveTolerance of it) where the curved piece is
+// proven to meet nothing but that term: boxes covering it hold the term alone
+// (ContactAnalyser::alone). The box of a piece from τa to τb of the stretch: its driven DOFs'
+// chord; its free DOFs' corrected values at both ends, widened on both sides by that part of
+// the correction at the stretch's end (the dip of its tangent) and a few tolerances: an arc of
+// even curvature leaves the chord of a part p of it by p²/4 of that dip, so the margin is 4/p
+// at least. A piece not proven is halved (kProofDepth
+// times). The part of the stretch (from its start) proven so; 0: none. Every
+// correction must converge.
+double Driver::provenPart(const std::vector<double>& q, const std::vector<double>& v, double s,
+                          const Cone& cone) {
+    double length = 0;
+    for (std::size_t k = 0; k < n_; ++k)
+        length += v[k] * v[k];
+    length = s * std::sqrt(length);
+    auto corrected = [&](double tau, std::vector<double>& p) {
+        p = along(q, v, tau * s); // unwrapped: the boxes span the piece without a jump
+        std::vector<double> predicted;
+        for (const ActiveConstraint& c : cone) {
+            double value = c.value;
+            for (std::size_t k = 0; k < n_; ++k)
+                value += c.normal[k] * tau * s * v[k];
+            predicted.push_back(value);
+        }
+        return correct(p, cone, length, predicted);
+    };
+    std::vector<double> end;
+    if (!corrected(1, end)) return 0;
+    const std::vector<double> q1 = along(q, v, s);
+    double dip = 0;
+    for (std::size_t j : free_)
+        dip = std::max(dip, std::abs(end[j] - q1[j]));
+    auto box = [&](double ta, const std::vector<double>& pa, double tb,
+                   const std::vector<double>& pb) {
+        std::vector<kernel::Interval> b(n_);
+        for (std::size_t k = 0; k < n_; ++k) {
+            double lo = std::min(pa[k], pb[k]), hi = std::max(pa[k], pb[k]);
+            if (request_.roles[k] == DriveRole::Free) {
+                const double widen = dip * (tb - ta) + 4 * tol_;
+                lo -= widen, hi += widen;
+            }
+            b[k] = kernel::Interval(lo, hi);
+        }
+        return b;
+    };
+    const std::vector<double> start = along(q, v, 0);
+    if (!piece_.prepareAlone(box(0, start, 1, end), q, cone.front(), kClearance * curveTol_))
+        return 0;
+    // How far from ta the piece ta → tb is proven.
+    std::function<double(double, const std::vector<double>&, double, const std::vector<double>&,
+                         int)>
+        reach = [&](double ta, const std::vector<double>& pa, double tb,
+                    const std::vector<double>& pb, int depth) -> double {
+        if (piece_.alone(box(ta, pa, tb, pb))) return tb;
+        std::vector<double> pm;
+        const double tm = 0.5 * (ta + tb);
+        if (depth == 0 || !corrected(tm, pm)) return ta;
+        const double r = reach(ta, pa, tm, pm, depth - 1);
+        return r < tm ? r : reach(tm, pm, tb, pb, depth - 1);
+    };
+    return reach(0, start, 1, end, kProofDepth);
 }
 
 // The parameter on the chord q → q1 of its first point of potential ≤ −tolerance (1: none),
@@ -289,11 +376,20 @@ DriveResult Driver::run() {
     bool eventPending = false;
     std::vector<double> lastVelocity;
     std::size_t stalls = 0;
+    // The analysis needsLess made last, where: at the end of a stretch with no release it is
+    // where the next stretch starts (the same tape pruned round the same q: the same answer).
+    std::vector<double> analysedAt;
+    std::vector<Cone> analysed;
+    std::optional<Motion> analysedMotion;
     while (t < 1) {
         if (options_.cancel && options_.cancel->load()) throw kernel::Cancelled();
         if (++result.steps > options_.maxSteps) break;
-        const std::vector<Cone> cones = analyser_.at(q);
-        const std::optional<Motion> m = cones.empty() ? std::nullopt : motion(cones, q);
+        const bool known = !analysedAt.empty() && analysedAt == q;
+        analysedAt.clear();
+        const std::vector<Cone> cones = known ? std::move(analysed) : analyser_.at(q);
+        const std::optional<Motion> m = known           ? std::move(analysedMotion)
+                                        : cones.empty() ? std::nullopt
+                                                        : motion(cones, q);
         if (eventPending) {
             // The DOFs of the constraints that are new since the stretch that met them.
             DriveEvent& e = result.events.back();
@@ -335,9 +431,15 @@ DriveResult Driver::run() {
         const std::vector<double>& v = m->velocity;
         double s = stretchLimit(q, v, 1 - t);
         // Along a curved active term the stretch is shortened until its linearisation error
-        // (the chord's dip) is within a quarter of the curve tolerance.
-        bool curved = false;
+        // (the chord's dip) is within a quarter of the curve tolerance; along one curved term
+        // alone (provenPart) only until the dip is a small part of the stretch's length.
+        bool curved = false, alone = false;
         Cone probe = m->cone;
+        double speed = 0;
+        for (std::size_t k = 0; k < n_; ++k)
+            speed += v[k] * v[k];
+        speed = std::sqrt(speed);
+        int longTries = m->cone.size() == 1 && !free_.empty() ? kLongTries : 0;
         for (int halvings = 0; halvings < 60 && !probe.empty(); ++halvings) {
             analyser_.refresh(along(q, v, s), probe);
             double error = 0;
@@ -349,11 +451,28 @@ DriveResult Driver::run() {
             }
             if (error <= 0.1 * tol_) break;
             curved = true;
-            if (error <= 0.25 * curveTol_) break;
-            s *= std::clamp(std::sqrt(0.25 * curveTol_ / error), 0.1, 0.5);
+            const bool chord = error <= 0.25 * curveTol_; // the chord rule holds
+            // The dip grows as the square of the stretch, the allowance as the stretch. At the
+            // chord rule's length too a proof is tried: a part of it proven (approaching a
+            // constraint the box finds) leaves the chord's trace less of the way to that.
+            const double allowed = kLongDip * speed * s;
+            if (longTries > 0 && error <= allowed) {
+                --longTries;
+                if (const double part = provenPart(q, v, s, m->cone); part > 0) {
+                    s *= part;
+                    alone = true;
+                    break;
+                }
+                if (chord) break;
+                s *= 0.5;
+                continue;
+            }
+            if (chord) break;
+            s *= longTries > 0 ? std::clamp(0.9 * allowed / error, 0.1, 0.5)
+                               : std::clamp(std::sqrt(0.25 * curveTol_ / error), 0.1, 0.5);
         }
         const std::vector<double> q1 = along(q, v, s); // unwrapped: the terms' sin/cos wrap
-        const double h = firstProhibited(q, q1, curved);
+        const double h = alone ? 1.0 : firstProhibited(q, q1, curved);
         double length = 0;
         for (std::size_t k = 0; k < n_; ++k)
             length += v[k] * v[k];
@@ -413,10 +532,12 @@ DriveResult Driver::run() {
             // they would keep moving on their own. The least change is found again at `next`;
             // if it needs less, the point where it starts to is found by bisection.
             auto needsLess = [&](const std::vector<double>& p) {
-                const auto cp = analyser_.at(p);
-                const auto mp = cp.empty() ? std::nullopt : motion(cp, p);
+                analysed = analyser_.at(p);
+                analysedMotion = analysed.empty() ? std::nullopt : motion(analysed, p);
+                analysedAt = p;
                 // Along a curved contact the need changes continuously; a release is a drop.
-                return mp && mp->change < m->change * (curved ? 0.5 : 1 - 1e-9);
+                return analysedMotion &&
+                       analysedMotion->change < m->change * (curved ? 0.5 : 1 - 1e-9);
             };
             if (needsLess(next)) {
                 double lo = 0, hi = tau;
