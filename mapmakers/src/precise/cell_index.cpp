@@ -11,13 +11,13 @@ namespace orienteer::mapmakers::detail {
 
 namespace {
 
-// Budget: interval evaluations (with pruning, some 100 ns a clause) of about 3·10^6 clauses in
+// Budget: interval evaluations (with pruning, some 100 ns a clause) of about 2·10^6 clauses in
 // all (so at least 64 examinations of the whole tape), at most 16383 cells, none narrower than 1/64
 // of a DOF's range; leaf tapes of at most a quarter of the map's tape each and 10^6 clauses
 // together. A probe of 16 finest cells about scattered points comes first: where under a fifth of
 // them is decided or prunes to a short tape (loose rotation bounds on most 6-DOF maps), no index
 // would pay for itself, and none is built.
-constexpr double kWorkBudget = 3e6;
+constexpr double kWorkBudget = 2e6;
 constexpr double kMinCells = 64;
 constexpr std::size_t kProbes = 16;
 constexpr double kMinUseful = 0.2;
