@@ -86,7 +86,21 @@ QueryTape::QueryTape(const Tape& tape, std::span<const Dimension> dofs,
             if (bin) needed_[c.b] = 1;
         }
     }
-    code_.reserve(clauses.size());
+    // Exactly what is emitted (a map keeps its query tape for its life: no slack).
+    std::size_t emitted = 0, termCount = 0;
+    auto count = [&](std::size_t k) {
+        const Op op = clauses[k].op;
+        emitted += op != Op::Constant || needed_[k];
+        termCount += op == Op::Var ? 1 : op == Op::Flat ? clauses[k].b : 0;
+    };
+    if (own)
+        for (std::uint32_t k : order)
+            count(k);
+    else
+        for (std::size_t k = 0; k < clauses.size(); ++k)
+            count(k);
+    code_.reserve(emitted);
+    terms_.reserve(termCount);
     if (own) {
         for (std::uint32_t k : order)
             append(tape, k, slotOf.data());

@@ -26,9 +26,13 @@
 // PreciseMap::build to the finished map, less what was held before (so neither the program, nor
 // the parsed scene, nor memory C libraries take by malloc directly), counted by malloc chunk
 // (what the heap really gives, header and rounding included). It does include everything the
-// build needs and the map keeps: the obstacle's hash-consed DAG, its tape and the two query forms
-// built from it (kernel/query_tape.hpp, kernel/short_circuit.hpp), and every scratch array of
-// the construction while it lives. target = thesis MB / 20 (issue #16 item 4).
+// build needs and the map keeps: the obstacle's tape and its query form (kernel/query_tape.hpp),
+// each contact constraint's hash-consed DAG while it is appended to the tape (docs/maps.md
+// "Build memory"), and every scratch array of the construction while it lives; not the
+// structures a map makes at its first scattered classification (kernel/short_circuit.hpp, the
+// translation index), nor the set obstacle() makes from the tape when first asked for (this
+// bench asks, after the build, for the composition columns). target = thesis MB / 20 (issue #16
+// item 4).
 #include "bench/bench_timing.hpp"
 #include "bench/plot/bench_plot.hpp"
 #include "orienteer/kernel/set_composition.hpp"

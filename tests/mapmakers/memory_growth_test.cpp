@@ -11,14 +11,19 @@
 #include "orienteer/kernel/dimension.hpp"
 #include "orienteer/kernel/memory_meter.hpp"
 #include "orienteer/kernel/set.hpp"
+#include "orienteer/kernel/tape.hpp"
 #include "orienteer/mapmakers/omnimodel/projection.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -122,8 +127,10 @@ TEST(BuildPeakMemory, APreciseBuildRecordsItsPeakInTheMapFile) {
     ASSERT_TRUE(kernel::memory::counting());
     const PreciseMap map = PreciseMap::build(loadScene(scenesDir() + "/cuboids.json"));
     ASSERT_TRUE(map.buildInfo().peakBytes.has_value());
-    // The map it returns is part of what the build held at its peak.
-    EXPECT_GE(*map.buildInfo().peakBytes, map.obstacle().nodeCount() * sizeof(kernel::Node));
+    // The map it returns — its tape, one clause per distinct node of its set — is part of what
+    // the build held at its peak.
+    EXPECT_GE(*map.buildInfo().peakBytes,
+              map.obstacle().nodeCount() * sizeof(kernel::Tape::Clause));
     const std::string path = testing::TempDir() + "/peak_memory_cuboids.cspace";
     map.save(path, "0000000000000000");
     const PreciseMap loaded = PreciseMap::load(path);
@@ -131,4 +138,69 @@ TEST(BuildPeakMemory, APreciseBuildRecordsItsPeakInTheMapFile) {
     EXPECT_NEAR(static_cast<double>(*loaded.buildInfo().peakBytes),
                 static_cast<double>(*map.buildInfo().peakBytes),
                 0.01 * static_cast<double>(*map.buildInfo().peakBytes));
+}
+
+namespace {
+
+// A Table 6.6 row's scene: the file with only `dofs` of its nomad kept (the others absent: the
+// map sliced there), as tests/bench/mapmakers_precise_bench.cpp runs it.
+Scene tableRow(const std::string& file, const std::vector<std::string>& dofs) {
+    const std::string path = scenesDir() + "/" + file;
+    std::ifstream in(path);
+    nlohmann::json j = nlohmann::json::parse(in);
+    nlohmann::json kept = nlohmann::json::array();
+    for (const auto& d : j["nomads"][0]["dofs"])
+        if (std::find(dofs.begin(), dofs.end(), d["name"].get<std::string>()) != dofs.end())
+            kept.push_back(d);
+    j["nomads"][0]["dofs"] = kept;
+    j["nomads"][0].erase("initial");
+    return parseScene(j.dump(), path);
+}
+
+// The peak of a second build (the first also grows process-wide tables, the set hash-consing
+// and the dimension names, which later builds reuse; the bench reports its fifth).
+double precisePeakMb(const Scene& scene) {
+    (void)PreciseMap::build(scene);
+    const PreciseMap map = PreciseMap::build(scene);
+    return static_cast<double>(map.buildInfo().peakBytes.value()) / (1024.0 * 1024.0);
+}
+
+} // namespace
+
+// Issue #16 item 4: the build's peak within 1/20 of the thesis's "max. memory usage" (Table 6.6)
+// on the rows the whole DAG beside its tape missed. The build holds its tape and one contact
+// constraint's DAG at a time (docs/maps.md "Build memory"); holding the obstacle's DAG, some
+// 130 bytes a node, took these rows to 0.18 MB and 9.7 MB.
+TEST(BuildPeakMemory, PreciseBuildsStayWithinATwentiethOfTheThesis) {
+    ASSERT_TRUE(kernel::memory::counting());
+    // 3-D plunger & shaft, x y z: thesis 1.3 MB.
+    EXPECT_LE(precisePeakMb(tableRow("plunger_shaft_3d.json", {"x", "y", "z"})), 1.3 / 20);
+    // 3-D plunger head & shaft head, 6 DOFs: thesis 76.8 MB.
+    EXPECT_LE(
+        precisePeakMb(tableRow("plunger_heads_3d.json", {"x", "y", "z", "phi", "theta", "psi"})),
+        76.8 / 20);
+}
+
+// A built map holds its tape only; its set, made from the tape when first asked for, is the
+// one the tape compiles from, and a map saved (the set written) and loaded answers the same.
+TEST(BuildPeakMemory, ABuiltMapsSetIsItsTapesSet) {
+    const Scene scene = tableRow("plunger_shaft_3d.json", {"x", "y", "z"});
+    const PreciseMap map = PreciseMap::build(scene);
+    EXPECT_EQ(map.obstacle().nodeCount(), map.tape().size());
+    EXPECT_TRUE(kernel::Tape::compile(map.obstacle()).toSet() == map.obstacle());
+    const std::string path = testing::TempDir() + "/built_map_set.cspace";
+    map.save(path, scene);
+    const PreciseMap loaded = PreciseMap::load(path);
+    EXPECT_TRUE(loaded.obstacle() == map.obstacle());
+    std::mt19937 rng(3);
+    std::size_t prohibited = 0;
+    for (int i = 0; i < 2000; ++i) {
+        std::vector<double> q;
+        for (const Dof& d : scene.dofs)
+            q.push_back(std::uniform_real_distribution<double>(d.lo, d.hi)(rng));
+        EXPECT_EQ(map.potential(q), loaded.potential(q));
+        EXPECT_EQ(map.classify(q), loaded.classify(q));
+        prohibited += map.classify(q) == Classification::Prohibited;
+    }
+    EXPECT_GT(prohibited, 0u); // the samples meet the obstacle
 }

@@ -138,6 +138,14 @@ PairObstacleBuilder::~PairObstacleBuilder() = default;
 
 Set PairObstacleBuilder::obstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
                                   ContactCounts* counts) const {
+    std::vector<Set> all;
+    halfspaces(fixed, moving, counts, [&all](Set h) { all.push_back(std::move(h)); });
+    return exactIntersection(all);
+}
+
+void PairObstacleBuilder::halfspaces(const ConvexPiece& fixed, const ConvexPiece& moving,
+                                     ContactCounts* counts,
+                                     const std::function<void(Set)>& each) const {
     if (fixed.isBall || moving.isBall)
         throw std::invalid_argument(
             "convexPairObstacle: curved pieces have no contact constraints");
@@ -146,7 +154,6 @@ Set PairObstacleBuilder::obstacle(const ConvexPiece& fixed, const ConvexPiece& m
     ContactCounts local;
     const Algebra& forward = algebras_->forward;
     const Algebra& inverse = algebras_->inverse;
-    std::vector<Set> halfspaces;
 
     // Type A: each moving face, union over fixed vertices (§6.4.1, §6.4.3), written in the
     // moving body's frame with the fixed body posed by the inverse motion.
@@ -159,7 +166,7 @@ Set PairObstacleBuilder::obstacle(const ConvexPiece& fixed, const ConvexPiece& m
                                                       moving.offsetRates[f], fixed.vertexRates[i])
                                      : faceVertexExpr(inverse, face, fixed.vertices[i]));
         local.typeA += terms.size();
-        halfspaces.push_back(uniteExprs(reduceMin(std::move(terms)), inverse));
+        each(uniteExprs(reduceMin(std::move(terms)), inverse));
     }
     // Type B: each fixed face, union over moving vertices (§6.4.2, §6.4.3).
     for (std::size_t f = 0; f < fixed.halfspaces.size(); ++f) {
@@ -170,7 +177,7 @@ Set PairObstacleBuilder::obstacle(const ConvexPiece& fixed, const ConvexPiece& m
                                                       fixed.offsetRates[f], moving.vertexRates[i])
                                      : faceVertexExpr(forward, face, moving.vertices[i]));
         local.typeB += terms.size();
-        halfspaces.push_back(uniteExprs(reduceMin(std::move(terms)), forward));
+        each(uniteExprs(reduceMin(std::move(terms)), forward));
     }
 
     // Type C: edge-direction pairs (§6.6), 3-D only.
@@ -183,10 +190,9 @@ Set PairObstacleBuilder::obstacle(const ConvexPiece& fixed, const ConvexPiece& m
                     continue;
                 }
                 ++local.typeC;
-                halfspaces.push_back(*axis);
+                each(std::move(*axis));
             }
     if (counts) *counts += local;
-    return exactIntersection(halfspaces);
 }
 
 Set PairObstacleBuilder::separationGuard(const Eigen::Vector3d& fixedCentre, double fixedRadius,

@@ -12,8 +12,10 @@
 #include "orienteer/kernel/serialize.hpp"
 #include "orienteer/kernel/short_circuit.hpp"
 #include "orienteer/kernel/tape.hpp"
+#include "orienteer/kernel/tape_writer.hpp"
 
 #include "prunable_form.hpp"
+#include "tape_booleans.hpp"
 #include "translation_index.hpp"
 
 #include <algorithm>
@@ -55,8 +57,12 @@ std::string formatDouble(double v) {
 // further ahead in DOFs that keep moving one way. Scattered (cold) queries never prune.
 struct PreciseMap::Evaluators {
     std::vector<kernel::Dimension> dims;
-    kernel::Set prunable; ///< detail::prunableForm(obstacle)
-    kernel::Tape tape;    ///< of prunable
+    // The set, given or made from the tape once asked for (obstacleOnce). A built map is its
+    // tape alone: the set's DAG is some 130 bytes a node against the tape's 33 a clause.
+    bool haveObstacle = false;
+    std::once_flag obstacleOnce;
+    kernel::Set obstacle;
+    kernel::Tape tape; ///< of detail::prunableForm(obstacle)
     kernel::QueryTape full;
     // Built at the first classification that needs them (prepareColdQueries), not with the map:
     // a map that is only traced, divided or driven (plan, drive) never pays for them.
@@ -124,24 +130,41 @@ double nominalHalfWidth(double range, std::size_t level) {
 
 PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double tolerance,
                        PreciseBuildInfo info)
-    : dofs_(std::move(dofs)), obstacle_(std::move(obstacle)), tolerance_(tolerance),
-      info_(std::move(info)), eval_(std::make_unique<Evaluators>()) {
+    : dofs_(std::move(dofs)), tolerance_(tolerance), info_(std::move(info)),
+      eval_(std::make_unique<Evaluators>()) {
+    // Maps built now contain no 0.5·(X ± |X|) terms (exactBoolean emits min/max with 0); only
+    // maps saved before need the rewrite, and only a tape with an abs clause can hold one.
+    kernel::Tape tape = kernel::Tape::compile(obstacle);
+    const auto clauses = tape.clauses();
+    if (std::any_of(clauses.begin(), clauses.end(),
+                    [](const kernel::Tape::Clause& c) { return c.op == kernel::Op::Abs; }))
+        tape = kernel::Tape::compile(detail::prunableForm(obstacle));
+    eval_->obstacle = std::move(obstacle);
+    eval_->haveObstacle = true;
+    prepare(std::move(tape));
+}
+
+PreciseMap::PreciseMap(std::vector<Dof> dofs, kernel::Tape obstacle, double tolerance,
+                       PreciseBuildInfo info)
+    : dofs_(std::move(dofs)), tolerance_(tolerance), info_(std::move(info)),
+      eval_(std::make_unique<Evaluators>()) {
+    prepare(std::move(obstacle));
+}
+
+void PreciseMap::prepare(kernel::Tape tape) {
     for (const Dof& d : dofs_) {
         eval_->dims.push_back(kernel::Dimension::named(d.fullName));
         eval_->range.push_back(d.hi - d.lo);
     }
-    // Maps built now contain no 0.5·(X ± |X|) terms (exactBoolean emits min/max with 0); only
-    // maps saved before need the rewrite, and only a tape with an abs clause can hold one.
-    eval_->tape = kernel::Tape::compile(obstacle_);
-    eval_->prunable = obstacle_;
-    const auto clauses = eval_->tape.clauses();
-    if (std::any_of(clauses.begin(), clauses.end(),
-                    [](const kernel::Tape::Clause& c) { return c.op == kernel::Op::Abs; })) {
-        eval_->prunable = detail::prunableForm(obstacle_);
-        eval_->tape = kernel::Tape::compile(eval_->prunable);
-    }
+    eval_->tape = std::move(tape);
     eval_->full = kernel::QueryTape(eval_->tape, eval_->dims);
     eval_->id = nextMapId++;
+}
+
+const kernel::Set& PreciseMap::obstacle() const {
+    if (!eval_->haveObstacle)
+        std::call_once(eval_->obstacleOnce, [this] { eval_->obstacle = eval_->tape.toSet(); });
+    return eval_->obstacle;
 }
 
 void PreciseMap::prepareColdQueries() const {
@@ -423,6 +446,15 @@ TraceResult firstHitOn(kernel::SegmentTracer& tracer, const std::vector<kernel::
 }
 } // namespace
 
+namespace {
+// The tape of `tape`'s set + constant(c), without its DAG (tape_booleans.hpp).
+kernel::Tape raised(const kernel::Tape& tape, double c) {
+    kernel::TapeWriter w;
+    const detail::Clause root = detail::plusConstant(w, w.append(tape), c);
+    return w.finish(root);
+}
+} // namespace
+
 kernel::SegmentTracer& PreciseMap::tracer(bool prohibited) const {
     if (traceCache.mapId != eval_->id) {
         traceCache.obstacle.reset();
@@ -432,10 +464,7 @@ kernel::SegmentTracer& PreciseMap::tracer(bool prohibited) const {
     std::optional<kernel::SegmentTracer>& t =
         prohibited ? traceCache.prohibited : traceCache.obstacle;
     // Potential v: contact |v| ≤ tol, prohibited v < −tol; (v + 2 tol) ≤ tol ⇔ v ≤ −tol.
-    if (!t)
-        t.emplace(prohibited ? kernel::Tape::compile(eval_->prunable +
-                                                     kernel::Set::constant(2 * tolerance_))
-                             : eval_->tape);
+    if (!t) t.emplace(prohibited ? raised(eval_->tape, 2 * tolerance_) : eval_->tape);
     return *t;
 }
 
@@ -471,7 +500,7 @@ void PreciseMap::save(const std::string& path, const std::string& sceneHash) con
                     {"type-c-axes", std::to_string(info_.counts.typeC)},
                     {"parallel-edge-pairs-dropped", std::to_string(info_.counts.parallelDropped)}};
     std::ostringstream payload;
-    kernel::writeSet(payload, obstacle_);
+    kernel::writeSet(payload, obstacle());
     writeMapFile(path, h, payload.str());
 }
 
@@ -539,8 +568,17 @@ MapStats PreciseMap::stats() const {
         names += (names.empty() ? "" : " ") + d.fullName + "[" + formatDouble(d.lo) + "," +
                  formatDouble(d.hi) + "]";
     s.entries["dofs"] = names;
-    s.entries["nodes"] = std::to_string(obstacle_.nodeCount());
-    s.entries["flats"] = std::to_string(obstacle_.flatCount());
+    // A built map's tape has one clause per distinct node of its set: count there rather than
+    // make the set only to count it.
+    std::size_t nodes = eval_->tape.size(), flats = 0;
+    for (const kernel::Tape::Clause& c : eval_->tape.clauses())
+        flats += c.op == kernel::Op::Flat;
+    if (eval_->haveObstacle) {
+        nodes = eval_->obstacle.nodeCount();
+        flats = eval_->obstacle.flatCount();
+    }
+    s.entries["nodes"] = std::to_string(nodes);
+    s.entries["flats"] = std::to_string(flats);
     s.entries["tolerance"] = formatDouble(tolerance_);
     s.entries["tape clauses"] = std::to_string(eval_->tape.size());
     if (info_.buildSeconds > 0) {

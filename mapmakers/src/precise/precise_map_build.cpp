@@ -3,6 +3,7 @@
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 
 #include "design_rates.hpp"
+#include "tape_booleans.hpp"
 
 #include "orienteer/mapmakers/scene/convex_pieces.hpp"
 #include "orienteer/mapmakers/scene/pose.hpp"
@@ -83,23 +84,35 @@ Ball ballOf(const std::vector<ConvexPiece>& pieces, const std::vector<double>& m
 // PairObstacleBuilder::separationGuard; docs/maps.md "Separation guards"). The moving body's
 // ball is about its frame origin, so that for a nomad against the world the guard reads the
 // translation DOFs alone and interval bounds over a translation cell stay tight.
+//
+// Written straight into the map's tape (tape_booleans.hpp): each contact constraint is
+// appended as it is made and its DAG dropped, so the build holds the tape so far and one
+// constraint's DAG, never the whole obstacle's DAG beside its tape (docs/maps.md "Build memory").
 struct GuardedPairs {
-    std::vector<kernel::Set> pieces;
+    kernel::TapeWriter& tape;
+    std::vector<detail::Clause> pieces;
     void add(const PairObstacleBuilder& builder, const ConvexPiece& fixed,
              const ConvexPiece& moving, const std::vector<double>& shifts, ContactCounts* counts) {
         const Ball f = ballOf(fixed, shifts), m = ballOf(moving, shifts);
-        const kernel::Set parts[] = {
-            builder.separationGuard(f.centre, f.radius, m.centre, m.radius),
-            builder.obstacle(fixed, moving, counts)};
-        pieces.push_back(exactIntersection(parts));
+        const detail::Clause guard =
+            tape.append(builder.separationGuard(f.centre, f.radius, m.centre, m.radius));
+        std::vector<detail::Clause> halfspaces;
+        builder.halfspaces(fixed, moving, counts,
+                           [&](kernel::Set h) { halfspaces.push_back(tape.append(h)); });
+        const detail::Clause parts[] = {guard, detail::exactIntersection(tape, halfspaces)};
+        pieces.push_back(detail::exactIntersection(tape, parts));
     }
     void close(const PairObstacleBuilder& builder, const Ball& fixed, const Ball& moving,
-               std::vector<kernel::Set>& into) {
+               std::vector<detail::Clause>& into) {
         if (pieces.empty()) return;
-        const kernel::Set parts[] = {
-            builder.separationGuard(fixed.centre, fixed.radius, moving.centre, moving.radius),
-            exactUnion(pieces)};
-        into.push_back(pieces.size() == 1 ? pieces.front() : exactIntersection(parts));
+        if (pieces.size() == 1) {
+            into.push_back(pieces.front());
+        } else {
+            const detail::Clause guard = tape.append(
+                builder.separationGuard(fixed.centre, fixed.radius, moving.centre, moving.radius));
+            const detail::Clause parts[] = {guard, detail::exactUnion(tape, pieces)};
+            into.push_back(detail::exactIntersection(tape, parts));
+        }
         pieces.clear();
     }
 };
@@ -187,7 +200,7 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
     const double tolerance = options.tolerance > 0 ? options.tolerance : 1e-9 * scene.size();
     const DesignEnds ends = designEnds(scene);
     const std::vector<double> shifts = maxShifts(scene);
-    const std::vector<MovingBody> bodies = movingBodies(scene, tolerance, ends);
+    std::vector<MovingBody> bodies = movingBodies(scene, tolerance, ends);
     // The design parameters' dimensions and the values the pieces were taken at (§9.7).
     std::vector<kernel::Dimension> paramDims;
     std::vector<double> paramBase;
@@ -213,7 +226,8 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
     // world (ch. 6); body–body with body b fixed and body a moving relative to it (ch. 7 nomads,
     // ch. 8 links): the product space's obstacle is the union over all of them.
     const auto collisionList = collisionPairs(scene);
-    std::vector<kernel::Set> pairs;
+    kernel::TapeWriter tape;
+    std::vector<detail::Clause> pairs;
     std::vector<std::unique_ptr<PairObstacleBuilder>> worldBuilders(bodies.size());
     std::size_t done = 0;
     for (const CollisionPair& cp : collisionList) {
@@ -226,7 +240,7 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
                     RelativeMotion{scene.dims, a.chain, paramDims, paramBase, shifts},
                     options.contact);
             const PairObstacleBuilder& builder = *slot;
-            GuardedPairs group;
+            GuardedPairs group{tape, {}};
             for (const ConvexPiece& op : obstacles[cp.b]) {
                 const Eigen::AlignedBox3d ob = bounds(op, shifts);
                 for (std::size_t k = 0; k < a.pieces.size(); ++k) {
@@ -246,7 +260,7 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
                                                              paramDims, paramBase, shifts},
                                               options.contact);
             ++info.bodyPairs;
-            GuardedPairs group;
+            GuardedPairs group{tape, {}};
             for (std::size_t k = 0; k < a.pieces.size(); ++k)
                 for (std::size_t l = 0; l < b.pieces.size(); ++l) {
                     if (!a.reach[k].intersects(b.reach[l])) {
@@ -263,7 +277,14 @@ PreciseMap PreciseMap::build(const Scene& scene, const PreciseBuildOptions& opti
     }
     info.buildSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    PreciseMap map(scene.dofs, exactUnion(pairs), tolerance, info);
+    const detail::Clause root = detail::exactUnion(tape, pairs);
+    std::vector<detail::Clause>().swap(pairs);
+    // What the pairs were made from is not part of the map: not held while its tape is copied.
+    std::vector<std::unique_ptr<PairObstacleBuilder>>().swap(worldBuilders);
+    std::vector<MovingBody>().swap(bodies);
+    std::vector<std::vector<ConvexPiece>>().swap(obstacles);
+    kernel::Tape obstacle = tape.finish(root);
+    PreciseMap map(scene.dofs, std::move(obstacle), tolerance, info);
     map.info_.peakBytes = memory.peakBytes(); // the map's own tape included
     return map;
 }

@@ -45,6 +45,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -150,6 +151,11 @@ class PairObstacleBuilder {
     /// convexPairObstacle(fixed, moving, motion, options, counts).
     kernel::Set obstacle(const ConvexPiece& fixed, const ConvexPiece& moving,
                          ContactCounts* counts = nullptr) const;
+    /// The halfspaces whose exactIntersection, in this order, is obstacle(fixed, moving): Type A
+    /// terms, Type B, Type C axes, each handed to `each` as soon as it is made, so that a caller
+    /// can compile it and drop it before the next (PreciseMap::build's peak memory).
+    void halfspaces(const ConvexPiece& fixed, const ConvexPiece& moving, ContactCounts* counts,
+                    const std::function<void(kernel::Set)>& each) const;
     /// Separation guard (docs/maps.md "Separation guards"): with the fixed body inside the ball
     /// (c_f, r_f) of its frame and the moving one inside (c_m, r_m) of its own,
     ///     g = |T + R c_m − c_f| − (r_f + r_m) − margin,   margin = (r_f + r_m) / 20,

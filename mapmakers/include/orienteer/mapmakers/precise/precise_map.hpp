@@ -84,6 +84,10 @@ class PreciseMap final : public CSpaceMap {
     /// `obstacle` is over Dimension::named(dof.fullName) of `dofs`.
     PreciseMap(std::vector<Dof> dofs, kernel::Set obstacle, double tolerance,
                PreciseBuildInfo info = {});
+    /// The same from the obstacle's tape alone (what build() makes): obstacle() is then built
+    /// from it at its first call (kernel::Tape::toSet).
+    PreciseMap(std::vector<Dof> dofs, kernel::Tape obstacle, double tolerance,
+               PreciseBuildInfo info = {});
     ~PreciseMap() override;
     PreciseMap(PreciseMap&&) noexcept;
     PreciseMap& operator=(PreciseMap&&) noexcept;
@@ -133,10 +137,14 @@ class PreciseMap final : public CSpaceMap {
 
     /// The obstacle's potential at q (negative inside; minus the penetration depth there).
     double potential(std::span<const double> q) const;
-    const kernel::Set& obstacle() const { return obstacle_; }
+    /// The obstacle as a hash-consed set. A built map holds only its tape: the set is made
+    /// from it at the first call (thread-safe) and kept with the map from then on.
+    const kernel::Set& obstacle() const;
     const std::vector<Dof>& dofs() const { return dofs_; }
     double tolerance() const { return tolerance_; }
-    /// The compiled obstacle classify evaluates (the same values as obstacle(), bit for bit).
+    /// The compiled obstacle classify evaluates (the same values as obstacle(), bit for bit up
+    /// to the sign of a zero: a built map's min/max clauses may take their operands in the
+    /// other order).
     const kernel::Tape& tape() const;
     const PreciseBuildInfo& buildInfo() const { return info_; }
 
@@ -148,6 +156,8 @@ class PreciseMap final : public CSpaceMap {
     /// q, or q with its periodic values wrapped into range held in `scratch`.
     std::span<const double> inRange(std::span<const double> q, std::vector<double>& scratch) const;
     Classification fromPotential(double v) const;
+    /// The evaluators of `tape`, the obstacle's compiled form (constructors).
+    void prepare(kernel::Tape tape);
     /// This thread's exact tracer of the obstacle (prohibited: of obstacle + 2·tolerance).
     kernel::SegmentTracer& tracer(bool prohibited) const;
     /// Builds, once, what scattered classifications use (the trained short circuit, its cost
@@ -155,7 +165,6 @@ class PreciseMap final : public CSpaceMap {
     void prepareColdQueries() const;
 
     std::vector<Dof> dofs_;
-    kernel::Set obstacle_;
     double tolerance_;
     PreciseBuildInfo info_;
     std::unique_ptr<Evaluators> eval_;
