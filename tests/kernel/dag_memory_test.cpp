@@ -1,7 +1,8 @@
 // What a DAG node and a compiled clause hold, as the counting allocator counts it (malloc chunks,
-// kernel_tests links it): a precise map's build peak is mostly its obstacle's DAG and tape
-// (tests/bench/mapmakers_precise_bench.cpp, thesis Table 6.6's memory column), so these budgets
-// keep a layout change from quietly doubling it.
+// kernel_tests links it): a precise map's build peak is mostly its obstacle's tape, with each
+// contact constraint's DAG while it is appended (kernel/tape_writer.hpp; sets loaded from map
+// files are held whole), tests/bench/mapmakers_precise_bench.cpp, thesis Table 6.6's memory
+// column; these budgets keep a layout change from quietly doubling it.
 #include "orienteer/kernel/memory_meter.hpp"
 #include "orienteer/kernel/set.hpp"
 #include "orienteer/kernel/tape.hpp"
