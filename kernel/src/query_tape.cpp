@@ -64,7 +64,8 @@ QueryTape::QueryTape(const Tape& tape, std::span<const Dimension> dofs,
     const bool own = !order.empty();
     slotCount_ = own ? slotCount : static_cast<std::uint32_t>(tape.slotCount());
     result_ = own ? slotOf[clauses.size() - 1] : tape.resultSlot();
-    if (slotCount_ >= 0xffff || tape.terms().size() >= 0xffffffffu) {
+    // Code addresses 16-bit slots and 24-bit term indices (Flat terms and one a Var).
+    if (slotCount_ >= 0xffff || tape.terms().size() + clauses.size() >= (1u << 24)) {
         generic_ = true;
         return;
     }
@@ -121,7 +122,7 @@ void QueryTape::append(const Tape& tape, std::size_t k, const std::uint32_t* slo
     auto termStart = [&] {
         const auto start = static_cast<std::uint32_t>(terms_.size());
         q.b = static_cast<std::uint16_t>(start & 0xffff);
-        q.spare = static_cast<std::uint16_t>(start >> 16);
+        q.spare = static_cast<std::uint8_t>(start >> 16);
     };
     switch (c.op) {
     case Op::Constant:

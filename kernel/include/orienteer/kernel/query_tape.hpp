@@ -38,13 +38,14 @@ class QueryTape {
     /// an immediate (not generic()).
     bool emits(std::size_t k) const;
 
+    /// 16 bytes: the immediate first, so the 8 bytes after it hold the rest unpadded.
     struct Code {
-        std::uint8_t op;
-        std::uint8_t pad = 0;
+        double imm = 0; ///< Constant operand / flat offset; Pow: exponent
+        std::uint8_t op = 0;
+        std::uint8_t spare = 0;              ///< Flat, Var: first term >> 16 (terms < 2^24)
         std::uint16_t out = 0, a = 0, b = 0; ///< slots (Flat: a = term count, b = first term)
-        std::uint16_t spare = 0;             ///< Flat: first term >> 16
-        double imm = 0;                      ///< Constant operand / flat offset; Pow: exponent
     };
+    static_assert(sizeof(Code) == 16);
     struct Term {
         std::uint32_t dof; ///< index into q, or kNoDof (reads 0)
         double coefficient;
