@@ -46,12 +46,30 @@ std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
 }
 
 /// The least margin of the drive's local tape (local_tape.hpp) past the boxes it prunes to: a
-/// hundredth of each DOF's range, enough for the stretches near one contact.
-std::vector<double> localPad(const std::vector<Dof>& dofs) {
+/// hundredth of each moving DOF's range, enough for the stretches near one contact; for a DOF the
+/// drive keeps fixed twice the contact analyser's box (`analysed`: its half widths), the widest
+/// box the drive asks for there (a chord and the band are points in it): a box thin in the
+/// fixed DOFs leaves the few clauses of the contact at their values (a 6-DOF catch at fixed
+/// angles).
+std::vector<double> localPad(const std::vector<Dof>& dofs, const std::vector<DriveRole>& roles,
+                             const std::vector<double>& analysed) {
     std::vector<double> pad;
-    for (const Dof& d : dofs)
-        pad.push_back(kLocalPad * (d.hi - d.lo));
+    for (std::size_t k = 0; k < dofs.size(); ++k)
+        pad.push_back(roles[k] == DriveRole::Fixed ? 2 * analysed[k]
+                                                   : kLocalPad * (dofs[k].hi - dofs[k].lo));
     return pad;
+}
+
+std::vector<kernel::Interval> dofRanges(const std::vector<Dof>& dofs) {
+    std::vector<kernel::Interval> out;
+    for (const Dof& d : dofs)
+        out.emplace_back(d.lo, d.hi);
+    return out;
+}
+
+/// This thread's local tape for the map (local_tape.hpp).
+detail::LocalTape& localTape(const PreciseMap& map) {
+    return detail::LocalTape::forMap(map.tape(), dimensions(map.dofs()), dofRanges(map.dofs()));
 }
 
 struct Motion {
@@ -62,13 +80,14 @@ struct Motion {
 
 class Driver {
   public:
-    Driver(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options)
+    Driver(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options,
+           detail::LocalTape& local)
         : map_(map), dofs_(map.dofs()), request_(request), tol_(map.tolerance()),
           curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
-          options_(options), local_(detail::LocalTape::forMap(map.tape(), dimensions(map.dofs()),
-                                                              localPad(map.dofs()))),
+          options_(options), local_(local),
           analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
         n_ = dofs_.size();
+        local_.setPad(localPad(dofs_, request.roles, analyser_.halfWidths()));
         for (std::size_t k = 0; k < n_; ++k) {
             dims_.push_back(kernel::Dimension::named(dofs_[k].fullName));
             if (request.roles[k] == DriveRole::Free) {
@@ -94,7 +113,9 @@ class Driver {
     bool ok(std::span<const double> q) const {
         if (!inRange(q)) return map_.potential(q) >= -0.25 * tol_;
         if (inBand(q)) return bandCode_.eval(q.data(), bandSlots_) >= -0.25 * tol_;
-        return (local_.holds(q) ? local_.value(q) : map_.potential(q)) >= -0.25 * tol_;
+        if (local_.holds(q)) return local_.value(q) >= -0.25 * tol_;
+        // Far from every contact the lattice cell round q decides it (local_tape.hpp).
+        return local_.floor(q) >= -0.25 * tol_ || map_.potential(q) >= -0.25 * tol_;
     }
     bool inBand(std::span<const double> q) const {
         if (bandBox_.empty()) return false;
@@ -219,10 +240,13 @@ double Driver::firstProhibited(const std::vector<double>& q, const std::vector<d
     chordBox_.resize(n_);
     for (std::size_t k = 0; k < n_; ++k)
         chordBox_[k] = kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k]));
+    const double raise = curved ? curveTol_ : 2 * tol_;
+    // The first hit is where potential + raise ≤ tolerance: none where a lattice cell round the
+    // chord bounds the potential above that (free C-space; local_tape.hpp).
+    if (local_.floor(chordBox_) > tol_ - raise) return 1.0;
     // The line tracer folds what the chord does not move and prunes per piece itself, so the
     // tape is not pruned to the chord's box first (over the box, a pass of the whole tape).
     const kernel::Tape& tape = local_.around(chordBox_);
-    const double raise = curved ? curveTol_ : 2 * tol_;
     // Inputs that are not DOFs read 0 (Point semantics), as everywhere in the map.
     const auto inputs = tape.inputs();
     origin_.assign(inputs.size(), 0.0);
@@ -459,6 +483,8 @@ DriveResult Driver::run() {
         for (std::size_t k = 0; k < n_; ++k)
             if (request_.roles[k] == DriveRole::Driven)
                 q[k] = wrapValue(dofs_[k], request_.target[k]);
+    // Kept for the next drive's start check (local_tape.hpp): within the band, not prohibited.
+    local_.setLastEnd(ok(q) ? q : std::vector<double>{});
     result.end = q;
     result.t = result.jammed ? t : 1.0;
     result.trajectory.push_back(q);
@@ -472,9 +498,12 @@ DriveResult drive(const PreciseMap& map, const DriveRequest& request, const Driv
     for (const Dof& d : map.dofs())
         ranges.push_back({d.fullName, d.lo, d.hi, wraps(d)});
     const DriveRequest r = detail::checkedDriveRequest(request, ranges);
-    if (map.classify(r.from) == Classification::Prohibited)
+    detail::LocalTape& local = localTape(map);
+    // A start where the last drive on this map ended was checked there (potential ≥ −tolerance/4,
+    // so not prohibited: potential ≤ −tolerance).
+    if (r.from != local.lastEnd() && map.classify(r.from) == Classification::Prohibited)
         throw DriveInputError("--from: the start configuration is prohibited");
-    return Driver(map, r, options).run();
+    return Driver(map, r, options, local).run();
 }
 
 } // namespace orienteer::mapmakers

@@ -198,6 +198,8 @@ std::vector<Cone> ContactAnalyser::at(std::span<const double> q, std::size_t max
     box_.resize(dims_.size());
     for (std::size_t k = 0; k < dims_.size(); ++k)
         box_[k] = kernel::Interval(q[k] - halfWidth_[k], q[k] + halfWidth_[k]);
+    // Far from every contact the lattice cell round the box decides it (local_tape.hpp).
+    if (local_.floor(box_) > above_) return {Cone{}};
     auto [range, tape] = local_.prune(box_);
     if (!range.isEmpty() && range.lo() > above_) return {Cone{}};
     pruned_ = std::move(tape);

@@ -51,6 +51,8 @@ class ContactAnalyser {
     /// The values and normals of the cone's terms at q (a term is the same expression anywhere;
     /// the tape at() last pruned is evaluated).
     void refresh(std::span<const double> q, Cone& cone);
+    /// Per DOF, the half width of the box round q that at() prunes to.
+    const std::vector<double>& halfWidths() const { return halfWidth_; }
 
   private:
     void forward(std::span<const double> q);

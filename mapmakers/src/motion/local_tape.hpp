@@ -13,6 +13,15 @@
 // It is known by its full tape's clause storage, which the cache holds a copy of (tapes share
 // their data), so while cached no other tape can have that storage: a different map always gets
 // a fresh LocalTape, and a kept one is only read inside the box it was pruned to.
+//
+// Outside the larger box the map's tape is read pruned to the cell of a fixed lattice round the
+// box asked for (tape_lattice.hpp), not whole: the cells a drive passes through are kept, so a
+// stroke back, a chord through free C-space or a new contact reads the few clauses there.
+//
+// The drive's end is kept too (lastEnd): a state the drive checked to be within the contact band,
+// so a drive that starts there needs no new check that its start is not prohibited.
+#include "tape_lattice.hpp"
+
 #include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/point.hpp"
 #include "orienteer/kernel/prune.hpp"
@@ -21,6 +30,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -29,22 +39,34 @@ namespace orienteer::mapmakers::detail {
 
 class LocalTape {
   public:
-    /// `dims` per DOF; `pad` per DOF: the least margin of the larger box past a box asked for.
-    LocalTape(kernel::Tape full, std::vector<kernel::Dimension> dims, std::vector<double> pad)
-        : full_(std::move(full)), dims_(std::move(dims)), pad_(std::move(pad)) {}
+    /// `dims` and `ranges` per DOF (ranges: the DOFs' [lo, hi], the lattice's).
+    LocalTape(kernel::Tape full, std::vector<kernel::Dimension> dims,
+              std::vector<kernel::Interval> ranges)
+        : full_(std::move(full)), dims_(std::move(dims)), ranges_(std::move(ranges)),
+          lattice_(full_, dims_, ranges_) {}
 
-    /// This thread's LocalTape for a map whose tape is `full` (per DOF `dims`, `pad`): the one
-    /// the last drive on this thread used when it was for the same tape, DOFs and margins (it
-    /// keeps its larger box and pruned tape), else a new one in its place.
+    /// This thread's LocalTape for a map whose tape is `full` (per DOF `dims`, `ranges`): the one
+    /// the last drive on this thread used when it was for the same tape, DOFs and ranges (it
+    /// keeps its larger box, pruned tapes and end), else a new one in its place.
     static LocalTape& forMap(const kernel::Tape& full, const std::vector<kernel::Dimension>& dims,
-                             const std::vector<double>& pad) {
+                             const std::vector<kernel::Interval>& ranges) {
         thread_local LocalTape kept{kernel::Tape(), {}, {}};
         const bool same = kept.full_.clauses().data() == full.clauses().data() &&
                           kept.full_.size() == full.size() && kept.dims_ == dims &&
-                          kept.pad_ == pad;
-        if (!same) kept = LocalTape(full, dims, pad);
+                          sameRanges(kept.ranges_, ranges);
+        if (!same) kept = LocalTape(full, dims, ranges);
         return kept;
     }
+
+    /// Per DOF, the least margin of a larger box made from now on past the box asked for: the
+    /// drive's (a DOF it keeps fixed needs only the contact analyser's margin). A larger box made
+    /// before stays valid: it is only read inside itself.
+    void setPad(std::vector<double> pad) { pad_ = std::move(pad); }
+
+    /// The last drive's end on this map, when it was checked to be within the contact band (no
+    /// deeper than a quarter tolerance: not prohibited); empty otherwise.
+    const std::vector<double>& lastEnd() const { return lastEnd_; }
+    void setLastEnd(std::vector<double> q) { lastEnd_ = std::move(q); }
 
     /// Whether configuration q (per DOF) is inside the larger box, where value() holds.
     bool holds(std::span<const double> q) const {
@@ -76,14 +98,30 @@ class LocalTape {
         bool small = true;
         for (std::size_t k = 0; k < box.size(); ++k)
             small = small && box[k].width() <= pad_[k];
-        if (!small) return full_;
+        if (!small) return *lattice_.around(box).tape;
         const bool again = inside(box, near_, nearValid_);
         near_.resize(box.size());
         for (std::size_t k = 0; k < box.size(); ++k)
             near_[k] = kernel::Interval(box[k].lo() - pad_[k], box[k].hi() + pad_[k]);
         nearValid_ = true;
-        if (!again) return full_;
+        if (!again) return *lattice_.around(box).tape;
         return make(near_);
+    }
+
+    /// A lower bound of the map's potential over `box` (per DOF) outside the larger box, from the
+    /// lattice cell round it (tape_lattice.hpp); −∞ when not known (inside the larger box, where
+    /// the local tape serves, or a cell not kept).
+    double floor(const std::vector<kernel::Interval>& box) {
+        if (inside(box, outer_, valid_)) return -std::numeric_limits<double>::infinity();
+        const kernel::Interval r = lattice_.around(box).range;
+        return r.isEmpty() ? -std::numeric_limits<double>::infinity() : r.lo();
+    }
+    /// The same for a configuration q (per DOF).
+    double floor(std::span<const double> q) {
+        point_.resize(q.size());
+        for (std::size_t k = 0; k < q.size(); ++k)
+            point_[k] = kernel::Interval(q[k]);
+        return floor(point_);
     }
 
     /// Makes the larger box round `box` now, if it is not inside the larger box already and no
@@ -105,10 +143,20 @@ class LocalTape {
         kernel::Box larger;
         for (std::size_t k = 0; k < outer_.size(); ++k)
             larger.set(dims_[k], outer_[k]);
-        local_ = evaluator_.evalAndPrune(full_, larger, kernel::PruneMode::Exact).second;
+        local_ =
+            evaluator_.evalAndPrune(*lattice_.around(outer_).tape, larger, kernel::PruneMode::Exact)
+                .second;
         valid_ = true;
         codeValid_ = false;
         return local_;
+    }
+
+    static bool sameRanges(const std::vector<kernel::Interval>& a,
+                           const std::vector<kernel::Interval>& b) {
+        if (a.size() != b.size()) return false;
+        for (std::size_t k = 0; k < a.size(); ++k)
+            if (a[k].lo() != b[k].lo() || a[k].hi() != b[k].hi()) return false;
+        return true;
     }
 
     static bool inside(const std::vector<kernel::Interval>& box,
@@ -121,13 +169,17 @@ class LocalTape {
 
     kernel::Tape full_, local_;
     std::vector<kernel::Dimension> dims_;
+    std::vector<kernel::Interval> ranges_;
     std::vector<double> pad_;
+    TapeLattice lattice_; ///< after full_, dims_ and ranges_
+    std::vector<double> lastEnd_;
     std::vector<kernel::Interval> outer_; ///< local_'s box
     std::vector<kernel::Interval> near_;  ///< round the last small box asked for
     bool valid_ = false, nearValid_ = false, codeValid_ = false;
     kernel::QueryTape code_;    ///< local_'s, made on the first value() after local_ changes
     std::vector<double> slots_; ///< code_'s scratch
     kernel::Box box_;           ///< scratch
+    std::vector<kernel::Interval> point_; ///< scratch
     kernel::IntervalEvaluator evaluator_;
 };
 
