@@ -4,9 +4,10 @@
 // the contact analyser's box round a state, thesis §3.2.10); pruning the whole map tape to each
 // was most of a stretch. Exact pruning keeps every value inside its box, so a tape pruned to a
 // larger box B is the map's tape at every point of B, and pruning it again to a box inside B
-// gives what pruning the whole tape would, at the cost of the few clauses near B. The larger box
-// is kept while the boxes asked for stay inside it; it is made round a box no wider than the
-// margin, the second time one is asked for near the last.
+// gives what pruning the whole tape would, at the cost of the few clauses near B. A larger box
+// is kept while the boxes asked for stay inside it (a few are kept, the least recently used
+// replaced); one is made round a box no wider than the margin, the second time one is asked for
+// near the last.
 //
 // A drive's next drive usually starts where it ended (a mechanism driven stroke by stroke), so
 // the local tape outlives a drive: forMap() keeps one per thread, for the last map driven on it.
@@ -43,7 +44,9 @@ class LocalTape {
     LocalTape(kernel::Tape full, std::vector<kernel::Dimension> dims,
               std::vector<kernel::Interval> ranges)
         : full_(std::move(full)), dims_(std::move(dims)), ranges_(std::move(ranges)),
-          lattice_(full_, dims_, ranges_) {}
+          lattice_(full_, dims_, ranges_) {
+        kept_.reserve(kLarger); // a larger box's tape stays where it is while others are made
+    }
 
     /// This thread's LocalTape for a map whose tape is `full` (per DOF `dims`, `ranges`): the one
     /// the last drive on this thread used when it was for the same tape, DOFs and ranges (it
@@ -68,33 +71,105 @@ class LocalTape {
     const std::vector<double>& lastEnd() const { return lastEnd_; }
     void setLastEnd(std::vector<double> q) { lastEnd_ = std::move(q); }
 
-    /// Whether configuration q (per DOF) is inside the larger box, where value() holds.
-    bool holds(std::span<const double> q) const {
-        if (!valid_) return false;
-        for (std::size_t k = 0; k < q.size(); ++k)
-            if (!(q[k] >= outer_[k].lo() && q[k] <= outer_[k].hi())) return false;
-        return true;
+    /// Whether configuration q (per DOF) is inside a larger box, where value() holds.
+    bool holds(std::span<const double> q) {
+        for (std::size_t e = 0; e < kept_.size(); ++e)
+            if (holds(kept_[e], q)) return use(e), true;
+        return false;
     }
     /// The map's potential at q, for q where holds(q): the local tape's value, which exact
     /// pruning keeps equal to the whole tape's bit for bit (the same clauses left, in order).
     double value(std::span<const double> q) {
-        if (!codeValid_) code_ = kernel::QueryTape(local_, dims_), codeValid_ = true;
-        return code_.eval(q.data(), slots_);
+        Larger& l = kept_[current_];
+        if (!l.codeValid) l.code = kernel::QueryTape(l.tape, dims_), l.codeValid = true;
+        return l.code.eval(q.data(), slots_);
     }
 
-    /// The range over `box` (per DOF, dims order) and the tape pruned to it (PruneMode::Exact).
+    /// The range over `box` (per DOF, dims order) and the tape pruned to it (PruneMode::Exact),
+    /// from the smaller of the local tape there and a kept lattice cell round the box (the
+    /// analyser's box round a contact met again is a cell of a few clauses).
     std::pair<kernel::Interval, kernel::Tape> prune(const std::vector<kernel::Interval>& box) {
+        lattice_.trim();
         for (std::size_t k = 0; k < box.size(); ++k)
             box_.set(dims_[k], box[k]);
-        return evaluator_.evalAndPrune(around(box), box_, kernel::PruneMode::Exact);
+        const kernel::Tape* from = &tapeAround(box);
+        if (const kernel::Tape* cell = lattice_.around(box).tape; cell->size() < from->size())
+            from = cell;
+        return evaluator_.evalAndPrune(*from, box_, kernel::PruneMode::Exact);
     }
 
-    /// A tape equal to the map's at every point of `box`: the local one when the box is inside
-    /// its larger box, else the whole map's. The larger box is made round a box no wider than
-    /// the margin the second time one is asked for near the last (a drive that stays: a contact
-    /// followed, a release searched for), not for a one-off stretch.
+    /// A tape equal to the map's at every point of `box`: a local one when the box is inside
+    /// its larger box, else the lattice cell's round it (or the whole map's). A larger box is
+    /// made round a box no wider than the margin the second time one is asked for near the
+    /// last (a drive that stays: a contact followed, a release searched for), not for a one-off
+    /// stretch. The reference holds until the next call.
     const kernel::Tape& around(const std::vector<kernel::Interval>& box) {
-        if (inside(box, outer_, valid_)) return local_;
+        lattice_.trim();
+        return tapeAround(box);
+    }
+
+    /// A lower bound of the map's potential over `box` (per DOF) outside the larger boxes, from
+    /// the lattice cell round it (tape_lattice.hpp); −∞ when not known (inside a larger box,
+    /// where the local tape serves, or a cell not kept).
+    double floor(const std::vector<kernel::Interval>& box) {
+        lattice_.trim();
+        if (keeping(box)) return -std::numeric_limits<double>::infinity();
+        const kernel::Interval r = lattice_.around(box).range;
+        return r.isEmpty() ? -std::numeric_limits<double>::infinity() : r.lo();
+    }
+    /// The same for a configuration q (per DOF).
+    double floor(std::span<const double> q) {
+        point_.resize(q.size());
+        for (std::size_t k = 0; k < q.size(); ++k)
+            point_[k] = kernel::Interval(q[k]);
+        return floor(point_);
+    }
+
+    /// Makes a larger box round `box` now, if it is not inside one already and no wider than
+    /// the margin: where a drive knows it will stay (the band round a new contact, which its
+    /// next stretch starts from).
+    void settle(const std::vector<kernel::Interval>& box) {
+        lattice_.trim();
+        if (keeping(box)) return;
+        std::vector<kernel::Interval> outer(box.size());
+        for (std::size_t k = 0; k < box.size(); ++k) {
+            if (!(box[k].width() <= pad_[k])) return;
+            outer[k] = kernel::Interval(box[k].lo() - pad_[k], box[k].hi() + pad_[k]);
+        }
+        make(outer);
+    }
+
+  private:
+    /// A larger box and the tape pruned to it. A few are kept, the least recently used
+    /// replaced: a mechanism driven back and forth meets its contacts again (the 6-DOF catch
+    /// bounced off the housing at two places in turn).
+    struct Larger {
+        std::vector<kernel::Interval> outer;
+        kernel::Tape tape;
+        kernel::QueryTape code; ///< tape's, made on the first value() after it changes
+        bool codeValid = false;
+        std::size_t used = 0;
+    };
+    static constexpr std::size_t kLarger = 4;
+
+    static bool holds(const Larger& l, std::span<const double> q) {
+        for (std::size_t k = 0; k < q.size(); ++k)
+            if (!(q[k] >= l.outer[k].lo() && q[k] <= l.outer[k].hi())) return false;
+        return true;
+    }
+    void use(std::size_t e) {
+        current_ = e;
+        kept_[e].used = ++clock_;
+    }
+    /// Whether `box` is inside a larger box (which is then the current one).
+    bool keeping(const std::vector<kernel::Interval>& box) {
+        for (std::size_t e = 0; e < kept_.size(); ++e)
+            if (inside(box, kept_[e].outer, true)) return use(e), true;
+        return false;
+    }
+
+    const kernel::Tape& tapeAround(const std::vector<kernel::Interval>& box) {
+        if (keeping(box)) return kept_[current_].tape;
         bool small = true;
         for (std::size_t k = 0; k < box.size(); ++k)
             small = small && box[k].width() <= pad_[k];
@@ -108,47 +183,26 @@ class LocalTape {
         return make(near_);
     }
 
-    /// A lower bound of the map's potential over `box` (per DOF) outside the larger box, from the
-    /// lattice cell round it (tape_lattice.hpp); −∞ when not known (inside the larger box, where
-    /// the local tape serves, or a cell not kept).
-    double floor(const std::vector<kernel::Interval>& box) {
-        if (inside(box, outer_, valid_)) return -std::numeric_limits<double>::infinity();
-        const kernel::Interval r = lattice_.around(box).range;
-        return r.isEmpty() ? -std::numeric_limits<double>::infinity() : r.lo();
-    }
-    /// The same for a configuration q (per DOF).
-    double floor(std::span<const double> q) {
-        point_.resize(q.size());
-        for (std::size_t k = 0; k < q.size(); ++k)
-            point_[k] = kernel::Interval(q[k]);
-        return floor(point_);
-    }
-
-    /// Makes the larger box round `box` now, if it is not inside the larger box already and no
-    /// wider than the margin: where a drive knows it will stay (the band round a new contact,
-    /// which its next stretch starts from).
-    void settle(const std::vector<kernel::Interval>& box) {
-        if (inside(box, outer_, valid_)) return;
-        std::vector<kernel::Interval> outer(box.size());
-        for (std::size_t k = 0; k < box.size(); ++k) {
-            if (!(box[k].width() <= pad_[k])) return;
-            outer[k] = kernel::Interval(box[k].lo() - pad_[k], box[k].hi() + pad_[k]);
-        }
-        make(outer);
-    }
-
-  private:
     const kernel::Tape& make(const std::vector<kernel::Interval>& outer) {
-        outer_ = outer;
+        std::size_t e = kept_.size();
+        if (e == kLarger)
+            e = std::size_t(
+                std::min_element(kept_.begin(), kept_.end(),
+                                 [](const Larger& a, const Larger& b) { return a.used < b.used; }) -
+                kept_.begin());
+        else
+            kept_.emplace_back();
+        Larger& l = kept_[e];
+        l.outer = outer;
         kernel::Box larger;
-        for (std::size_t k = 0; k < outer_.size(); ++k)
-            larger.set(dims_[k], outer_[k]);
-        local_ =
-            evaluator_.evalAndPrune(*lattice_.around(outer_).tape, larger, kernel::PruneMode::Exact)
+        for (std::size_t k = 0; k < outer.size(); ++k)
+            larger.set(dims_[k], outer[k]);
+        l.tape =
+            evaluator_.evalAndPrune(*lattice_.around(outer).tape, larger, kernel::PruneMode::Exact)
                 .second;
-        valid_ = true;
-        codeValid_ = false;
-        return local_;
+        l.codeValid = false;
+        use(e);
+        return l.tape;
     }
 
     static bool sameRanges(const std::vector<kernel::Interval>& a,
@@ -167,18 +221,18 @@ class LocalTape {
         return true;
     }
 
-    kernel::Tape full_, local_;
+    kernel::Tape full_;
     std::vector<kernel::Dimension> dims_;
     std::vector<kernel::Interval> ranges_;
     std::vector<double> pad_;
     TapeLattice lattice_; ///< after full_, dims_ and ranges_
     std::vector<double> lastEnd_;
-    std::vector<kernel::Interval> outer_; ///< local_'s box
+    std::vector<Larger> kept_;
+    std::size_t current_ = 0, clock_ = 0; ///< the larger box last found or made; its use
     std::vector<kernel::Interval> near_;  ///< round the last small box asked for
-    bool valid_ = false, nearValid_ = false, codeValid_ = false;
-    kernel::QueryTape code_;    ///< local_'s, made on the first value() after local_ changes
-    std::vector<double> slots_; ///< code_'s scratch
-    kernel::Box box_;           ///< scratch
+    bool nearValid_ = false;
+    std::vector<double> slots_;           ///< value()'s scratch
+    kernel::Box box_;                     ///< scratch
     std::vector<kernel::Interval> point_; ///< scratch
     kernel::IntervalEvaluator evaluator_;
 };

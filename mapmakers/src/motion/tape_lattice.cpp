@@ -47,11 +47,14 @@ kernel::Interval TapeLattice::side(std::size_t k, int level, std::uint64_t index
     return kernel::Interval(rootLo_[k] + h * double(index), rootLo_[k] + h * double(index + 2));
 }
 
-TapeLattice::Cell TapeLattice::around(const std::vector<kernel::Interval>& box) {
-    if (keptClauses_ > kKeptClauses || cells_.size() > kKeptCells) {
+void TapeLattice::trim() {
+    if (keptClauses_ > kKeptClauses || cells_.size() + asked_.size() > kKeptCells) {
         cells_.clear(), asked_.clear(), lastAsked_.clear();
         keptClauses_ = 0;
     }
+}
+
+TapeLattice::Cell TapeLattice::around(const std::vector<kernel::Interval>& box) {
     const Cell none{&full_, kernel::Interval::entire()};
     key_.resize(dims_.size());
     for (std::size_t k = 0; k < dims_.size(); ++k) {

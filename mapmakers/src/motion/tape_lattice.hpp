@@ -52,8 +52,10 @@ class TapeLattice {
         kernel::Interval range;   ///< encloses the map's potential there; entire: not known
     };
     /// The cell round `box` (per DOF): the full tape and an entire range for a box outside the
-    /// root or a cell asked for the first time. The tape is kept until the next call.
+    /// root or a cell asked for the first time. The tape is kept until the next trim().
     Cell around(const std::vector<kernel::Interval>& box);
+    /// Drops every cell when they hold too much (their tapes are no longer valid references).
+    void trim();
 
     std::size_t cells() const { return cells_.size(); } ///< cells kept (for tests)
 
