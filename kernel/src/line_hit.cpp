@@ -4,6 +4,7 @@
 #include "ops.hpp"
 #include "rounding.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -266,6 +267,43 @@ std::optional<FirstHit> LineTracer::firstHit(const Tape& tape, std::span<const d
     descend(0, 0.0, 1.0);
     if (hit_) return hit_;
     if (candidate_) return hitAt(code_[0], *candidate_, *candidate_);
+    return std::nullopt;
+}
+
+std::optional<FirstHit> LineTracer::firstHit(std::span<const LinePiece> pieces,
+                                             const FirstHitOptions& options, double offset) {
+    detail::checkFirstHitOptions(options);
+    surface_ = options.surfaceTolerance;
+    tolerance_ = options.tolerance;
+    const double halvings = tolerance_ >= 1 ? 0.0 : std::ceil(std::log2(1.0 / tolerance_));
+    const std::size_t depth = static_cast<std::size_t>(std::min(halvings, 1100.0)) + 3;
+    if (code_.size() < depth) code_.resize(depth);
+    candidate_.reset();
+    hit_.reset();
+    // The whole search's nodes are dyadic: a piece is one of them, its ends exact. A node over
+    // a piece and a clear part would be split by that search down to the piece (its range over
+    // the clear part is above the surface; over the whole it neither clears nor fills it), and
+    // the code of a node is its tape pruned to it, values unchanged: so the pieces, searched in
+    // order from the piece's own tape, are that search's subtrees where it looks.
+    std::size_t candidatePiece = 0;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const LinePiece& p = pieces[i];
+        const double width = std::ldexp(1.0, -static_cast<int>(p.depth));
+        const double t0 = static_cast<double>(p.index) * width;
+        const double t1 = static_cast<double>(p.index + 1) * width;
+        if (candidate_ && t0 > *candidate_ + kFirstHitConfirmWindow * tolerance_) break;
+        prepare(p.tape, p.origin, p.direction, offset);
+        const bool had = candidate_.has_value();
+        const bool done = descend(0, t0, t1);
+        if (!had && candidate_) candidatePiece = i;
+        if (done) break;
+    }
+    if (hit_) return hit_;
+    if (candidate_) {
+        const LinePiece& p = pieces[candidatePiece];
+        prepare(p.tape, p.origin, p.direction, offset);
+        return hitAt(code_[0], *candidate_, *candidate_);
+    }
     return std::nullopt;
 }
 

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <optional>
 
@@ -37,6 +38,8 @@ using detail::ActiveConstraint;
 using detail::Cone;
 
 constexpr double kLocalPad = 0.01;
+/// How many halvings of a chord firstProhibited() may leave out or read off a smaller tape.
+constexpr unsigned kChordHalvings = 3;
 
 std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
     std::vector<kernel::Dimension> dims;
@@ -134,6 +137,8 @@ class Driver {
                  const std::vector<double>& predicted);
     double firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                            bool curved);
+    bool collect(const std::vector<double>& q, const std::vector<double>& q1, unsigned depth,
+                 std::uint64_t index, const kernel::Tape& tape, double clear);
     std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
                               double s) const {
         std::vector<double> out(n_);
@@ -163,7 +168,7 @@ class Driver {
     mutable std::vector<double> bandSlots_;
     kernel::LineTracer chord_;
     std::vector<kernel::Interval> chordBox_; ///< per DOF (scratch)
-    std::vector<double> origin_, direction_; ///< per chord tape input (scratch)
+    std::vector<kernel::LinePiece> pieces_;  ///< the chord's (scratch)
     std::size_t n_ = 0;
     std::vector<kernel::Dimension> dims_;
     std::vector<std::size_t> free_;
@@ -242,26 +247,69 @@ double Driver::firstProhibited(const std::vector<double>& q, const std::vector<d
         chordBox_[k] = kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k]));
     const double raise = curved ? curveTol_ : 2 * tol_;
     // The first hit is where potential + raise ≤ tolerance: none where a lattice cell round the
-    // chord bounds the potential above that (free C-space; local_tape.hpp).
-    if (local_.floor(chordBox_) > tol_ - raise) return 1.0;
+    // chord bounds the potential above that by a tolerance (free C-space; local_tape.hpp).
+    const double clear = 2 * tol_ - raise;
+    if (local_.floor(chordBox_) > clear) return 1.0;
     // The line tracer folds what the chord does not move and prunes per piece itself, so the
-    // tape is not pruned to the chord's box first (over the box, a pass of the whole tape).
-    const kernel::Tape& tape = local_.around(chordBox_);
-    // Inputs that are not DOFs read 0 (Point semantics), as everywhere in the map.
-    const auto inputs = tape.inputs();
-    origin_.assign(inputs.size(), 0.0);
-    direction_.assign(inputs.size(), 0.0);
-    for (std::size_t r = 0; r < inputs.size(); ++r)
-        for (std::size_t k = 0; k < n_; ++k)
-            if (inputs[r] == dims_[k]) origin_[r] = q[k], direction_[r] = q1[k] - q[k];
+    // tape is not pruned to the chord's box first (over the box, a pass of the whole tape); the
+    // chord's parts that kept cells prove clear are left out, and each other part is read off
+    // the smallest tape known there (a chord through free C-space into a contact: the cells
+    // near the contact).
+    pieces_.clear();
+    collect(q, q1, 0, 0, local_.around(chordBox_), clear);
     double length2 = 0;
     for (std::size_t k = 0; k < n_; ++k)
         length2 += (q1[k] - q[k]) * (q1[k] - q[k]);
     kernel::FirstHitOptions o;
     o.tolerance = length2 > 0 ? std::max(tol_ / std::sqrt(length2), 1e-15) : 1.0;
     o.surfaceTolerance = tol_;
-    const auto hit = chord_.firstHit(tape, origin_, direction_, o, raise);
+    const auto hit = chord_.firstHit(pieces_, o, raise);
     return hit ? std::min(1.0, hit->t) : 1.0;
+}
+
+// Node (depth, index) of the chord q → q1, u ∈ [index·2^−depth, (index + 1)·2^−depth], not known
+// to be clear, read off `tape` (equal to the map's over it): its halves down to kChordHalvings,
+// a half left out where a kept lattice cell round it is above `clear`, and read off that cell's
+// tape where it is smaller. Appends the node's pieces to pieces_; true when that is the node
+// itself on `tape` (nothing left out, no smaller tape), so that a parent can be one piece.
+bool Driver::collect(const std::vector<double>& q, const std::vector<double>& q1, unsigned depth,
+                     std::uint64_t index, const kernel::Tape& tape, double clear) {
+    const std::size_t first = pieces_.size();
+    if (depth < kChordHalvings) {
+        bool whole = true;
+        for (const std::uint64_t half : {2 * index, 2 * index + 1}) {
+            const double width = std::ldexp(1.0, -static_cast<int>(depth + 1));
+            const double u0 = static_cast<double>(half) * width, u1 = u0 + width;
+            std::vector<kernel::Interval> part(n_);
+            for (std::size_t k = 0; k < n_; ++k) {
+                const double a = q[k] + u0 * (q1[k] - q[k]), b = q[k] + u1 * (q1[k] - q[k]);
+                // A few rounding errors' margin: the tracer's own points, rounded outward.
+                const double lo = std::min(a, b), hi = std::max(a, b);
+                part[k] = kernel::Interval(lo - 1e-14 * (1 + std::abs(lo)),
+                                           hi + 1e-14 * (1 + std::abs(hi)));
+            }
+            const auto cell = local_.cell(part);
+            if (cell && cell->second.lo() > clear) {
+                whole = false;
+                continue;
+            }
+            const bool smaller = cell && cell->first.size() < tape.size();
+            const bool one = collect(q, q1, depth + 1, half, smaller ? cell->first : tape, clear);
+            whole = whole && one && !smaller;
+        }
+        if (!whole) return false;
+        pieces_.resize(first);
+    }
+    kernel::LinePiece piece{depth, index, tape, {}, {}};
+    // Inputs that are not DOFs read 0 (Point semantics), as everywhere in the map.
+    const auto inputs = tape.inputs();
+    piece.origin.assign(inputs.size(), 0.0);
+    piece.direction.assign(inputs.size(), 0.0);
+    for (std::size_t r = 0; r < inputs.size(); ++r)
+        for (std::size_t k = 0; k < n_; ++k)
+            if (inputs[r] == dims_[k]) piece.origin[r] = q[k], piece.direction[r] = q1[k] - q[k];
+    pieces_.push_back(std::move(piece));
+    return true;
 }
 
 // The band bisection's points are between a (at `back`) and b (the hit), where the next

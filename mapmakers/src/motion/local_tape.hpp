@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -116,6 +117,16 @@ class LocalTape {
         if (keeping(box)) return -std::numeric_limits<double>::infinity();
         const kernel::Interval r = lattice_.around(box).range;
         return r.isEmpty() ? -std::numeric_limits<double>::infinity() : r.lo();
+    }
+    /// The kept lattice cell round `box` outside the larger boxes (its tape, equal to the map's
+    /// there, and its range); none inside a larger box or for a cell not kept.
+    std::optional<std::pair<kernel::Tape, kernel::Interval>>
+    cell(const std::vector<kernel::Interval>& box) {
+        lattice_.trim();
+        if (keeping(box)) return std::nullopt;
+        const TapeLattice::Cell c = lattice_.around(box);
+        if (!c.kept) return std::nullopt;
+        return std::pair(*c.tape, c.range);
     }
     /// The same for a configuration q (per DOF).
     double floor(std::span<const double> q) {

@@ -55,7 +55,7 @@ void TapeLattice::trim() {
 }
 
 TapeLattice::Cell TapeLattice::around(const std::vector<kernel::Interval>& box) {
-    const Cell none{&full_, kernel::Interval::entire()};
+    const Cell none{&full_, kernel::Interval::entire(), false};
     key_.resize(dims_.size());
     for (std::size_t k = 0; k < dims_.size(); ++k) {
         const double a = box[k].lo(), b = box[k].hi();
@@ -86,7 +86,7 @@ TapeLattice::Cell TapeLattice::around(const std::vector<kernel::Interval>& box) 
         asked_.erase(it);
         kept = keptOf(key_, true);
     }
-    return kept ? Cell{&kept->tape, kept->range} : none;
+    return kept ? Cell{&kept->tape, kept->range, true} : none;
 }
 
 // The cell's kept tape and range; made (its parent first) when `make`, else null if not kept.

@@ -50,6 +50,7 @@ class TapeLattice {
     struct Cell {
         const kernel::Tape* tape; ///< equal to the full tape inside the cell
         kernel::Interval range;   ///< encloses the map's potential there; entire: not known
+        bool kept = false;        ///< a kept cell (else the full tape, range not known)
     };
     /// The cell round `box` (per DOF): the full tape and an entire range for a box outside the
     /// root or a cell asked for the first time. The tape is kept until the next trim().

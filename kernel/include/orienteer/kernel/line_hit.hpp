@@ -28,6 +28,17 @@
 
 namespace orienteer::kernel {
 
+/// A piece [index·2^−depth, (index + 1)·2^−depth] of a line's parameter range [0, 1], read off
+/// its own tape: one whose value at every point of the line over the piece is the whole tape's
+/// (the tape pruned to a box holding that part of the line), with `origin` and `direction` per
+/// that tape's input rows.
+struct LinePiece {
+    unsigned depth = 0;
+    std::uint64_t index = 0;
+    Tape tape;
+    std::vector<double> origin, direction;
+};
+
 /// Reusable scratch for first hits along lines on tapes. Not thread-safe: one per thread.
 class LineTracer {
   public:
@@ -39,6 +50,15 @@ class LineTracer {
     /// match the tape's inputs, or a non-finite coordinate.
     std::optional<FirstHit> firstHit(const Tape& tape, std::span<const double> origin,
                                      std::span<const double> direction,
+                                     const FirstHitOptions& options, double offset = 0.0);
+
+    /// firstHit over pieces of the line: `pieces`, in increasing order and not overlapping, cover
+    /// every part of [0, 1] where the value + offset may reach the surface tolerance; the rest is
+    /// known to stay above it by more than rounding (a range over a box holding it). The search
+    /// is firstHit's over [0, 1] (the same halvings, candidates and window), each piece's nodes
+    /// read off its tape and those of the parts left out taken as clear, so its hit is the one
+    /// the whole line's search finds; only the pieces it reaches are prepared.
+    std::optional<FirstHit> firstHit(std::span<const LinePiece> pieces,
                                      const FirstHitOptions& options, double offset = 0.0);
 
     /// The conservative range of tape(origin + u·direction) + offset over u ∈ [u0, u1], for the
