@@ -2,9 +2,11 @@
 // (first_hit.hpp), and against point evaluation: both searches bound the first non-AIR parameter
 // t* from below (tLower, everything before proven AIR) and above (a confirmed t), so two
 // confirmed answers are within their bounds' width of each other.
+#include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/evaluate.hpp"
 #include "orienteer/kernel/first_hit.hpp"
 #include "orienteer/kernel/line_hit.hpp"
+#include "orienteer/kernel/prune.hpp"
 #include "orienteer/kernel/sweep.hpp"
 #include "util/random_csg.hpp"
 
@@ -132,6 +134,81 @@ TEST(LineHit, ALineSlidingAlongAFaceIsNotAHit) {
     ASSERT_TRUE(hit);
     EXPECT_TRUE(hit->confirmed);
     EXPECT_NEAR(hit->t, 0.5, 1e-6);
+}
+
+TEST(LineHit, PiecesGiveTheWholeLinesHit) {
+    // firstHit over pieces (a drive's chord through cells, mapmakers/src/motion/drive.cpp): the
+    // line's dyadic pieces whose box range is above the surface left out, each other one read off
+    // the tape pruned to its box. The search must be the whole line's: the same hit, bit for bit.
+    RandomSets random(433);
+    const double tolerance = 1e-7, surface = 1e-4;
+    const FirstHitOptions options{tolerance, surface};
+    LineTracer whole, pieced;
+    IntervalEvaluator evaluator;
+    int leftOut = 0, pruned = 0, hits = 0, misses = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+        const auto dims = orienteer::testing::dimensions("piece_d", random.integer(2, 4));
+        RandomSetOptions setOptions;
+        setOptions.flats = random.integer(4, 30);
+        setOptions.arithmetic = trial % 3 == 2;
+        const Tape tape = Tape::compile(random.set(dims, setOptions));
+        for (int k = 0; k < 20; ++k) {
+            const Point a = random.point(dims, -1.5, 1.5), b = random.point(dims, -1.5, 1.5);
+            auto line = [&](const Tape& t, std::vector<double>& origin,
+                            std::vector<double>& direction) {
+                origin.clear(), direction.clear();
+                for (Dimension d : t.inputs()) {
+                    origin.push_back(a[d]);
+                    direction.push_back(b[d] - a[d]);
+                }
+            };
+            std::vector<double> origin, direction;
+            line(tape, origin, direction);
+            const auto want = whole.firstHit(tape, origin, direction, options);
+            // Eight pieces, or the first half's four and the second half as one.
+            std::vector<std::pair<unsigned, std::uint64_t>> parts;
+            for (std::uint64_t i = 0; i < (k % 2 ? 4u : 8u); ++i)
+                parts.push_back({3, i});
+            if (k % 2) parts.push_back({1, 1});
+            std::vector<LinePiece> pieces;
+            for (const auto& [depth, index] : parts) {
+                const double width = std::ldexp(1.0, -static_cast<int>(depth));
+                const double u0 = double(index) * width, u1 = u0 + width;
+                Box box;
+                for (Dimension d : dims) {
+                    const double p = a[d] + u0 * (b[d] - a[d]), q = a[d] + u1 * (b[d] - a[d]);
+                    box.set(d, Interval(std::min(p, q) - 1e-12, std::max(p, q) + 1e-12));
+                }
+                auto [range, cut] = evaluator.evalAndPrune(tape, box, PruneMode::Exact);
+                if (range.lo() > surface + 1e-9) {
+                    ++leftOut;
+                    continue;
+                }
+                pruned += cut.size() < tape.size();
+                LinePiece piece{depth, index, cut, {}, {}};
+                line(cut, piece.origin, piece.direction);
+                pieces.push_back(std::move(piece));
+            }
+            const auto got = pieced.firstHit(pieces, options);
+            ASSERT_EQ(got.has_value(), want.has_value()) << "trial " << trial << " line " << k;
+            if (!want) {
+                ++misses;
+                continue;
+            }
+            ++hits;
+            EXPECT_EQ(got->t, want->t);
+            EXPECT_EQ(got->tLower, want->tLower);
+            EXPECT_EQ(got->confirmed, want->confirmed);
+            EXPECT_EQ(got->membership, want->membership);
+            // `point` names the hit piece's tape inputs (a pruned tape may read fewer).
+            for (Dimension d : got->point.dimensions())
+                EXPECT_EQ(got->point[d], want->point[d]);
+        }
+    }
+    EXPECT_GT(hits, 150);
+    EXPECT_GT(misses, 5);
+    EXPECT_GT(leftOut, 300); // pieces proven clear were left out
+    EXPECT_GT(pruned, 300);  // and the others read off shorter tapes
 }
 
 TEST(LineHit, RejectsSizesThatDoNotMatchTheTape) {

@@ -57,7 +57,8 @@ class LineTracer {
     /// known to stay above it by more than rounding (a range over a box holding it). The search
     /// is firstHit's over [0, 1] (the same halvings, candidates and window), each piece's nodes
     /// read off its tape and those of the parts left out taken as clear, so its hit is the one
-    /// the whole line's search finds; only the pieces it reaches are prepared.
+    /// the whole line's search finds; only the pieces it reaches are prepared. The hit's `point`
+    /// names the input dimensions of the tape of the piece it is in.
     std::optional<FirstHit> firstHit(std::span<const LinePiece> pieces,
                                      const FirstHitOptions& options, double offset = 0.0);
 
