@@ -3,6 +3,9 @@
 // bit what it gives on a fresh thread (nothing kept), whatever was driven before it on its
 // thread: another map with the same DOFs, a map built where a destroyed one was, a drive far
 // from the kept box. The answers are also checked against the geometry (closed form).
+// Outside its kept boxes a drive reads the tape pruned to lattice cells, made the second time a
+// cell is asked for (tape_lattice.hpp): random drives each driven three times on one thread (the
+// third reads the cells) give what they give alone, and never penetrate (FCL).
 #include "orienteer/mapmakers/motion/drive.hpp"
 #include "orienteer/mapmakers/precise/precise_map.hpp"
 #include "orienteer/mapmakers/scene/scene_loader.hpp"
@@ -11,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <random>
 #include <string>
 #include <thread>
 
@@ -135,6 +139,53 @@ TEST(DriveCache, TheSixDofBounceGivesWhatEachDriveGivesAloneAndNeverPenetrates) 
             q = r.end;
         }
     }
+}
+
+TEST(DriveCache, RandomDrivesOnTheSixDofHousingDrivenAgainGiveWhatEachGivesAlone) {
+    const Scene s = loadScene(std::string(ORIENTEER_SOURCE_DIR) +
+                              "/resources/scenes/housing_catch_3d_6dof.json");
+    const PreciseMap map = PreciseMap::build(s);
+    const InterferenceChecker truth(s, 1e-6);
+    constexpr auto X = DriveRole::Fixed;
+    std::mt19937 rng(151);
+    auto uniform = [&](double lo, double hi) {
+        return std::uniform_real_distribution<>(lo, hi)(rng);
+    };
+    DriveOptions options;
+    options.maxSteps = 200; // a bound on each drive; the comparison is of whatever it did
+    int contacts = 0, drives = 0, stopped = 0;
+    while (drives < 12) {
+        // Round the housing's outer face (the bounce's x = -6 .. -1, y = ±3.5), tilted a little.
+        std::vector<double> from{uniform(-6, -2),    uniform(-4, 4),     uniform(-0.5, 0.5),
+                                 uniform(-0.2, 0.2), uniform(-0.2, 0.2), uniform(-0.2, 0.2)};
+        if (map.classify(from) == Classification::Prohibited) continue;
+        std::vector<DriveRole> roles(6, X);
+        std::vector<double> target(6, 0.0);
+        roles[0] = D;
+        target[0] = uniform(-3, 0);
+        const int other = std::uniform_int_distribution<>(1, 5)(rng);
+        roles[other] = drives % 2 ? F : D;
+        target[other] = from[other] + uniform(-0.3, 0.3);
+        const DriveRequest request{from, roles, target};
+        DriveResult first;
+        std::thread([&] { first = drive(map, request, options); }).join(); // nothing kept
+        for (int again = 0; again < 3; ++again)
+            expectSame(drive(map, request, options), first,
+                       "drive " + std::to_string(drives) + ", time " + std::to_string(again));
+        for (const auto& p : first.trajectory)
+            EXPECT_NE(truth.classify(Configuration{p}), Classification::Prohibited);
+        EXPECT_NE(truth.classify(Configuration{first.end}), Classification::Prohibited);
+        if (first.steps > options.maxSteps) { // stopped short: not at the target
+            EXPECT_LT(first.t, 1.0);
+            EXPECT_FALSE(first.jammed);
+            stopped += 1;
+        }
+        contacts += first.events.empty() ? 0 : 1;
+        ++drives;
+    }
+    EXPECT_GE(contacts, 3);  // some drives meet the housing
+    EXPECT_LT(contacts, 12); // and some pass it
+    EXPECT_GE(stopped, 1);   // and some slide on past maxSteps (stopped where they were)
 }
 
 } // namespace

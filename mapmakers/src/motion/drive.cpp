@@ -525,16 +525,17 @@ DriveResult Driver::run() {
             eventPending = true;
         }
     }
-    if (t >= 1) t = 1;
+    const bool reached = t >= 1; // else jammed, or stopped at maxSteps
+    if (reached) t = 1;
     // A stretch ended exactly at t = 1 puts the driven DOFs at their targets, rounding aside.
-    if (!result.jammed)
+    if (reached && !result.jammed)
         for (std::size_t k = 0; k < n_; ++k)
             if (request_.roles[k] == DriveRole::Driven)
                 q[k] = wrapValue(dofs_[k], request_.target[k]);
     // Kept for the next drive's start check (local_tape.hpp): within the band, not prohibited.
     local_.setLastEnd(ok(q) ? q : std::vector<double>{});
     result.end = q;
-    result.t = result.jammed ? t : 1.0;
+    result.t = t;
     result.trajectory.push_back(q);
     return result;
 }

@@ -64,7 +64,7 @@ struct DriveResult {
     std::vector<DriveEvent> events;
     std::vector<double> end; ///< the last configuration (periodic values wrapped)
     bool jammed = false;
-    double t = 1; ///< 1 when reached; where it jammed otherwise
+    double t = 1; ///< 1 when reached; where it jammed (or stopped at maxSteps) otherwise
     /// Every configuration where the motion changed direction, from first to end (for drawing
     /// the trajectory).
     std::vector<std::vector<double>> trajectory;
