@@ -70,6 +70,20 @@ std::vector<kernel::Interval> dofRanges(const std::vector<Dof>& dofs) {
     return out;
 }
 
+/// This thread's contact analyser for its local tape `local` of `map`: kept with it, so that a
+/// drive starting where the last ended reads its start's analysis again (drive_contact.hpp).
+detail::ContactAnalyser& analyserFor(detail::LocalTape& local, const PreciseMap& map) {
+    thread_local std::optional<detail::ContactAnalyser> kept;
+    thread_local std::uint64_t generation = 0;
+    thread_local double tolerance = 0;
+    if (!kept || generation != local.generation() || tolerance != map.tolerance()) {
+        kept.emplace(local, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance());
+        generation = local.generation();
+        tolerance = map.tolerance();
+    }
+    return *kept;
+}
+
 /// This thread's local tape for the map (local_tape.hpp).
 detail::LocalTape& localTape(const PreciseMap& map) {
     return detail::LocalTape::forMap(map.tape(), dimensions(map.dofs()), dofRanges(map.dofs()));
@@ -87,8 +101,7 @@ class Driver {
            detail::LocalTape& local)
         : map_(map), dofs_(map.dofs()), request_(request), tol_(map.tolerance()),
           curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
-          options_(options), local_(local),
-          analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
+          options_(options), local_(local), analyser_(analyserFor(local_, map)) {
         n_ = dofs_.size();
         local_.setPad(localPad(dofs_, request.roles, analyser_.halfWidths()));
         for (std::size_t k = 0; k < n_; ++k) {
@@ -160,8 +173,8 @@ class Driver {
     const DriveRequest& request_;
     double tol_, curveTol_;
     DriveOptions options_;
-    detail::LocalTape& local_; ///< this thread's (kept across drives); before analyser_
-    detail::ContactAnalyser analyser_;
+    detail::LocalTape& local_;          ///< this thread's (kept across drives); before analyser_
+    detail::ContactAnalyser& analyser_; ///< this thread's, kept with local_ (analyserFor)
     /// The tape pruned to the box of the last band bisection (its points: makeBand).
     std::vector<kernel::Interval> bandBox_;
     kernel::QueryTape bandCode_;

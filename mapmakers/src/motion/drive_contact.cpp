@@ -195,6 +195,20 @@ std::vector<Cone> ContactAnalyser::formula(std::uint32_t clause, double sign, do
 }
 
 std::vector<Cone> ContactAnalyser::at(std::span<const double> q, std::size_t maxCones) {
+    // The same q as the last call (a drive starting where the last ended): the same answer, and
+    // pruned_ is still the tape it read (only a call that does not return early replaces it).
+    if (lastValid_ && lastMax_ == maxCones &&
+        std::equal(q.begin(), q.end(), lastQ_.begin(), lastQ_.end()))
+        return lastCones_;
+    lastValid_ = false;
+    lastCones_ = analyse(q, maxCones);
+    lastQ_.assign(q.begin(), q.end());
+    lastMax_ = maxCones;
+    lastValid_ = true;
+    return lastCones_;
+}
+
+std::vector<Cone> ContactAnalyser::analyse(std::span<const double> q, std::size_t maxCones) {
     box_.resize(dims_.size());
     for (std::size_t k = 0; k < dims_.size(); ++k)
         box_[k] = kernel::Interval(q[k] - halfWidth_[k], q[k] + halfWidth_[k]);

@@ -47,6 +47,8 @@ class ContactAnalyser {
 
     /// The alternatives at q (empty: q is prohibited; one empty cone: nothing is active).
     /// At most `maxCones` alternatives (the rest dropped, so the motion is the least of those).
+    /// The last call's answer again for the same q (drive.cpp keeps an analyser per thread with
+    /// its LocalTape, so a drive starting where the last ended does not analyse its start again).
     std::vector<Cone> at(std::span<const double> q, std::size_t maxCones = 64);
     /// The values and normals of the cone's terms at q (a term is the same expression anywhere;
     /// the tape at() last pruned is evaluated).
@@ -55,6 +57,7 @@ class ContactAnalyser {
     const std::vector<double>& halfWidths() const { return halfWidth_; }
 
   private:
+    std::vector<Cone> analyse(std::span<const double> q, std::size_t maxCones);
     void forward(std::span<const double> q);
     std::vector<Cone> formula(std::uint32_t clause, double sign, double threshold,
                               std::size_t maxCones);
@@ -70,6 +73,11 @@ class ContactAnalyser {
     std::vector<double> value_;        ///< per clause
     std::vector<double> gradient_;     ///< per clause × DOF
     std::vector<std::uint8_t> smooth_; ///< per clause: no min/max below it
+    /// The last at(): its q, maxCones and answer.
+    std::vector<double> lastQ_;
+    std::size_t lastMax_ = 0;
+    std::vector<Cone> lastCones_;
+    bool lastValid_ = false;
 };
 
 } // namespace orienteer::mapmakers::detail

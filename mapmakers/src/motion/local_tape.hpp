@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <span>
@@ -45,7 +46,7 @@ class LocalTape {
     LocalTape(kernel::Tape full, std::vector<kernel::Dimension> dims,
               std::vector<kernel::Interval> ranges)
         : full_(std::move(full)), dims_(std::move(dims)), ranges_(std::move(ranges)),
-          lattice_(full_, dims_, ranges_) {
+          lattice_(full_, dims_, ranges_), generation_(++generations()) {
         kept_.reserve(kLarger); // a larger box's tape stays where it is while others are made
     }
 
@@ -66,6 +67,10 @@ class LocalTape {
     /// drive's (a DOF it keeps fixed needs only the contact analyser's margin). A larger box made
     /// before stays valid: it is only read inside itself.
     void setPad(std::vector<double> pad) { pad_ = std::move(pad); }
+
+    /// Which LocalTape this is: a new one (another map) has another number, though forMap()
+    /// gives it the same place (what is kept with it, such as an analyser, is then stale).
+    std::uint64_t generation() const { return generation_; }
 
     /// The last drive's end on this map, when it was checked to be within the contact band (no
     /// deeper than a quarter tolerance: not prohibited); empty otherwise.
@@ -151,6 +156,11 @@ class LocalTape {
     }
 
   private:
+    static std::uint64_t& generations() {
+        thread_local std::uint64_t made = 0;
+        return made;
+    }
+
     /// A larger box and the tape pruned to it. A few are kept, the least recently used
     /// replaced: a mechanism driven back and forth meets its contacts again (the 6-DOF catch
     /// bounced off the housing at two places in turn).
@@ -238,6 +248,7 @@ class LocalTape {
     std::vector<double> pad_;
     TapeLattice lattice_; ///< after full_, dims_ and ranges_
     std::vector<double> lastEnd_;
+    std::uint64_t generation_ = 0;
     std::vector<Larger> kept_;
     std::size_t current_ = 0, clock_ = 0; ///< the larger box last found or made; its use
     std::vector<kernel::Interval> near_;  ///< round the last small box asked for
