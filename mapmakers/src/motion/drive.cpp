@@ -269,7 +269,10 @@ double Driver::firstProhibited(const std::vector<double>& q, const std::vector<d
     // the smallest tape known there (a chord through free C-space into a contact: the cells
     // near the contact).
     pieces_.clear();
-    collect(q, q1, 0, 0, local_.around(chordBox_), clear);
+    // A copy (tapes share their data): the lattice may drop its cells while the halves are
+    // looked up, and a piece keeps its tape.
+    const kernel::Tape whole = local_.around(chordBox_);
+    collect(q, q1, 0, 0, whole, clear);
     double length2 = 0;
     for (std::size_t k = 0; k < n_; ++k)
         length2 += (q1[k] - q[k]) * (q1[k] - q[k]);
