@@ -14,13 +14,13 @@
 // deepest part containing the box's side. Its tape is its parent's pruned to it (PruneMode::Exact,
 // thesis §3.2.10) and its range the interval evaluation there; the parent is the cell with every
 // level cut to the step below its deepest (kSteps; the root's tape is the full tape), which
-// contains it. Exact pruning
-// keeps every value inside the cell, so a cell's tape is the map's tape at every point of the
-// cell, and its range encloses every value there; what a cell holds depends on the cell alone,
-// never on what was asked before.
+// contains it. Exact pruning keeps every value inside the cell, so a cell's tape is the map's
+// tape at every point of the cell, and its range encloses every value there; what a cell holds
+// depends on the cell alone, never on what was asked before.
 //
 // A cell is made the second time it is asked for (a drive passing there again), not for a
-// one-off stretch; until then the full tape serves, with no range.
+// one-off stretch; until then the full tape serves, with no range. The cells kept are dropped
+// together (trim()) once they hold about a million clauses (some tens of megabytes).
 #include "orienteer/kernel/eval_interval.hpp"
 #include "orienteer/kernel/interval.hpp"
 #include "orienteer/kernel/point.hpp"
