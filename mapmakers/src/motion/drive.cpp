@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <numbers>
 #include <optional>
@@ -54,6 +55,8 @@ constexpr double kClearance = 4;
 /// Halvings of a piece of such a stretch not proven (to 1/256 of it), before only the part
 /// proven is taken.
 constexpr int kProofDepth = 8;
+/// How many halvings of a chord firstProhibited() may leave out or read off a smaller tape.
+constexpr unsigned kChordHalvings = 3;
 
 std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
     std::vector<kernel::Dimension> dims;
@@ -63,12 +66,44 @@ std::vector<kernel::Dimension> dimensions(const std::vector<Dof>& dofs) {
 }
 
 /// The least margin of the drive's local tape (local_tape.hpp) past the boxes it prunes to: a
-/// hundredth of each DOF's range, enough for the stretches near one contact.
-std::vector<double> localPad(const std::vector<Dof>& dofs) {
+/// hundredth of each moving DOF's range, enough for the stretches near one contact; for a DOF the
+/// drive keeps fixed twice the contact analyser's box (`analysed`: its half widths), the widest
+/// box the drive asks for there (a chord and the band are points in it): a box thin in the
+/// fixed DOFs leaves the few clauses of the contact at their values (a 6-DOF catch at fixed
+/// angles).
+std::vector<double> localPad(const std::vector<Dof>& dofs, const std::vector<DriveRole>& roles,
+                             const std::vector<double>& analysed) {
     std::vector<double> pad;
-    for (const Dof& d : dofs)
-        pad.push_back(kLocalPad * (d.hi - d.lo));
+    for (std::size_t k = 0; k < dofs.size(); ++k)
+        pad.push_back(roles[k] == DriveRole::Fixed ? 2 * analysed[k]
+                                                   : kLocalPad * (dofs[k].hi - dofs[k].lo));
     return pad;
+}
+
+std::vector<kernel::Interval> dofRanges(const std::vector<Dof>& dofs) {
+    std::vector<kernel::Interval> out;
+    for (const Dof& d : dofs)
+        out.emplace_back(d.lo, d.hi);
+    return out;
+}
+
+/// This thread's contact analyser for its local tape `local` of `map`: kept with it, so that a
+/// drive starting where the last ended reads its start's analysis again (drive_contact.hpp).
+detail::ContactAnalyser& analyserFor(detail::LocalTape& local, const PreciseMap& map) {
+    thread_local std::optional<detail::ContactAnalyser> kept;
+    thread_local std::uint64_t generation = 0;
+    thread_local double tolerance = 0;
+    if (!kept || generation != local.generation() || tolerance != map.tolerance()) {
+        kept.emplace(local, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance());
+        generation = local.generation();
+        tolerance = map.tolerance();
+    }
+    return *kept;
+}
+
+/// This thread's local tape for the map (local_tape.hpp).
+detail::LocalTape& localTape(const PreciseMap& map) {
+    return detail::LocalTape::forMap(map.tape(), dimensions(map.dofs()), dofRanges(map.dofs()));
 }
 
 struct Motion {
@@ -79,14 +114,14 @@ struct Motion {
 
 class Driver {
   public:
-    Driver(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options)
+    Driver(const PreciseMap& map, const DriveRequest& request, const DriveOptions& options,
+           detail::LocalTape& local)
         : map_(map), dofs_(map.dofs()), request_(request), tol_(map.tolerance()),
           curveTol_(options.curveTolerance > 0 ? options.curveTolerance : 1000 * map.tolerance()),
-          options_(options), local_(detail::LocalTape::forMap(map.tape(), dimensions(map.dofs()),
-                                                              localPad(map.dofs()))),
-          analyser_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()),
+          options_(options), local_(local), analyser_(analyserFor(local_, map)),
           piece_(local_, map.dofs(), 16 * map.tolerance(), 0.25 * map.tolerance()) {
         n_ = dofs_.size();
+        local_.setPad(localPad(dofs_, request.roles, analyser_.halfWidths()));
         for (std::size_t k = 0; k < n_; ++k) {
             dims_.push_back(kernel::Dimension::named(dofs_[k].fullName));
             if (request.roles[k] == DriveRole::Free) {
@@ -112,7 +147,9 @@ class Driver {
     bool ok(std::span<const double> q) const {
         if (!inRange(q)) return map_.potential(q) >= -0.25 * tol_;
         if (inBand(q)) return bandCode_.eval(q.data(), bandSlots_) >= -0.25 * tol_;
-        return (local_.holds(q) ? local_.value(q) : map_.potential(q)) >= -0.25 * tol_;
+        if (local_.holds(q)) return local_.value(q) >= -0.25 * tol_;
+        // Far from every contact the lattice cell round q decides it (local_tape.hpp).
+        return local_.floor(q) >= -0.25 * tol_ || map_.potential(q) >= -0.25 * tol_;
     }
     bool inBand(std::span<const double> q) const {
         if (bandBox_.empty()) return false;
@@ -133,6 +170,8 @@ class Driver {
                       const Cone& cone);
     double firstProhibited(const std::vector<double>& q, const std::vector<double>& q1,
                            bool curved);
+    bool collect(const std::vector<double>& q, const std::vector<double>& q1, unsigned depth,
+                 std::uint64_t index, const kernel::Tape& tape, double clear);
     std::vector<double> along(const std::vector<double>& q, const std::vector<double>& v,
                               double s) const {
         std::vector<double> out(n_);
@@ -154,16 +193,16 @@ class Driver {
     const DriveRequest& request_;
     double tol_, curveTol_;
     DriveOptions options_;
-    detail::LocalTape& local_; ///< this thread's (kept across drives); before analyser_
-    detail::ContactAnalyser analyser_;
-    detail::ContactAnalyser piece_; ///< for the boxes round a curved piece (provenPart)
+    detail::LocalTape& local_;          ///< this thread's (kept across drives); before analyser_
+    detail::ContactAnalyser& analyser_; ///< this thread's, kept with local_ (analyserFor)
+    detail::ContactAnalyser piece_;     ///< for the boxes round a curved piece (provenPart)
     /// The tape pruned to the box of the last band bisection (its points: makeBand).
     std::vector<kernel::Interval> bandBox_;
     kernel::QueryTape bandCode_;
     mutable std::vector<double> bandSlots_;
     kernel::LineTracer chord_;
     std::vector<kernel::Interval> chordBox_; ///< per DOF (scratch)
-    std::vector<double> origin_, direction_; ///< per chord tape input (scratch)
+    std::vector<kernel::LinePiece> pieces_;  ///< the chord's (scratch)
     std::size_t n_ = 0;
     std::vector<kernel::Dimension> dims_;
     std::vector<std::size_t> free_;
@@ -306,25 +345,74 @@ double Driver::firstProhibited(const std::vector<double>& q, const std::vector<d
     chordBox_.resize(n_);
     for (std::size_t k = 0; k < n_; ++k)
         chordBox_[k] = kernel::Interval(std::min(q[k], q1[k]), std::max(q[k], q1[k]));
-    // The line tracer folds what the chord does not move and prunes per piece itself, so the
-    // tape is not pruned to the chord's box first (over the box, a pass of the whole tape).
-    const kernel::Tape& tape = local_.around(chordBox_);
     const double raise = curved ? curveTol_ : 2 * tol_;
-    // Inputs that are not DOFs read 0 (Point semantics), as everywhere in the map.
-    const auto inputs = tape.inputs();
-    origin_.assign(inputs.size(), 0.0);
-    direction_.assign(inputs.size(), 0.0);
-    for (std::size_t r = 0; r < inputs.size(); ++r)
-        for (std::size_t k = 0; k < n_; ++k)
-            if (inputs[r] == dims_[k]) origin_[r] = q[k], direction_[r] = q1[k] - q[k];
+    // The first hit is where potential + raise ≤ tolerance: none where a lattice cell round the
+    // chord bounds the potential above that by a tolerance (free C-space; local_tape.hpp).
+    const double clear = 2 * tol_ - raise;
+    if (local_.floor(chordBox_) > clear) return 1.0;
+    // The line tracer folds what the chord does not move and prunes per piece itself, so the
+    // tape is not pruned to the chord's box first (over the box, a pass of the whole tape); the
+    // chord's parts that kept cells prove clear are left out, and each other part is read off
+    // the smallest tape known there (a chord through free C-space into a contact: the cells
+    // near the contact).
+    pieces_.clear();
+    // A copy (tapes share their data): the lattice may drop its cells while the halves are
+    // looked up, and a piece keeps its tape.
+    const kernel::Tape whole = local_.around(chordBox_);
+    collect(q, q1, 0, 0, whole, clear);
     double length2 = 0;
     for (std::size_t k = 0; k < n_; ++k)
         length2 += (q1[k] - q[k]) * (q1[k] - q[k]);
     kernel::FirstHitOptions o;
     o.tolerance = length2 > 0 ? std::max(tol_ / std::sqrt(length2), 1e-15) : 1.0;
     o.surfaceTolerance = tol_;
-    const auto hit = chord_.firstHit(tape, origin_, direction_, o, raise);
+    const auto hit = chord_.firstHit(pieces_, o, raise);
     return hit ? std::min(1.0, hit->t) : 1.0;
+}
+
+// Node (depth, index) of the chord q → q1, u ∈ [index·2^−depth, (index + 1)·2^−depth], not known
+// to be clear, read off `tape` (equal to the map's over it): its halves down to kChordHalvings,
+// a half left out where a kept lattice cell round it is above `clear`, and read off that cell's
+// tape where it is smaller. Appends the node's pieces to pieces_; true when that is the node
+// itself on `tape` (nothing left out, no smaller tape), so that a parent can be one piece.
+bool Driver::collect(const std::vector<double>& q, const std::vector<double>& q1, unsigned depth,
+                     std::uint64_t index, const kernel::Tape& tape, double clear) {
+    const std::size_t first = pieces_.size();
+    if (depth < kChordHalvings) {
+        bool whole = true;
+        for (const std::uint64_t half : {2 * index, 2 * index + 1}) {
+            const double width = std::ldexp(1.0, -static_cast<int>(depth + 1));
+            const double u0 = static_cast<double>(half) * width, u1 = u0 + width;
+            std::vector<kernel::Interval> part(n_);
+            for (std::size_t k = 0; k < n_; ++k) {
+                const double a = q[k] + u0 * (q1[k] - q[k]), b = q[k] + u1 * (q1[k] - q[k]);
+                // A few rounding errors' margin: the tracer's own points, rounded outward.
+                const double lo = std::min(a, b), hi = std::max(a, b);
+                part[k] = kernel::Interval(lo - 1e-14 * (1 + std::abs(lo)),
+                                           hi + 1e-14 * (1 + std::abs(hi)));
+            }
+            const auto cell = local_.cell(part);
+            if (cell && cell->second.lo() > clear) {
+                whole = false;
+                continue;
+            }
+            const bool smaller = cell && cell->first.size() < tape.size();
+            const bool one = collect(q, q1, depth + 1, half, smaller ? cell->first : tape, clear);
+            whole = whole && one && !smaller;
+        }
+        if (!whole) return false;
+        pieces_.resize(first);
+    }
+    kernel::LinePiece piece{depth, index, tape, {}, {}};
+    // Inputs that are not DOFs read 0 (Point semantics), as everywhere in the map.
+    const auto inputs = tape.inputs();
+    piece.origin.assign(inputs.size(), 0.0);
+    piece.direction.assign(inputs.size(), 0.0);
+    for (std::size_t r = 0; r < inputs.size(); ++r)
+        for (std::size_t k = 0; k < n_; ++k)
+            if (inputs[r] == dims_[k]) piece.origin[r] = q[k], piece.direction[r] = q1[k] - q[k];
+    pieces_.push_back(std::move(piece));
+    return true;
 }
 
 // The band bisection's points are between a (at `back`) and b (the hit), where the next
@@ -574,14 +662,17 @@ DriveResult Driver::run() {
             eventPending = true;
         }
     }
-    if (t >= 1) t = 1;
+    const bool reached = t >= 1; // else jammed, or stopped at maxSteps
+    if (reached) t = 1;
     // A stretch ended exactly at t = 1 puts the driven DOFs at their targets, rounding aside.
-    if (!result.jammed)
+    if (reached && !result.jammed)
         for (std::size_t k = 0; k < n_; ++k)
             if (request_.roles[k] == DriveRole::Driven)
                 q[k] = wrapValue(dofs_[k], request_.target[k]);
+    // Kept for the next drive's start check (local_tape.hpp): within the band, not prohibited.
+    local_.setLastEnd(ok(q) ? q : std::vector<double>{});
     result.end = q;
-    result.t = result.jammed ? t : 1.0;
+    result.t = t;
     result.trajectory.push_back(q);
     return result;
 }
@@ -593,9 +684,12 @@ DriveResult drive(const PreciseMap& map, const DriveRequest& request, const Driv
     for (const Dof& d : map.dofs())
         ranges.push_back({d.fullName, d.lo, d.hi, wraps(d)});
     const DriveRequest r = detail::checkedDriveRequest(request, ranges);
-    if (map.classify(r.from) == Classification::Prohibited)
+    detail::LocalTape& local = localTape(map);
+    // A start where the last drive on this map ended was checked there (potential ≥ −tolerance/4,
+    // so not prohibited: potential ≤ −tolerance).
+    if (r.from != local.lastEnd() && map.classify(r.from) == Classification::Prohibited)
         throw DriveInputError("--from: the start configuration is prohibited");
-    return Driver(map, r, options).run();
+    return Driver(map, r, options, local).run();
 }
 
 } // namespace orienteer::mapmakers

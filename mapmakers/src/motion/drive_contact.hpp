@@ -49,6 +49,8 @@ class ContactAnalyser {
 
     /// The alternatives at q (empty: q is prohibited; one empty cone: nothing is active).
     /// At most `maxCones` alternatives (the rest dropped, so the motion is the least of those).
+    /// The last call's answer again for the same q (drive.cpp keeps an analyser per thread with
+    /// its LocalTape, so a drive starting where the last ended does not analyse its start again).
     std::vector<Cone> at(std::span<const double> q, std::size_t maxCones = 64);
     /// The values and normals of the cone's terms at q (a term is the same expression anywhere;
     /// the tape at() last pruned is evaluated).
@@ -68,7 +70,11 @@ class ContactAnalyser {
     /// admissible exactly when the term is, so a path kept on the term meets nothing else there.
     bool alone(const std::vector<kernel::Interval>& box);
 
+    /// Per DOF, the half width of the box round q that at() prunes to.
+    const std::vector<double>& halfWidths() const { return halfWidth_; }
+
   private:
+    std::vector<Cone> analyse(std::span<const double> q, std::size_t maxCones);
     std::vector<Cone> over(std::span<const double> q, const std::vector<kernel::Interval>& box,
                            std::size_t maxCones);
     void forward(std::span<const double> q);
@@ -98,6 +104,11 @@ class ContactAnalyser {
     std::vector<kernel::Interval> heldBox_; ///< prepareAlone's box
     std::vector<double> heldQ_;             ///< prepareAlone's q
     double clearance_ = 0;                  ///< prepareAlone's
+    /// The last at(): its q, maxCones and answer.
+    std::vector<double> lastQ_;
+    std::size_t lastMax_ = 0;
+    std::vector<Cone> lastCones_;
+    bool lastValid_ = false;
 };
 
 } // namespace orienteer::mapmakers::detail
