@@ -249,21 +249,25 @@ bool LineTracer::descend(std::size_t depth, double t0, double t1) {
     return descend(child, t0, mid) || descend(child, mid, t1);
 }
 
-std::optional<FirstHit> LineTracer::firstHit(const Tape& tape, std::span<const double> origin,
-                                             std::span<const double> direction,
-                                             const FirstHitOptions& options, double offset) {
+void LineTracer::begin(const FirstHitOptions& options) {
     detail::checkFirstHitOptions(options);
-    prepare(tape, origin, direction, offset);
     surface_ = options.surfaceTolerance;
     tolerance_ = options.tolerance;
     // One code per halving down to the tolerance (sized before descending: descend() holds
-    // references into it).
-    // (a double's least positive value is 2^-1074).
+    // references into it; a double's least positive value is 2^-1074).
     const double halvings = tolerance_ >= 1 ? 0.0 : std::ceil(std::log2(1.0 / tolerance_));
     const std::size_t depth = static_cast<std::size_t>(std::min(halvings, 1100.0)) + 3;
     if (code_.size() < depth) code_.resize(depth);
     candidate_.reset();
     hit_.reset();
+}
+
+std::optional<FirstHit> LineTracer::firstHit(const Tape& tape, std::span<const double> origin,
+                                             std::span<const double> direction,
+                                             const FirstHitOptions& options, double offset) {
+    detail::checkFirstHitOptions(options);
+    prepare(tape, origin, direction, offset);
+    begin(options);
     descend(0, 0.0, 1.0);
     if (hit_) return hit_;
     if (candidate_) return hitAt(code_[0], *candidate_, *candidate_);
@@ -272,14 +276,7 @@ std::optional<FirstHit> LineTracer::firstHit(const Tape& tape, std::span<const d
 
 std::optional<FirstHit> LineTracer::firstHit(std::span<const LinePiece> pieces,
                                              const FirstHitOptions& options, double offset) {
-    detail::checkFirstHitOptions(options);
-    surface_ = options.surfaceTolerance;
-    tolerance_ = options.tolerance;
-    const double halvings = tolerance_ >= 1 ? 0.0 : std::ceil(std::log2(1.0 / tolerance_));
-    const std::size_t depth = static_cast<std::size_t>(std::min(halvings, 1100.0)) + 3;
-    if (code_.size() < depth) code_.resize(depth);
-    candidate_.reset();
-    hit_.reset();
+    begin(options);
     // The whole search's nodes are dyadic: a piece is one of them, its ends exact. A node over
     // a piece and a clear part would be split by that search down to the piece (its range over
     // the clear part is above the surface; over the whole it neither clears nor fills it), and

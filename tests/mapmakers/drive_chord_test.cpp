@@ -187,21 +187,33 @@ TEST(DriveChord, LineTracerAgreesWithFirstHitOnTheChordSetOnTheSixDofHousing) {
     EXPECT_LE(tally.unconfirmed, 4);
 }
 
+namespace {
+// The bar's stroke up on resources/scenes/indexing_cycles_2d.json (DriveCycles), from the wheel
+// a quarter turn before the angle kRelease where the arm's end slides off the bar's corner.
+struct StrokeUp {
+    Scene scene =
+        loadScene(std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/indexing_cycles_2d.json");
+    PreciseMap map = PreciseMap::build(scene);
+    InterferenceChecker truth{scene, 1e-6};
+    double release = std::atan2(std::sqrt(5.09), 2) + std::atan2(0.3, 3);
+    DriveResult drive() const {
+        constexpr auto D = DriveRole::Driven, F = DriveRole::Free, X = DriveRole::Fixed;
+        return orienteer::mapmakers::drive(
+            map, {{release - std::numbers::pi / 2, 0, -3}, {F, X, D}, {0, 0, 4}});
+    }
+};
+} // namespace
+
 TEST(DriveChord, TheStrokeAlongTheWheelsCurvedArmIsOneContactNotAnEventPerChord) {
     // resources/scenes/indexing_cycles_2d.json, the bar's stroke up (DriveCycles): the bar
     // pushes one arm round until the arm's end slides off the bar's corner at kRelease. The
     // contact curves away from the free side, so each chord's tangent lifts the wheel off the
     // bar; the free DOF is put back onto it, and the stroke is one contact, met once, however
     // many chords follow it. Every state of the trajectory is non-penetrating by FCL.
-    const std::string file =
-        std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + "indexing_cycles_2d.json";
-    const Scene scene = loadScene(file);
-    const PreciseMap map = PreciseMap::build(scene);
-    const InterferenceChecker truth(scene, 1e-6);
-    const double release = std::atan2(std::sqrt(5.09), 2) + std::atan2(0.3, 3);
-    constexpr auto D = DriveRole::Driven, F = DriveRole::Free, X = DriveRole::Fixed;
-    const DriveResult r =
-        drive(map, {{release - std::numbers::pi / 2, 0, -3}, {F, X, D}, {0, 0, 4}});
+    const StrokeUp stroke;
+    const InterferenceChecker& truth = stroke.truth;
+    const double release = stroke.release;
+    const DriveResult r = stroke.drive();
     ASSERT_FALSE(r.jammed);
     EXPECT_NEAR(r.end[0], release, 1e-6);
     // The bar (y = −3 + 7t) first touches the arm at y = −2, t = 1/7; its
@@ -224,15 +236,10 @@ TEST(DriveChord, TheStrokeFollowsTheCurvedArmInLongStretchesOnTheContactCurve) {
     // corner (2, y) on the arm's lower face, −2 sin θ + y cos θ = −0.3, until the end slides
     // off the corner at kRelease (y = √5.09). The hand-off at θ = 0 (y = −0.3, t = 2.7/7) is
     // a new constraint, met where it is: a box holding it is not proven.
-    const std::string file =
-        std::string(ORIENTEER_SOURCE_DIR) + "/resources/scenes/" + "indexing_cycles_2d.json";
-    const Scene scene = loadScene(file);
-    const PreciseMap map = PreciseMap::build(scene);
-    const InterferenceChecker truth(scene, 1e-6);
-    const double release = std::atan2(std::sqrt(5.09), 2) + std::atan2(0.3, 3);
-    constexpr auto D = DriveRole::Driven, F = DriveRole::Free, X = DriveRole::Fixed;
-    const DriveResult r =
-        drive(map, {{release - std::numbers::pi / 2, 0, -3}, {F, X, D}, {0, 0, 4}});
+    const StrokeUp stroke;
+    const InterferenceChecker& truth = stroke.truth;
+    const double release = stroke.release;
+    const DriveResult r = stroke.drive();
     ASSERT_FALSE(r.jammed);
     EXPECT_NEAR(r.end[0], release, 1e-6);
     EXPECT_LE(r.steps, 100u) << "the stretches along the arm held to the chord rule";

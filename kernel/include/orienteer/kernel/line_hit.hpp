@@ -79,6 +79,9 @@ class LineTracer {
     };
 
   private:
+    /// A search's start, shared by both firstHit()s: options checked and kept, one code per
+    /// halving down to the tolerance, no hit yet.
+    void begin(const FirstHitOptions& options);
     void fold(const std::vector<Step>& code, Step& st);
     Interval rangeOf(const std::vector<Step>& code, double u0, double u1);
     double valueOf(const std::vector<Step>& code, double u);
