@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace orienteer::kernel::detail {
@@ -16,6 +17,25 @@ NodePtr intern(Op op, double value, unsigned exponent, std::vector<FlatTerm> ter
 /// Every node reachable from root once, children before parents; root last. Iterative, so deep
 /// DAGs do not exhaust the stack.
 std::vector<const Node*> topologicalOrder(const Node* root);
+
+/// The walk of topologicalOrder with the visited set the caller's: `first(n)` says whether n is
+/// met for the first time (and records it), `emit(n)` takes the nodes in that order. Tape::compile
+/// passes its node → clause table as the visited set, so that it holds one table, not two.
+template <class First, class Emit> void postOrder(const Node* root, First&& first, Emit&& emit) {
+    std::vector<std::pair<const Node*, bool>> stack{{root, false}};
+    while (!stack.empty()) {
+        auto [n, expanded] = stack.back();
+        stack.pop_back();
+        if (expanded) {
+            emit(n);
+            continue;
+        }
+        if (!first(n)) continue;
+        stack.emplace_back(n, true);
+        if (n->b()) stack.emplace_back(n->b().get(), false);
+        if (n->a()) stack.emplace_back(n->a().get(), false);
+    }
+}
 
 constexpr bool isUnary(Op op) {
     return op >= Op::Neg && op <= Op::Pow;

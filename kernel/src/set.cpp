@@ -253,19 +253,7 @@ std::vector<const Node*> topologicalOrder(const Node* root) {
         return true;
     };
     std::vector<const Node*> order;
-    std::vector<std::pair<const Node*, bool>> stack{{root, false}};
-    while (!stack.empty()) {
-        auto [n, expanded] = stack.back();
-        stack.pop_back();
-        if (expanded) {
-            order.push_back(n);
-            continue;
-        }
-        if (!insert(n)) continue;
-        stack.emplace_back(n, true);
-        if (n->b()) stack.emplace_back(n->b().get(), false);
-        if (n->a()) stack.emplace_back(n->a().get(), false);
-    }
+    postOrder(root, insert, [&](const Node* n) { order.push_back(n); });
     return order;
 }
 

@@ -74,29 +74,22 @@ class NodeIndex {
 } // namespace
 
 Tape Tape::compile(const Set& s) {
-    // Pass 1: every distinct node once, children before parents, root last (the order of
-    // detail::topologicalOrder), so that pass 2 can reserve the clauses and terms exactly: a
-    // vector grown by doubling would keep up to twice the map's tape for the map's life.
+    // Pass 1: every distinct node once, children before parents, root last (detail::postOrder,
+    // with the node index as its visited set), so that pass 2 can reserve the clauses and terms
+    // exactly: a vector grown by doubling would keep up to twice the map's tape for the map's life.
     const std::size_t live = liveNodeCount();
     NodeIndex index(live);
     std::vector<const Node*> order;
     order.reserve(live); // the same bound
     std::size_t termCount = 0;
-    std::vector<std::pair<const Node*, bool>> stack{{s.node().get(), false}};
-    while (!stack.empty()) {
-        auto [n, expanded] = stack.back();
-        stack.pop_back();
-        if (expanded) {
-            order.push_back(n);
-            continue;
-        }
-        if (!index.insert(n)) continue;
-        if (n->op() == Op::Flat) termCount += n->terms().size();
-        stack.emplace_back(n, true);
-        if (n->b()) stack.emplace_back(n->b().get(), false);
-        if (n->a()) stack.emplace_back(n->a().get(), false);
-    }
-    stack = {};
+    detail::postOrder(
+        s.node().get(),
+        [&](const Node* n) {
+            if (!index.insert(n)) return false;
+            if (n->op() == Op::Flat) termCount += n->terms().size();
+            return true;
+        },
+        [&](const Node* n) { order.push_back(n); });
     TapeBuilder builder;
     builder.clauses.reserve(order.size());
     builder.terms.reserve(termCount);
