@@ -32,6 +32,35 @@ constexpr double kNoise = 0.05;
 /// Sliding, a stretch goes at most this many finest cells before the normal is estimated again.
 constexpr double kSlideCells = 2;
 
+// Calls leaf(node, lo, hi) for every leaf of the tree whose cell [lo, hi] meets the box
+// [boxLo, boxHi] (closed: a cell touching the box counts).
+template <class Leaf>
+void forLeavesMeeting(const CellTree& tree, const Vec& boxLo, const Vec& boxHi, Leaf&& leaf) {
+    const auto& dofs = tree.dofs();
+    const std::size_t n = dofs.size();
+    Vec lo(n), hi(n);
+    for (std::size_t k = 0; k < n; ++k)
+        lo[k] = dofs[k].lo, hi[k] = dofs[k].hi;
+    const auto& nodes = tree.nodes();
+    auto visit = [&](auto&& self, std::size_t i) -> void {
+        for (std::size_t k = 0; k < n; ++k)
+            if (hi[k] < boxLo[k] || lo[k] > boxHi[k]) return;
+        const CellTree::Node& node = nodes[i];
+        if (node.kind != Kind::Split) {
+            leaf(node, lo, hi);
+            return;
+        }
+        const double a = lo[node.dof], b = hi[node.dof];
+        hi[node.dof] = node.at;
+        self(self, i + 1);
+        hi[node.dof] = b;
+        lo[node.dof] = node.at;
+        self(self, node.upper);
+        lo[node.dof] = a;
+    };
+    visit(visit, 0);
+}
+
 class CellDriver {
   public:
     CellDriver(const CellTree& tree, const DriveRequest& request, const DriveOptions& options)
@@ -117,42 +146,25 @@ std::optional<Vec> CellDriver::normalAt(const Vec& p, double reach) const {
     }
     Vec sumSafe(n_, 0.0), sumBlocked(n_, 0.0);
     double volSafe = 0, volBlocked = 0;
-    Vec cellLo(n_), cellHi(n_);
-    const auto& nodes = tree_.nodes();
     for (const Piece& piece : pieces) {
         const Vec &lo = piece.lo, &hi = piece.hi;
-        for (std::size_t k = 0; k < n_; ++k)
-            cellLo[k] = dofs_[k].lo, cellHi[k] = dofs_[k].hi;
-        auto visit = [&](auto&& self, std::size_t i) -> void {
-            for (std::size_t k = 0; k < n_; ++k)
-                if (cellHi[k] < lo[k] || cellLo[k] > hi[k]) return;
-            const CellTree::Node& node = nodes[i];
-            if (node.kind == Kind::Split) {
-                const double a = cellLo[node.dof], b = cellHi[node.dof];
-                cellHi[node.dof] = node.at;
-                self(self, i + 1);
-                cellHi[node.dof] = b;
-                cellLo[node.dof] = node.at;
-                self(self, node.upper);
-                cellLo[node.dof] = a;
-                return;
-            }
-            // Volume in units of the box (any fixed scale does: only centroids are used).
-            double vol = 1;
-            Vec centre(n_);
-            for (std::size_t k = 0; k < n_; ++k) {
-                const double a = std::max(lo[k], cellLo[k]), b = std::min(hi[k], cellHi[k]);
-                if (half[k] > 0) vol *= (b - a) / (2 * half[k]);
-                centre[k] = 0.5 * (a + b) + piece.shift[k];
-            }
-            if (vol <= 0) return;
-            const bool blocked = node.kind != Kind::Safe;
-            Vec& sum = blocked ? sumBlocked : sumSafe;
-            for (std::size_t k = 0; k < n_; ++k)
-                sum[k] += vol * centre[k];
-            (blocked ? volBlocked : volSafe) += vol;
-        };
-        visit(visit, 0);
+        forLeavesMeeting(
+            tree_, lo, hi, [&](const CellTree::Node& node, const Vec& cellLo, const Vec& cellHi) {
+                // Volume in units of the box (any fixed scale does: only centroids are used).
+                double vol = 1;
+                Vec centre(n_);
+                for (std::size_t k = 0; k < n_; ++k) {
+                    const double a = std::max(lo[k], cellLo[k]), b = std::min(hi[k], cellHi[k]);
+                    if (half[k] > 0) vol *= (b - a) / (2 * half[k]);
+                    centre[k] = 0.5 * (a + b) + piece.shift[k];
+                }
+                if (vol <= 0) return;
+                const bool blocked = node.kind != Kind::Safe;
+                Vec& sum = blocked ? sumBlocked : sumSafe;
+                for (std::size_t k = 0; k < n_; ++k)
+                    sum[k] += vol * centre[k];
+                (blocked ? volBlocked : volSafe) += vol;
+            });
     }
     if (volBlocked <= 0) return std::nullopt;
     Vec normal(n_, 0.0);
@@ -350,29 +362,15 @@ DriveResult CellDriver::run() {
 
 std::vector<double> finestCellSides(const CellTree& map) {
     const auto& dofs = map.dofs();
-    std::vector<double> side(dofs.size());
-    for (std::size_t k = 0; k < dofs.size(); ++k)
+    std::vector<double> side(dofs.size()), lo(dofs.size()), hi(dofs.size());
+    for (std::size_t k = 0; k < dofs.size(); ++k) {
         side[k] = dofs[k].hi - dofs[k].lo;
-    std::vector<double> lo(dofs.size()), hi(dofs.size());
-    for (std::size_t k = 0; k < dofs.size(); ++k)
         lo[k] = dofs[k].lo, hi[k] = dofs[k].hi;
-    const auto& nodes = map.nodes();
-    auto visit = [&](auto&& self, std::size_t i) -> void {
-        const CellTree::Node& node = nodes[i];
-        if (node.kind != Kind::Split) {
-            for (std::size_t k = 0; k < dofs.size(); ++k)
-                side[k] = std::min(side[k], hi[k] - lo[k]);
-            return;
-        }
-        const double a = lo[node.dof], b = hi[node.dof];
-        hi[node.dof] = node.at;
-        self(self, i + 1);
-        hi[node.dof] = b;
-        lo[node.dof] = node.at;
-        self(self, node.upper);
-        lo[node.dof] = a;
-    };
-    visit(visit, 0);
+    }
+    forLeavesMeeting(map, lo, hi, [&](const CellTree::Node&, const Vec& cellLo, const Vec& cellHi) {
+        for (std::size_t k = 0; k < dofs.size(); ++k)
+            side[k] = std::min(side[k], cellHi[k] - cellLo[k]);
+    });
     return side;
 }
 
