@@ -169,28 +169,26 @@ const kernel::Set& PreciseMap::obstacle() const {
 
 void PreciseMap::prepareColdQueries() const {
     std::call_once(eval_->coldOnce, [this] {
-        {
-            // The short circuit's order is learned from a deterministic sample of scattered
-            // configurations (kernel/short_circuit.hpp); its answers do not depend on it.
-            std::mt19937 rng(2);
-            std::vector<double> samples(256 * dofs_.size());
+        // `count` scattered configurations, uniform over the DOF ranges, one after another.
+        auto scattered = [this](std::size_t count, unsigned seed) {
+            std::mt19937 rng(seed);
+            std::vector<double> samples(count * dofs_.size());
             for (std::size_t i = 0; i < samples.size(); ++i) {
                 const Dof& d = dofs_[i % dofs_.size()];
                 samples[i] = std::uniform_real_distribution<double>(d.lo, d.hi)(rng);
             }
-            eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_, samples);
-        }
+            return samples;
+        };
+        // The short circuit's order is learned from a deterministic sample of scattered
+        // configurations (kernel/short_circuit.hpp); its answers do not depend on it.
+        eval_->cold = kernel::ShortCircuit(eval_->tape, eval_->dims, tolerance_, scattered(256, 2));
         // A count model of time (per clause run, per leaf's bookkeeping; the batch evaluator's
         // clauses are SIMD, some six times cheaper per configuration than one configuration's).
         // A query's own bookkeeping (setting up, the index lookup) is some 60 clauses' worth.
         constexpr double kClause = 1.0, kLeaf = 14.0, kBatchClause = 0.15, kQuery = 60.0;
-        std::mt19937 rng(1);
         const std::size_t runs = 256;
-        std::vector<double> samples(runs * dofs_.size()), slots;
-        for (std::size_t i = 0; i < samples.size(); ++i) {
-            const Dof& d = dofs_[i % dofs_.size()];
-            samples[i] = std::uniform_real_distribution<double>(d.lo, d.hi)(rng);
-        }
+        const std::vector<double> samples = scattered(runs, 1);
+        std::vector<double> slots;
         const auto whole = static_cast<double>(eval_->full.size());
         const std::size_t n = dofs_.size();
         // Per sample, what the short circuit costs (2 × the whole tape when it leaves the root

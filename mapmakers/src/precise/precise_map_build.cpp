@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <memory>
+#include <span>
 
 namespace orienteer::mapmakers {
 
@@ -39,15 +40,7 @@ double designReach(const ConvexPiece& p, std::size_t i, const std::vector<double
     return r;
 }
 
-// Radius about the body origin of a nomad piece (orientation independent), over every design.
-double radius(const ConvexPiece& p, const std::vector<double>& maxShift) {
-    double r = 0;
-    for (std::size_t i = 0; i < p.vertices.size(); ++i)
-        r = std::max(r, p.vertices[i].norm() + designReach(p, i, maxShift));
-    return r;
-}
-
-// A ball holding piece p over every design: about its box centre, or about `centre` if given.
+// A ball holding piece p over every design, about `centre`.
 struct Ball {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     double radius = 0;
@@ -60,14 +53,9 @@ Ball ballAbout(const ConvexPiece& p, const Eigen::Vector3d& centre,
             std::max(b.radius, (p.vertices[i] - centre).norm() + designReach(p, i, maxShift));
     return b;
 }
-Ball ballOf(const ConvexPiece& p, const std::vector<double>& maxShift) {
-    Eigen::AlignedBox3d box;
-    for (const Eigen::Vector3d& v : p.vertices)
-        box.extend(v);
-    return ballAbout(p, box.center(), maxShift);
-}
-// A ball holding every piece, about their common box centre (or about `centre`).
-Ball ballOf(const std::vector<ConvexPiece>& pieces, const std::vector<double>& maxShift,
+// A ball holding every piece over every design, about their common box centre (or about
+// `centre`).
+Ball ballOf(std::span<const ConvexPiece> pieces, const std::vector<double>& maxShift,
             const Eigen::Vector3d* centre = nullptr) {
     Eigen::AlignedBox3d box;
     for (const ConvexPiece& p : pieces)
@@ -93,7 +81,7 @@ struct GuardedPairs {
     std::vector<detail::Clause> pieces;
     void add(const PairObstacleBuilder& builder, const ConvexPiece& fixed,
              const ConvexPiece& moving, const std::vector<double>& shifts, ContactCounts* counts) {
-        const Ball f = ballOf(fixed, shifts), m = ballOf(moving, shifts);
+        const Ball f = ballOf({&fixed, 1}, shifts), m = ballOf({&moving, 1}, shifts);
         const detail::Clause guard =
             tape.append(builder.separationGuard(f.centre, f.radius, m.centre, m.radius));
         std::vector<detail::Clause> halfspaces;
@@ -173,7 +161,8 @@ std::vector<MovingBody> movingBodies(const Scene& scene, double tolerance, const
         b.ball = ballOf(b.pieces, shifts, &origin);
         const auto [tLo, tHi] = b.chain.translationBounds();
         for (const ConvexPiece& p : b.pieces) {
-            const double r = radius(p, shifts) + 2 * tolerance;
+            // Radius about the body origin (orientation independent), over every design.
+            const double r = ballAbout(p, Eigen::Vector3d::Zero(), shifts).radius + 2 * tolerance;
             Eigen::AlignedBox3d reach(tLo - Eigen::Vector3d::Constant(r),
                                       tHi + Eigen::Vector3d::Constant(r));
             if (scene.dims == 2) {
